@@ -1,0 +1,1 @@
+# Helm, instructor CLI, visual channel and debrief clients arrive with later issues.

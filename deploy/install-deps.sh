@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs every Debian package coxswain needs to build, test and run.
+# Idempotent; run as root (or with sudo) on a fresh Debian 12 machine.
+set -euo pipefail
+
+PACKAGES=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git clang-format
+  # physics and maths
+  libsimbody-dev libeigen3-dev
+  # networking, logging, command lines, config
+  libboost-dev libboost-system-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
+  # wire schema
+  libprotobuf-dev protobuf-compiler
+  # hull meshes (OBJ / STL)
+  libassimp-dev
+  # rendering, encoding, plots, video checks
+  libosmesa6-dev libopencv-dev ffmpeg
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages already installed"
+  exit 0
+fi
+
+echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "install-deps: done"

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Installs everything, builds (warnings as errors) and runs every test.
+# This is the README's test command; .ci/run calls exactly this.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash deploy/install-deps.sh
+cmake --preset release
+cmake --build --preset release --parallel 2
+ctest --preset release 2>&1 | tee build/release/ctest.log

@@ -1,0 +1,1 @@
+# The wire schema (protobuf) arrives with the networked server (issue 3).

@@ -1,0 +1,81 @@
+#pragma once
+/// The simulated world: sea, wind field, N boats on Simbody, traffic vessels.
+/// Pure and deterministic: Step() advances exactly 1/rate_hz seconds of sim
+/// time, reads no clock and does no I/O. The real-time loop lives elsewhere.
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "physics/world_types.h"
+#include "sea/gerstner.h"
+
+namespace cox::physics {
+
+class BoatBody;    // one boat on its own Simbody system (boat_body.h)
+class TrafficSet;  // scripted traffic vessels (traffic.h)
+
+class World {
+ public:
+  /// Throws std::invalid_argument for out-of-range params (names the field).
+  explicit World(const WorldParams& params = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Adds a boat floating level at its spawn pose. Throws boat::ConfigError.
+  BoatId AddBoat(const BoatDef& def);
+  /// Returns false if no such boat.
+  bool RemoveBoat(BoatId id);
+  /// Puts the boat back at its spawn pose at rest (or at `pose`), engine idling.
+  bool ResetBoat(BoatId id);
+  bool ResetBoat(BoatId id, const Pose2& pose);
+  /// Clamps to the ranges in Controls. Returns false if no such boat.
+  bool SetControls(BoatId id, const Controls& c);
+
+  /// Environment, live. Throw std::invalid_argument for out-of-range values.
+  void SetSea(const sea::SeaParams& p);
+  void SetWind(const WindParams& w);
+  void SetShadow(const ShadowParams& s);
+
+  TrafficId AddTraffic(const TrafficDef& def);
+  bool RemoveTraffic(TrafficId id);
+  /// Replaces a vessel's legs (and puts it at the first waypoint).
+  bool MoveTraffic(TrafficId id, const TrafficDef& def);
+
+  /// Advances one fixed step of 1/rate_hz.
+  void Step();
+  /// Steps until at least `seconds` more sim time has passed.
+  void StepFor(double seconds);
+
+  double time_s() const { return time_s_; }
+  double dt_s() const { return dt_; }
+  const WorldParams& params() const { return params_; }
+  const sea::Sea& sea() const { return *sea_; }
+
+  std::vector<BoatState> Boats() const;
+  /// Throws std::out_of_range if no such boat.
+  BoatState Boat(BoatId id) const;
+  bool HasBoat(BoatId id) const { return boats_.count(id) != 0; }
+  std::vector<TrafficState> Traffic() const;
+  /// Wind (world, m/s) at a point and time, before shadowing.
+  Eigen::Vector3d WindAt(const Eigen::Vector3d& p) const;
+
+  /// Events since the last call (boat resets for bad numbers, adds, removes).
+  std::vector<WorldEvent> TakeEvents();
+
+ private:
+  void ComputeShadows();
+
+  WorldParams params_;
+  double dt_{1.0 / 240.0};
+  double time_s_{0.0};
+  uint64_t steps_{0};
+  std::unique_ptr<sea::Sea> sea_;
+  std::map<BoatId, std::unique_ptr<BoatBody>> boats_;
+  std::unique_ptr<TrafficSet> traffic_;
+  BoatId next_boat_{1};
+  std::vector<WorldEvent> events_;
+};
+
+}  // namespace cox::physics

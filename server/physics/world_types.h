@@ -1,0 +1,116 @@
+#pragma once
+/// Plain value types that cross the World's boundary: ids, controls, defs,
+/// state snapshots and events. No Simbody here, so the server and tools can
+/// include this without the physics internals.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "boat/boat_config.h"
+#include "sea/sea_params.h"
+
+namespace cox::physics {
+
+using BoatId = uint32_t;     ///< stable for a boat's lifetime; never reused in one World
+using TrafficId = uint32_t;
+inline constexpr BoatId kNoBoat = 0;
+
+enum class Gear : int8_t { kReverse = -1, kNeutral = 0, kForward = 1 };
+
+/// What the helm sends. World clamps to the ranges below.
+struct Controls {
+  double throttle{0.0};        ///< 0..1
+  Gear gear{Gear::kForward};
+  double helm_deg{0.0};        ///< -60..60, positive turns to starboard
+};
+inline constexpr double kMaxHelmDeg = 60.0;
+
+/// Mean wind plus gusts. Direction is where the wind comes FROM (nautical).
+struct WindParams {
+  double speed_mps{0.0};       ///< mean speed, 0..60
+  double from_deg{0.0};        ///< 0..360
+  double gust_mps{0.0};        ///< gust amplitude (0 = steady), 0..30
+  double gust_period_s{10.0};  ///< typical gust period, > 0
+  uint64_t seed{7};            ///< gust pattern
+};
+
+/// Wind shadowing from other ships (seed 000 §2.1).
+struct ShadowParams {
+  bool enabled{true};
+  double reach_m{150.0};       ///< how far upwind rays look, > 0
+};
+
+struct Pose2 {
+  double x_m{0.0}, y_m{0.0};   ///< world east / north
+  double heading_deg{0.0};     ///< nautical heading (0 = north, 90 = east)
+};
+
+/// Spawning takes a def with defaults: `BoatDef def; def.spawn.x_m = 10;`.
+struct BoatDef {
+  std::string name{"boat"};
+  boat::BoatConfig config{boat::DefaultBoatConfig()};
+  Pose2 spawn{};
+  Controls controls{};
+};
+
+/// A large scripted hull moving along legs at constant speed; it shadows the wind.
+struct TrafficDef {
+  std::string name{"traffic"};
+  double length_m{60.0}, beam_m{12.0}, height_m{15.0};  ///< above the waterline
+  std::vector<Pose2> waypoints{};   ///< legs between consecutive points (heading ignored)
+  double speed_mps{3.0};
+  bool loop{true};                  ///< back to the first waypoint at the end
+};
+
+struct TrafficState {
+  TrafficId id{0};
+  std::string name;
+  double length_m{0}, beam_m{0}, height_m{0};
+  Pose2 pose{};
+  double speed_mps{0};
+};
+
+/// One boat's state after a step.
+struct BoatState {
+  BoatId id{kNoBoat};
+  std::string name;
+  Eigen::Vector3d position_m{0, 0, 0};            ///< world, of the hull-frame origin (transom keel)
+  Eigen::Quaterniond orientation{1, 0, 0, 0};     ///< hull frame -> world
+  double roll_deg{0}, pitch_deg{0}, heading_deg{0};  ///< pitch > 0 bow up, roll > 0 starboard down
+  Eigen::Vector3d velocity_mps{0, 0, 0};          ///< world, at the centre of mass
+  Eigen::Vector3d angular_velocity_radps{0, 0, 0};///< body frame
+  Eigen::Vector3d acceleration_mps2{0, 0, 0};     ///< world, at the centre of mass
+  Eigen::Vector3d angular_acceleration_radps2{0, 0, 0};  ///< body frame
+  /// Specific force (acceleration minus gravity) at the helm point, body frame:
+  /// what the driver feels and what motion cueing takes in. At rest ~ (0,0,+g).
+  Eigen::Vector3d specific_force_helm_mps2{0, 0, 0};
+  double speed_kn{0};          ///< horizontal speed over ground
+  double engine_rpm{0};
+  double thrust_n{0};
+  Controls controls{};
+  double draft_m{0};           ///< keel depth below the local mean surface at the CoM
+  Eigen::Vector3d air_force_n{0, 0, 0};    ///< world, total air/wind drag last step
+  Eigen::Vector3d water_force_n{0, 0, 0};  ///< world, total water drag last step
+  int shadowed_faces{0};       ///< exposed faces whose wind was zeroed last step
+  int resets{0};               ///< how many times this boat was reset for bad numbers
+};
+
+struct WorldEvent {
+  enum class Kind { kBoatReset, kBoatAdded, kBoatRemoved };
+  Kind kind{Kind::kBoatReset};
+  double time_s{0};
+  BoatId boat{kNoBoat};
+  std::string message;
+};
+
+struct WorldParams {
+  double rate_hz{240.0};       ///< physics rate, 30..5000
+  sea::SeaParams sea{};
+  WindParams wind{};
+  ShadowParams shadow{};
+};
+
+}  // namespace cox::physics

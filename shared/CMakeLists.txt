@@ -1,0 +1,5 @@
+# Code both the server and the clients need. No Simbody, sockets or GL here.
+coxswain_module(coxswain_math math Eigen3::Eigen)
+coxswain_module(coxswain_sea sea coxswain_math nlohmann_json::nlohmann_json)
+coxswain_module(coxswain_hull hull coxswain_math assimp::assimp)
+coxswain_module(coxswain_boat boat coxswain_hull nlohmann_json::nlohmann_json)

@@ -1,0 +1,28 @@
+#pragma once
+/// Unit conversions and physical constants used across coxswain.
+///
+/// Conventions (see docs/conventions.md):
+///  - World frame: x east, y north, z up (metres). Gravity is -z.
+///  - Body/hull frame: x forward, y to port, z up.
+///  - Headings and environmental directions are nautical: degrees clockwise
+///    from north. Wind and swell directions say where they come FROM.
+
+#include <numbers>
+
+namespace cox {
+
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kGravity_mps2 = 9.80665;
+inline constexpr double kSeaWaterDensity_kgpm3 = 1025.0;
+inline constexpr double kAirDensity_kgpm3 = 1.225;
+
+inline constexpr double kMpsPerKnot = 1852.0 / 3600.0;
+
+constexpr double KnotsToMps(double kn) { return kn * kMpsPerKnot; }
+constexpr double MpsToKnots(double mps) { return mps / kMpsPerKnot; }
+constexpr double DegToRad(double deg) { return deg * kPi / 180.0; }
+constexpr double RadToDeg(double rad) { return rad * 180.0 / kPi; }
+constexpr double RpmToRadps(double rpm) { return rpm * 2.0 * kPi / 60.0; }
+constexpr double RadpsToRpm(double radps) { return radps * 60.0 / (2.0 * kPi); }
+
+}  // namespace cox

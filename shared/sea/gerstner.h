@@ -1,0 +1,73 @@
+#pragma once
+/// Sum-of-Gerstner-waves sea surface (Finch 2004; seed 001 eq. 5).
+///
+/// A particle at rest position (x0, y0) moves to
+///   x = x0 - sum Q_i A_i d_ix sin(theta_i),  y = y0 - sum Q_i A_i d_iy sin(theta_i),
+///   z = sum A_i cos(theta_i),  theta_i = k_i (d_i . (x0,y0)) - omega_i t + phi_i,
+/// with k_i the WAVENUMBER (Finch's w_i), omega_i^2 = g k_i (deep water), and
+/// Q_i the per-wave steepness scaled so sum Q_i k_i A_i <= 1 (no loops).
+/// Height at a world point (x, y) therefore needs the horizontal displacement
+/// inverted: find (x0, y0) whose particle lands on (x, y).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "sea/sea_params.h"
+
+namespace cox::sea {
+
+/// One discretised wave; what the server and the renderer's shader both use.
+struct WaveComponent {
+  double amplitude_m{0.0};   ///< A_i
+  double wavenumber{0.0};    ///< k_i (rad/m)
+  double omega{0.0};         ///< omega_i (rad/s), omega^2 = g k
+  double dir_x{1.0};         ///< unit propagation direction (world x)
+  double dir_y{0.0};         ///< unit propagation direction (world y)
+  double phase_rad{0.0};     ///< phi_i
+  double q{0.0};             ///< Gerstner steepness factor Q_i (dimensionless, Q_i k_i A_i <= 1)
+};
+
+class Sea {
+ public:
+  /// Builds the components from params (explicit swell first, then the sea state).
+  /// Throws std::invalid_argument for out-of-range values, naming the field.
+  explicit Sea(const SeaParams& params = {});
+
+  const SeaParams& params() const { return params_; }
+  const std::vector<WaveComponent>& components() const { return waves_; }
+
+  /// Displaced surface particle position for rest position (x0, y0) at time t.
+  Eigen::Vector3d Displace(double x0, double y0, double t) const;
+
+  /// Surface height z at world (x, y), time t, with the horizontal displacement
+  /// inverted (fixed-point/Newton; error <= 1 cm for any steepness allowed).
+  double Height(double x, double y, double t) const;
+
+  /// Reference height from a tight Newton solve (1e-9 m); for tests.
+  double HeightReference(double x, double y, double t) const;
+
+  /// Water particle velocity (world, m/s) at world point p, time t: the orbital
+  /// velocity decaying as exp(k_i z) below the surface, plus the current.
+  /// Above the surface the surface value is used.
+  Eigen::Vector3d ParticleVelocity(const Eigen::Vector3d& p, double t) const;
+
+  /// Surface height and surface particle velocity (world, incl. current) at
+  /// world (x, y), from one inversion: what the per-boat patch samples.
+  void SurfaceSample(double x, double y, double t, double* height_m,
+                     Eigen::Vector3d* velocity_mps) const;
+
+  /// Uniform current (world, m/s).
+  Eigen::Vector3d Current() const;
+
+  /// Shortest wavelength among the components (inf for a calm sea).
+  double MinWavelength() const;
+  /// Wavenumber of the most energetic component (0 for a calm sea).
+  double PeakWavenumber() const;
+  bool IsCalm() const { return waves_.empty(); }
+
+ private:
+  SeaParams params_;
+  std::vector<WaveComponent> waves_;
+};
+
+}  // namespace cox::sea

@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+include(GoogleTest)
+
+# One test program per module folder: tests/<module>/*_test.cpp -> test_<module>.
+function(coxswain_tests module)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(test_${module} ${srcs})
+  target_compile_options(test_${module} PRIVATE ${COXSWAIN_WARNINGS})
+  target_compile_definitions(test_${module} PRIVATE
+    COXSWAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" COXSWAIN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_link_libraries(test_${module} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)
+  gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
+endfunction()
+
+coxswain_tests(sea coxswain_sea)
+coxswain_tests(hull coxswain_hull)
+coxswain_tests(boat coxswain_boat)
+coxswain_tests(physics coxswain_physics)
+coxswain_tests(motion coxswain_motion coxswain_physics)
+coxswain_tests(tools coxswain_physics)
+
+# Benchmarks: tests/bench/<name>_bench.cpp -> bench_<name> (Google Benchmark).
+file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
+foreach(src ${bench_srcs})
+  get_filename_component(stem ${src} NAME_WE)
+  string(REPLACE "_bench" "" stem ${stem})
+  add_executable(bench_${stem} ${src})
+  target_compile_options(bench_${stem} PRIVATE ${COXSWAIN_WARNINGS})
+  target_link_libraries(bench_${stem} PRIVATE coxswain_physics coxswain_motion benchmark::benchmark)
+endforeach()
