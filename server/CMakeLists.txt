@@ -1,4 +1,8 @@
 # Physics on Simbody, motion cueing, and (later) the real-time loop and sessions.
 coxswain_module(coxswain_physics physics coxswain_sea coxswain_boat SimTKsimbody)
-coxswain_module(coxswain_motion motion coxswain_math)
+coxswain_module(coxswain_motion motion coxswain_math nlohmann_json::nlohmann_json)
+# UDP datagrams to a motion-platform controller (sockets live apart from the pure motion code).
+coxswain_module(coxswain_motion_udp motion_udp coxswain_motion Boost::system Threads::Threads)
+
+# --- networked server (issue 3) below this line ---
 add_subdirectory(tools)

@@ -20,8 +20,10 @@ coxswain_tests(sea coxswain_sea)
 coxswain_tests(hull coxswain_hull)
 coxswain_tests(boat coxswain_boat)
 coxswain_tests(physics coxswain_physics)
-coxswain_tests(motion coxswain_motion coxswain_physics)
+coxswain_tests(motion coxswain_motion coxswain_motion_udp)
 coxswain_tests(tools coxswain_physics)
+
+# --- networked server tests (issue 3) below this line ---
 
 # Benchmarks: tests/bench/<name>_bench.cpp -> bench_<name> (Google Benchmark).
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
