@@ -23,6 +23,7 @@ find_package(assimp REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Boost 1.74 REQUIRED COMPONENTS system)
 find_package(Threads REQUIRED)
+find_package(Protobuf REQUIRED)
 
 add_subdirectory(shared)
 add_subdirectory(protocol)
