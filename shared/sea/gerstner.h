@@ -61,13 +61,50 @@ class Sea {
 
   /// Shortest wavelength among the components (inf for a calm sea).
   double MinWavelength() const;
-  /// Wavenumber of the most energetic component (0 for a calm sea).
+  /// Wavenumber of the most energetic wave system (0 for a calm sea): the
+  /// explicit swell with the largest amplitude, or the spectral peak
+  /// omega_p^2/g of the sea state if its m0 exceeds that swell's A^2/2.
   double PeakWavenumber() const;
   bool IsCalm() const { return waves_.empty(); }
 
+  /// Total Gerstner steepness S = sum Q_i k_i A_i (<= 1); the inversion's
+  /// fixed-point contraction factor.
+  double TotalSteepness() const { return steepness_; }
+  /// Upper bound on the surface curvature |z_xx| + |z_yy| (1/m):
+  /// sum A_i k_i^2 / (1 - S)^2, the trochoid crest curvature summed over
+  /// components as if every crest met. Infinite for S = 1. Used by SeaPatch.
+  double CurvatureBound() const { return curvature_; }
+  /// Significant height and peak period the sea state resolved to (0 if none).
+  double SeaStateHs() const { return hs_m_; }
+  double SeaStateTp() const { return tp_s_; }
+
+  /// Per-component constants of the hot loops (one 64-byte cache line each).
+  struct Term {
+    double kx, ky;      // k_i d_i (rad/m)
+    double omega;       // omega_i (rad/s)
+    double phase;       // phi_i
+    double a;           // A_i
+    double qax, qay;    // Q_i A_i d_i (m)
+    double k;           // k_i
+  };
+
  private:
+  // One inversion result: rest position, height and surface orbital velocity.
+  struct Solve {
+    double x0, y0, z;
+    double vx, vy, vz;
+  };
+  Solve Invert(double x, double y, double t, double tol_m, int max_iter, bool polish) const;
+  Eigen::Vector3d VelocityAt(double x0, double y0, double t, double depth_m) const;
+
   SeaParams params_;
   std::vector<WaveComponent> waves_;
+  std::vector<Term> terms_;
+  double steepness_{0.0};
+  double curvature_{0.0};
+  double peak_k_{0.0};
+  double min_lambda_m_{0.0};
+  double hs_m_{0.0}, tp_s_{0.0};
 };
 
 }  // namespace cox::sea

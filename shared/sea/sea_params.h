@@ -52,8 +52,19 @@ void WmoSeaState(int code, double* hs_m, double* tp_s);
 /// WMO code band [lo, hi] in metres (9: [14, inf)).
 void WmoBand(int code, double* lo_m, double* hi_m);
 
+/// Checks every field against its documented range. Throws
+/// std::invalid_argument("sea.FIELD: REASON (got VALUE)") for the first bad one.
+void Validate(const SeaParams& p);
+
+/// Spectrum name used in JSON: "pierson_moskowitz" or "jonswap".
+const char* SpectrumName(Spectrum s);
+
 /// JSON (de)serialisation. from_json throws std::invalid_argument naming the
-/// field and reason for a missing/invalid value.
+/// field and reason for a missing/invalid value. Required: swell[i].height_m
+/// and swell[i].period_s; in sea_state either wmo_code or hs_m (tp_s then
+/// defaults to the Pierson-Moskowitz peak period). Everything else defaults to
+/// the struct's value; unknown keys are rejected (they are usually typos).
+/// from_json also runs Validate().
 void to_json(nlohmann::json& j, const SeaParams& p);
 void from_json(const nlohmann::json& j, SeaParams& p);
 

@@ -1,0 +1,220 @@
+// Sum-of-Gerstner-waves surface: construction, inversion, height and velocity.
+
+#include "sea/gerstner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "math/units.h"
+#include "sea/spectrum.h"
+
+namespace cox::sea {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Nautical FROM direction (deg, clockwise from north) -> propagation unit
+// vector in the world frame (x east, y north): a wave from north runs to -y.
+void PropagationFrom(double from_deg, double* dx, double* dy) {
+  const double a = DegToRad(from_deg);
+  *dx = -std::sin(a);
+  *dy = -std::cos(a);
+}
+
+}  // namespace
+
+Sea::Sea(const SeaParams& params) : params_(params) {
+  Validate(params_);
+
+  // Explicit swell trains: A = H/2, omega = 2 pi/T, deep water k = omega^2/g.
+  for (const SwellComponent& s : params_.swell) {
+    if (s.height_m <= 0.0) continue;
+    WaveComponent c;
+    c.amplitude_m = 0.5 * s.height_m;
+    c.omega = 2.0 * kPi / s.period_s;
+    c.wavenumber = c.omega * c.omega / kGravity_mps2;
+    PropagationFrom(s.from_deg, &c.dir_x, &c.dir_y);
+    c.phase_rad = s.phase_rad;
+    // Swell steepness is the orbit ratio Q (1 = circular orbits, Finch's Q_i).
+    c.q = s.steepness;
+    waves_.push_back(c);
+  }
+
+  // Spectral sea state: resolve Hs/Tp, discretise, share the steepness budget.
+  if (params_.sea_state) {
+    const SeaStateDef& d = *params_.sea_state;
+    hs_m_ = d.hs_m;
+    tp_s_ = d.tp_s;
+    if (d.wmo_code >= 0) WmoSeaState(d.wmo_code, &hs_m_, &tp_s_);
+    std::vector<WaveComponent> comps = DiscretiseSeaState(d, hs_m_, tp_s_);
+    // One Q for all components: the largest <= 1 with sum Q k_i A_i <= budget.
+    double ka = 0.0;
+    for (const WaveComponent& c : comps) ka += c.wavenumber * c.amplitude_m;
+    const double q = ka > 0.0 ? std::min(1.0, d.steepness / ka) : 0.0;
+    for (WaveComponent& c : comps) {
+      c.q = q;
+      waves_.push_back(c);
+    }
+  }
+
+  // Global no-loop condition over swell + sea: sum Q_i k_i A_i <= 1 (Finch 2004).
+  double s = 0.0;
+  for (const WaveComponent& c : waves_) s += c.q * c.wavenumber * c.amplitude_m;
+  if (s > 1.0) {
+    for (WaveComponent& c : waves_) c.q /= s;
+    s = 1.0;
+  }
+  steepness_ = s;
+
+  // Hot-loop constants and the summary numbers SeaPatch and physics use.
+  double ak2 = 0.0, k_max = 0.0;
+  for (const WaveComponent& c : waves_) {
+    terms_.push_back({c.wavenumber * c.dir_x, c.wavenumber * c.dir_y, c.omega, c.phase_rad,
+                      c.amplitude_m, c.q * c.amplitude_m * c.dir_x, c.q * c.amplitude_m * c.dir_y,
+                      c.wavenumber});
+    ak2 += c.amplitude_m * c.wavenumber * c.wavenumber;
+    k_max = std::max(k_max, c.wavenumber);
+  }
+  // Trochoid crest curvature A k^2 / (1 - Qk A)^2, summed pessimistically.
+  curvature_ = waves_.empty() ? 0.0 : (s < 1.0 ? ak2 / ((1.0 - s) * (1.0 - s)) : kInf);
+  min_lambda_m_ = k_max > 0.0 ? 2.0 * kPi / k_max : kInf;
+
+  // Peak: the biggest swell, unless the sea state holds more energy.
+  // Swell waves come first in waves_; the sea state's m0 = Hs^2/16.
+  double best = 0.0;
+  size_t i = 0;
+  for (const SwellComponent& sw : params_.swell) {
+    if (sw.height_m <= 0.0) continue;
+    const double e = 0.125 * sw.height_m * sw.height_m;  // A^2/2
+    if (e > best) {
+      best = e;
+      peak_k_ = waves_[i].wavenumber;
+    }
+    ++i;
+  }
+  if (hs_m_ > 0.0 && hs_m_ * hs_m_ / 16.0 > best) {
+    const double wp = 2.0 * kPi / tp_s_;
+    peak_k_ = wp * wp / kGravity_mps2;
+  }
+}
+
+Eigen::Vector3d Sea::Displace(double x0, double y0, double t) const {
+  // seed 001 eq. 5 with Finch's horizontal displacement.
+  double x = x0, y = y0, z = 0.0;
+  for (const Term& w : terms_) {
+    const double th = w.kx * x0 + w.ky * y0 - w.omega * t + w.phase;
+    const double s = std::sin(th), c = std::cos(th);
+    x -= w.qax * s;
+    y -= w.qay * s;
+    z += w.a * c;
+  }
+  return {x, y, z};
+}
+
+Sea::Solve Sea::Invert(double x, double y, double t, double tol_m, int max_iter,
+                       bool polish) const {
+  Solve out{x, y, 0.0, 0.0, 0.0, 0.0};
+  if (terms_.empty()) return out;
+  // The true rest point lies within |r|/(1-S) of any guess (the map x0 -> x is
+  // (1-S)-expanding), so a longer Newton step is an overshoot.
+  const double reach = steepness_ < 1.0 ? 1.0 / (1.0 - steepness_) : kInf;
+  const double tol2 = tol_m * tol_m;
+  double x0 = x, y0 = y;
+  for (int it = 0;; ++it) {
+    // One pass over the waves: displacement, height, Jacobian, height gradient, velocity.
+    double dx = 0, dy = 0, z = 0, jxx = 1, jxy = 0, jyy = 1, zx = 0, zy = 0;
+    double vx = 0, vy = 0, vz = 0;
+    for (const Term& w : terms_) {
+      const double th = w.kx * x0 + w.ky * y0 - w.omega * t + w.phase;
+      const double s = std::sin(th), c = std::cos(th);
+      dx -= w.qax * s;
+      dy -= w.qay * s;
+      z += w.a * c;
+      jxx -= w.qax * w.kx * c;
+      jxy -= w.qax * w.ky * c;
+      jyy -= w.qay * w.ky * c;
+      zx -= w.a * w.kx * s;
+      zy -= w.a * w.ky * s;
+      vx += w.qax * w.omega * c;
+      vy += w.qay * w.omega * c;
+      vz += w.a * w.omega * s;
+    }
+    // Residual: where this particle lands minus where we asked.
+    const double rx = x0 + dx - x, ry = y0 + dy - y;
+    const double r2 = rx * rx + ry * ry;
+    // Newton step J delta = -r (J symmetric 2x2, det >= (1-S)^2 > 0).
+    const double det = jxx * jyy - jxy * jxy;
+    double sx = -rx, sy = -ry;  // fixed-point step x0 <- x - D(x0)
+    if (det > 1e-9) {
+      const double nx = -(jyy * rx - jxy * ry) / det, ny = -(jxx * ry - jxy * rx) / det;
+      if (nx * nx + ny * ny <= reach * reach * r2 * 1.0001) sx = nx, sy = ny;
+    }
+    if (r2 <= tol2 || it + 1 >= max_iter) {
+      // Polish: first-order Newton update of height and rest point, so the
+      // error is O(r^2) instead of slope * |r|.
+      if (polish) {
+        z += zx * sx + zy * sy;
+        x0 += sx;
+        y0 += sy;
+      }
+      out = {x0, y0, z, vx, vy, vz};
+      return out;
+    }
+    x0 += sx;
+    y0 += sy;
+  }
+}
+
+double Sea::Height(double x, double y, double t) const {
+  // Stop at |r| <= 2 mm: the polished height error is then O(r^2 * curvature),
+  // far below 1 cm; from the guess x0 = x Newton needs 2-4 passes (tests measure
+  // the worst case), 8 is the hard cap for near-cusp points of S -> 1 seas.
+  return Invert(x, y, t, 2e-3, 8, true).z;
+}
+
+double Sea::HeightReference(double x, double y, double t) const {
+  // Tight solve (1e-9 m) and no polish: the reference the tests compare to.
+  return Invert(x, y, t, 1e-9, 200, false).z;
+}
+
+Eigen::Vector3d Sea::VelocityAt(double x0, double y0, double t, double depth_m) const {
+  // Orbital velocity of each wave at rest point (x0, y0), decayed as exp(k z).
+  double vx = 0, vy = 0, vz = 0;
+  for (const Term& w : terms_) {
+    const double th = w.kx * x0 + w.ky * y0 - w.omega * t + w.phase;
+    const double s = std::sin(th), c = std::cos(th);
+    const double e = std::exp(w.k * depth_m) * w.omega;
+    vx += w.qax * e * c;
+    vy += w.qay * e * c;
+    vz += w.a * e * s;
+  }
+  return {vx, vy, vz};
+}
+
+Eigen::Vector3d Sea::ParticleVelocity(const Eigen::Vector3d& p, double t) const {
+  if (terms_.empty()) return Current();
+  const Solve s = Invert(p.x(), p.y(), t, 2e-3, 8, true);
+  // Depth below the local surface; above the surface the surface value holds.
+  const double depth = std::min(0.0, p.z() - s.z);
+  if (depth == 0.0) return Eigen::Vector3d(s.vx, s.vy, s.vz) + Current();
+  return VelocityAt(s.x0, s.y0, t, depth) + Current();
+}
+
+void Sea::SurfaceSample(double x, double y, double t, double* height_m,
+                        Eigen::Vector3d* velocity_mps) const {
+  // Velocity from the last pass (at the unpolished rest point: a <2 mm shift).
+  const Solve s = Invert(x, y, t, 2e-3, 8, true);
+  *height_m = s.z;
+  *velocity_mps = Eigen::Vector3d(s.vx, s.vy, s.vz) + Current();
+}
+
+Eigen::Vector3d Sea::Current() const {
+  return {params_.current_east_mps, params_.current_north_mps, 0.0};
+}
+
+double Sea::MinWavelength() const { return min_lambda_m_; }
+
+double Sea::PeakWavenumber() const { return peak_k_; }
+
+}  // namespace cox::sea

@@ -1,0 +1,115 @@
+// Per-boat sea patch: one inverted query per grid node, bilinear lookups after.
+
+#include "sea/sea_patch.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cox::sea {
+namespace {
+
+// Interpolation error budget (m) and the finest spacing we accept (m).
+constexpr double kTolerance_m = 0.01;
+constexpr double kMinSpacing_m = 0.05;
+// Nodes per side cap: a 1024^2 patch is already 1M queries; larger asks get coarser.
+constexpr int kMaxSide = 1024;
+
+}  // namespace
+
+void SeaPatch::Sample(const Sea& sea, double t, double cx, double cy, double half_extent_m,
+                      double max_spacing_m) {
+  current_ = sea.Current();
+  // Velocity below the surface decays with one wavenumber: the peak's, which
+  // carries most of the orbital energy (short waves decay faster, so this
+  // overestimates their contribution at depth: conservative for drag).
+  decay_k_ = sea.PeakWavenumber();
+  calm_ = sea.IsCalm();
+  calm_height_ = 0.0;
+  if (calm_) {
+    nx_ = ny_ = 0;
+    return;
+  }
+
+  // Spacing: bilinear error <= h^2/8 (|z_xx| + |z_yy|) (standard tensor-product
+  // bound), so h = sqrt(8 tol / curvature bound), capped and floored.
+  const double kappa = sea.CurvatureBound();
+  double h = kappa > 0.0 ? std::sqrt(8.0 * kTolerance_m / kappa) : max_spacing_m;
+  h = std::max(std::min(h, max_spacing_m), kMinSpacing_m);
+
+  // Grid covering [c - half, c + half] exactly with spacing <= h.
+  const double half = std::max(half_extent_m, 0.0);
+  int n = static_cast<int>(std::ceil(2.0 * half / h)) + 1;
+  n = std::clamp(n, 2, kMaxSide);
+  h_ = half > 0.0 ? 2.0 * half / (n - 1) : h;
+  inv_h_ = 1.0 / h_;
+  nx_ = ny_ = n;
+  x0_ = cx - 0.5 * h_ * (n - 1);
+  y0_ = cy - 0.5 * h_ * (n - 1);
+
+  // resize() keeps capacity: no allocation once the patch has been this big.
+  z_.resize(static_cast<size_t>(nx_) * ny_);
+  vel_.resize(3 * z_.size());
+  for (int j = 0; j < ny_; ++j) {
+    const double y = y0_ + h_ * j;
+    for (int i = 0; i < nx_; ++i) {
+      double z = 0.0;
+      Eigen::Vector3d v;
+      sea.SurfaceSample(x0_ + h_ * i, y, t, &z, &v);
+      const size_t k = static_cast<size_t>(j) * nx_ + i;
+      z_[k] = static_cast<float>(z);
+      // Stored without the current (added back on lookup) to keep float precision.
+      vel_[3 * k + 0] = static_cast<float>(v.x() - current_.x());
+      vel_[3 * k + 1] = static_cast<float>(v.y() - current_.y());
+      vel_[3 * k + 2] = static_cast<float>(v.z());
+    }
+  }
+}
+
+namespace {
+
+// Cell index and fraction along one axis, clamped to the patch.
+inline void Locate(double p, double origin, double inv_h, int n, int* i, double* f) {
+  double u = (p - origin) * inv_h;
+  u = std::clamp(u, 0.0, static_cast<double>(n - 1));
+  int c = static_cast<int>(u);
+  c = std::min(c, n - 2);
+  *i = c;
+  *f = u - c;
+}
+
+}  // namespace
+
+double SeaPatch::Height(double x, double y) const {
+  if (calm_ || nx_ < 2) return calm_height_;
+  int i = 0, j = 0;
+  double fx = 0, fy = 0;
+  Locate(x, x0_, inv_h_, nx_, &i, &fx);
+  Locate(y, y0_, inv_h_, ny_, &j, &fy);
+  const size_t k = static_cast<size_t>(j) * nx_ + i;
+  const double a = z_[k] + fx * (z_[k + 1] - z_[k]);
+  const double b = z_[k + nx_] + fx * (z_[k + nx_ + 1] - z_[k + nx_]);
+  return a + fy * (b - a);
+}
+
+void SeaPatch::Lookup(double x, double y, double* height_m, Eigen::Vector3d* velocity_mps) const {
+  if (calm_ || nx_ < 2) {
+    *height_m = calm_height_;
+    *velocity_mps = current_;
+    return;
+  }
+  int i = 0, j = 0;
+  double fx = 0, fy = 0;
+  Locate(x, x0_, inv_h_, nx_, &i, &fx);
+  Locate(y, y0_, inv_h_, ny_, &j, &fy);
+  const size_t k = static_cast<size_t>(j) * nx_ + i;
+  // Bilinear weights of the four corners.
+  const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+  const size_t k10 = k + 1, k01 = k + nx_, k11 = k + nx_ + 1;
+  *height_m = w00 * z_[k] + w10 * z_[k10] + w01 * z_[k01] + w11 * z_[k11];
+  for (int c = 0; c < 3; ++c) {
+    (*velocity_mps)[c] = w00 * vel_[3 * k + c] + w10 * vel_[3 * k10 + c] +
+                         w01 * vel_[3 * k01 + c] + w11 * vel_[3 * k11 + c] + current_[c];
+  }
+}
+
+}  // namespace cox::sea
