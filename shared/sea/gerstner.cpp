@@ -7,12 +7,18 @@
 #include <limits>
 
 #include "math/units.h"
+#include "sea/sincos.h"
 #include "sea/spectrum.h"
 
 namespace cox::sea {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Waves per vectorised sincos block (stack arrays; any count works in blocks).
+constexpr size_t kChunk = 32;
+// Height tolerance of the fast inversion (m) and its pass cap (see Height()).
+constexpr double kHeightTol_m = 1e-3;
+constexpr int kMaxIter = 8;
 
 // Nautical FROM direction (deg, clockwise from north) -> propagation unit
 // vector in the world frame (x east, y north): a wave from north runs to -y.
@@ -76,6 +82,18 @@ Sea::Sea(const SeaParams& params) : params_(params) {
     ak2 += c.amplitude_m * c.wavenumber * c.wavenumber;
     k_max = std::max(k_max, c.wavenumber);
   }
+  // Polished-height error bound (Taylor remainders of z(x0) and of the Newton
+  // step): 0.5 |step|^2 [sum A k^2 + sum A k * sum Q A k^2 / (1 - S)].
+  double ak = 0.0, qak2 = 0.0;
+  for (const WaveComponent& c : waves_) {
+    ak += c.amplitude_m * c.wavenumber;
+    qak2 += c.q * c.amplitude_m * c.wavenumber * c.wavenumber;
+    kx_.push_back(c.wavenumber * c.dir_x);
+    ky_.push_back(c.wavenumber * c.dir_y);
+    om_.push_back(c.omega);
+    ph_.push_back(c.phase_rad);
+  }
+  polish_c_ = s < 1.0 ? std::min(1e12, 0.5 * (ak2 + ak * qak2 / (1.0 - s))) : 1e12;
   // Trochoid crest curvature A k^2 / (1 - Qk A)^2, summed pessimistically.
   curvature_ = waves_.empty() ? 0.0 : (s < 1.0 ? ak2 / ((1.0 - s) * (1.0 - s)) : kInf);
   min_lambda_m_ = k_max > 0.0 ? 2.0 * kPi / k_max : kInf;
@@ -104,7 +122,8 @@ Eigen::Vector3d Sea::Displace(double x0, double y0, double t) const {
   double x = x0, y = y0, z = 0.0;
   for (const Term& w : terms_) {
     const double th = w.kx * x0 + w.ky * y0 - w.omega * t + w.phase;
-    const double s = std::sin(th), c = std::cos(th);
+    double s, c;
+    SinCos(th, &s, &c);
     x -= w.qax * s;
     y -= w.qay * s;
     z += w.a * c;
@@ -112,6 +131,7 @@ Eigen::Vector3d Sea::Displace(double x0, double y0, double t) const {
   return {x, y, z};
 }
 
+template <bool kVelocity>
 Sea::Solve Sea::Invert(double x, double y, double t, double tol_m, int max_iter,
                        bool polish) const {
   Solve out{x, y, 0.0, 0.0, 0.0, 0.0};
@@ -119,44 +139,77 @@ Sea::Solve Sea::Invert(double x, double y, double t, double tol_m, int max_iter,
   // The true rest point lies within |r|/(1-S) of any guess (the map x0 -> x is
   // (1-S)-expanding), so a longer Newton step is an overshoot.
   const double reach = steepness_ < 1.0 ? 1.0 / (1.0 - steepness_) : kInf;
-  const double tol2 = tol_m * tol_m;
+  const size_t n = terms_.size();
+  double sn[kChunk], cs[kChunk];
   double x0 = x, y0 = y;
   for (int it = 0;; ++it) {
     // One pass over the waves: displacement, height, Jacobian, height gradient, velocity.
     double dx = 0, dy = 0, z = 0, jxx = 1, jxy = 0, jyy = 1, zx = 0, zy = 0;
-    double vx = 0, vy = 0, vz = 0;
-    for (const Term& w : terms_) {
-      const double th = w.kx * x0 + w.ky * y0 - w.omega * t + w.phase;
-      const double s = std::sin(th), c = std::cos(th);
-      dx -= w.qax * s;
-      dy -= w.qay * s;
-      z += w.a * c;
-      jxx -= w.qax * w.kx * c;
-      jxy -= w.qax * w.ky * c;
-      jyy -= w.qay * w.ky * c;
-      zx -= w.a * w.kx * s;
-      zy -= w.a * w.ky * s;
-      vx += w.qax * w.omega * c;
-      vy += w.qay * w.omega * c;
-      vz += w.a * w.omega * s;
+    double vx = 0, vy = 0, vz = 0, vxx = 0, vxy = 0, vyx = 0, vyy = 0, vzx = 0, vzy = 0;
+    for (size_t base = 0; base < n; base += kChunk) {
+      const size_t m = std::min(n - base, kChunk);
+      // Phases and sin/cos in a branch-free loop the compiler vectorises.
+      for (size_t j = 0; j < m; ++j) {
+        const size_t i = base + j;
+        SinCos(kx_[i] * x0 + ky_[i] * y0 - om_[i] * t + ph_[i], &sn[j], &cs[j]);
+      }
+      // Sums in component order, so results do not depend on vector width.
+      for (size_t j = 0; j < m; ++j) {
+        const Term& w = terms_[base + j];
+        const double s = sn[j], c = cs[j];
+        dx -= w.qax * s;
+        dy -= w.qay * s;
+        z += w.a * c;
+        jxx -= w.qax * w.kx * c;
+        jxy -= w.qax * w.ky * c;
+        jyy -= w.qay * w.ky * c;
+        zx -= w.a * w.kx * s;
+        zy -= w.a * w.ky * s;
+        if constexpr (kVelocity) {
+          const double ox = w.qax * w.omega, oy = w.qay * w.omega, oz = w.a * w.omega;
+          vx += ox * c;
+          vy += oy * c;
+          vz += oz * s;
+          vxx -= ox * w.kx * s;
+          vxy -= ox * w.ky * s;
+          vyx -= oy * w.kx * s;
+          vyy -= oy * w.ky * s;
+          vzx += oz * w.kx * c;
+          vzy += oz * w.ky * c;
+        }
+      }
     }
     // Residual: where this particle lands minus where we asked.
     const double rx = x0 + dx - x, ry = y0 + dy - y;
     const double r2 = rx * rx + ry * ry;
-    // Newton step J delta = -r (J symmetric 2x2, det >= (1-S)^2 > 0).
+    // Newton step J delta = -r (J symmetric 2x2, det >= (1-S)^2 > 0); fixed
+    // point x0 <- x - D(x0) if Newton would overshoot or J is singular (S = 1).
     const double det = jxx * jyy - jxy * jxy;
-    double sx = -rx, sy = -ry;  // fixed-point step x0 <- x - D(x0)
+    double sx = -rx, sy = -ry;
+    bool newton = false;
     if (det > 1e-9) {
       const double nx = -(jyy * rx - jxy * ry) / det, ny = -(jxx * ry - jxy * rx) / det;
-      if (nx * nx + ny * ny <= reach * reach * r2 * 1.0001) sx = nx, sy = ny;
+      if (nx * nx + ny * ny <= reach * reach * r2 * 1.0001) {
+        sx = nx;
+        sy = ny;
+        newton = true;
+      }
     }
-    if (r2 <= tol2 || it + 1 >= max_iter) {
-      // Polish: first-order Newton update of height and rest point, so the
-      // error is O(r^2) instead of slope * |r|.
+    const double step2 = sx * sx + sy * sy;
+    const bool done = polish ? (newton && polish_c_ * step2 <= tol_m) || r2 <= 1e-18
+                             : r2 <= tol_m * tol_m;
+    if (done || it + 1 >= max_iter) {
+      // Polish: first-order Newton update of the height (and velocity), so the
+      // error is O(step^2) instead of slope * |r|.
       if (polish) {
         z += zx * sx + zy * sy;
         x0 += sx;
         y0 += sy;
+        if constexpr (kVelocity) {
+          vx += vxx * sx + vxy * sy;
+          vy += vyx * sx + vyy * sy;
+          vz += vzx * sx + vzy * sy;
+        }
       }
       out = {x0, y0, z, vx, vy, vz};
       return out;
@@ -167,15 +220,16 @@ Sea::Solve Sea::Invert(double x, double y, double t, double tol_m, int max_iter,
 }
 
 double Sea::Height(double x, double y, double t) const {
-  // Stop at |r| <= 2 mm: the polished height error is then O(r^2 * curvature),
-  // far below 1 cm; from the guess x0 = x Newton needs 2-4 passes (tests measure
-  // the worst case), 8 is the hard cap for near-cusp points of S -> 1 seas.
-  return Invert(x, y, t, 2e-3, 8, true).z;
+  // Stop when the polished error bound polish_c_ |step|^2 is <= 1 mm (a tenth of
+  // the 1 cm budget). From the guess x0 = x Newton typically needs 2-3 passes
+  // (one pass = one sincos per wave); 8 caps near-cusp points of S -> 1 seas,
+  // where Newton is rejected and the fixed point (rate S) takes over.
+  return Invert<false>(x, y, t, kHeightTol_m, kMaxIter, true).z;
 }
 
 double Sea::HeightReference(double x, double y, double t) const {
   // Tight solve (1e-9 m) and no polish: the reference the tests compare to.
-  return Invert(x, y, t, 1e-9, 200, false).z;
+  return Invert<false>(x, y, t, 1e-9, 500, false).z;
 }
 
 Eigen::Vector3d Sea::VelocityAt(double x0, double y0, double t, double depth_m) const {
@@ -183,7 +237,8 @@ Eigen::Vector3d Sea::VelocityAt(double x0, double y0, double t, double depth_m) 
   double vx = 0, vy = 0, vz = 0;
   for (const Term& w : terms_) {
     const double th = w.kx * x0 + w.ky * y0 - w.omega * t + w.phase;
-    const double s = std::sin(th), c = std::cos(th);
+    double s, c;
+    SinCos(th, &s, &c);
     const double e = std::exp(w.k * depth_m) * w.omega;
     vx += w.qax * e * c;
     vy += w.qay * e * c;
@@ -194,7 +249,7 @@ Eigen::Vector3d Sea::VelocityAt(double x0, double y0, double t, double depth_m) 
 
 Eigen::Vector3d Sea::ParticleVelocity(const Eigen::Vector3d& p, double t) const {
   if (terms_.empty()) return Current();
-  const Solve s = Invert(p.x(), p.y(), t, 2e-3, 8, true);
+  const Solve s = Invert<true>(p.x(), p.y(), t, kHeightTol_m, kMaxIter, true);
   // Depth below the local surface; above the surface the surface value holds.
   const double depth = std::min(0.0, p.z() - s.z);
   if (depth == 0.0) return Eigen::Vector3d(s.vx, s.vy, s.vz) + Current();
@@ -203,8 +258,8 @@ Eigen::Vector3d Sea::ParticleVelocity(const Eigen::Vector3d& p, double t) const 
 
 void Sea::SurfaceSample(double x, double y, double t, double* height_m,
                         Eigen::Vector3d* velocity_mps) const {
-  // Velocity from the last pass (at the unpolished rest point: a <2 mm shift).
-  const Solve s = Invert(x, y, t, 2e-3, 8, true);
+  // Height and velocity both polished from the same final pass.
+  const Solve s = Invert<true>(x, y, t, kHeightTol_m, kMaxIter, true);
   *height_m = s.z;
   *velocity_mps = Eigen::Vector3d(s.vx, s.vy, s.vz) + Current();
 }

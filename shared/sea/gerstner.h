@@ -94,12 +94,16 @@ class Sea {
     double x0, y0, z;
     double vx, vy, vz;
   };
+  // polish: stop when the estimated polished-height error <= tol_m (else |residual| <= tol_m).
+  template <bool kVelocity>
   Solve Invert(double x, double y, double t, double tol_m, int max_iter, bool polish) const;
   Eigen::Vector3d VelocityAt(double x0, double y0, double t, double depth_m) const;
 
   SeaParams params_;
   std::vector<WaveComponent> waves_;
   std::vector<Term> terms_;
+  std::vector<double> kx_, ky_, om_, ph_;  // SoA copies for the vectorised phase/sincos loop
+  double polish_c_{0.0};                   // polished-height error <= polish_c_ |step|^2 (1/m)
   double steepness_{0.0};
   double curvature_{0.0};
   double peak_k_{0.0};
