@@ -60,18 +60,27 @@ void ComputeExposedFaces(VoxelHull& hull);
 /// Parametric RIB: a rigid V-bottom hull (deadrise, bow rocker, beam tapering
 /// to the bow) from the keel to deck level, with inflatable tubes along both
 /// sides and round the bow.
+/// Shape in docs/boat-config.md: the rigid hull is solid from the V-bottom up
+/// to the cockpit sole and hollow above it (the cockpit) except for a console
+/// block; the tubes are circular, centred over the chines, joined round the bow.
 struct RibDef {
-  double length_m{6.2};
+  double length_m{6.2};             ///< overall, tube ends to tube nose
   double beam_m{2.5};               ///< overall beam including tubes
   double tube_diameter_m{0.5};
-  double deadrise_deg{20.0};        ///< at the transom
-  double hull_depth_m{0.55};        ///< keel to deck at the transom
+  double deadrise_deg{20.0};        ///< at the transom (rises towards the bow)
+  double hull_depth_m{0.55};        ///< keel to deck at the transom; also the keel's rise at the stem
   double cube_size_m{0.1};
   double rigid_density_kgpm3{500.0};
   double inflatable_density_kgpm3{150.0};
+  double sole_height_m{0.25};        ///< keel to cockpit floor at the transom (solid below)
+  double tube_height_m{0.45};       ///< keel to the tubes' centre at the transom
+  double tube_aft_m{0.3};           ///< how far the tubes run aft of the transom
 };
 /// Throws HullError for non-positive or inconsistent dimensions (names the field).
 VoxelHull MakeRib(const RibDef& def);
+/// Where MakeRib puts the console: centre of its aft face at sole level
+/// (hull frame), for placing the driver. Throws HullError like MakeRib.
+Eigen::Vector3d RibConsoleAft(const RibDef& def);
 
 struct BoxDef {
   double length_m{2.0}, beam_m{1.0}, height_m{0.5};

@@ -1,0 +1,223 @@
+/// Parametric RIB: a rigid deep-V hull with inflatable tubes (seed 000 §2, Table 2
+/// densities). The shape is a smooth solid sampled on the cube grid, so the
+/// hull's mass, volume and centre of mass change little with the cube size.
+///
+/// Hull frame: x forward from the transom (x = 0), y to port, z up from the keel.
+///   rigid hull  solid between the V-bottom and the cockpit sole; the bottom is
+///               flat in x (no rocker) over the aft 60% of the length and rises
+///               to hull_depth_m at the stem; in plan it keeps its beam aft and
+///               narrows to a point over the forward 35%.
+///   console     a rigid block on the sole near mid-length.
+///   tubes       circular, centred over the chines, running aft of the transom
+///               and joined round the bow by an elliptical nose in plan.
+
+#include <algorithm>
+#include <cmath>
+
+#include "hull/voxel_fill.h"
+#include "math/units.h"
+
+namespace cox::hull {
+namespace {
+
+// Proportions of a typical 5-8 m RIB (Brio 620, Zodiac Pro, Ribeye): fixed
+// here so that the def stays the few numbers a user knows about their boat.
+constexpr double kTaperFraction = 0.35;     ///< forward share of the length that narrows in plan
+constexpr double kFlatFraction = 0.60;      ///< aft share of the length with a straight keel
+constexpr double kBowDeadriseExtraDeg = 20; ///< deadrise grows by this much to the stem
+constexpr double kMaxDeadriseDeg = 55;
+constexpr double kTubeSheerFactor = 0.7;    ///< tube centre rises by this share of the keel rise
+constexpr double kConsoleX = 0.5;           ///< console centre, share of transom-to-stem
+constexpr double kConsoleLength_m = 0.45;
+constexpr double kConsoleWidth_m = 0.6;
+constexpr double kConsoleHeight_m = 0.7;    ///< above the sole
+
+/// The derived geometry of one RibDef (metres, hull frame).
+struct RibShape {
+  double half_beam{};      ///< rigid half-beam aft = tube centre line offset
+  double radius{};         ///< tube radius
+  double x_stem{};         ///< forward end of the rigid hull and of the tube centre line
+  double x_taper{};        ///< where the plan starts to narrow
+  double taper_len{};      ///< x_stem - x_taper
+  double x_flat{};         ///< where the keel starts to rise
+  double rise{};           ///< keel rise at the stem
+  double tan_deadrise{};   ///< at the transom
+  double deadrise_rad{}, bow_deadrise_rad{};
+  double sole{};           ///< sole height above the keel (aft)
+  double tube_z{};         ///< tube centre height (aft)
+  double tube_x_aft{};     ///< aft end of the tube centre line (a round cap beyond it)
+  double console_x{};      ///< console centre
+  double console_z{};      ///< console base (the sole there)
+
+  /// 0 aft of x_flat, 1 at the stem, smooth (zero slope) where it starts.
+  double RiseFraction(double x) const {
+    if (x <= x_flat) return 0.0;
+    const double u = std::min(1.0, (x - x_flat) / (x_stem - x_flat));
+    return u * u;
+  }
+  /// Keel height above z = 0.
+  double Keel(double x) const { return rise * RiseFraction(x); }
+  /// Rigid half-beam in plan: constant aft, parabolic to a point at the stem.
+  double HalfBeam(double x) const {
+    if (x <= x_taper) return half_beam;
+    const double v = (x - x_taper) / taper_len;
+    return v >= 1.0 ? 0.0 : half_beam * (1.0 - v * v);
+  }
+  /// tan of the deadrise, growing from the transom value towards the stem.
+  double TanDeadrise(double x) const {
+    const double f = RiseFraction(x);
+    if (f <= 0.0) return tan_deadrise;
+    return std::tan(deadrise_rad + (bow_deadrise_rad - deadrise_rad) * std::sqrt(f));
+  }
+  double TubeZ(double x) const { return tube_z + kTubeSheerFactor * Keel(x); }
+};
+
+/// Closest point to (px, py), both >= 0, on the quarter ellipse x = a cos t,
+/// y = b sin t. Chatfield's trig-free iteration: three rounds converge to
+/// well under a millimetre for the aspect ratios of a hull, inside or out.
+Eigen::Vector2d ClosestOnQuarterEllipse(double a, double b, double px, double py) {
+  double tx = 0.70710678, ty = 0.70710678;
+  for (int it = 0; it < 3; ++it) {
+    const double x = a * tx, y = b * ty;
+    const double ex = (a * a - b * b) * tx * tx * tx / a;
+    const double ey = (b * b - a * a) * ty * ty * ty / b;
+    const double rx = x - ex, ry = y - ey;
+    const double qx = px - ex, qy = py - ey;
+    const double r = std::hypot(rx, ry), q = std::max(std::hypot(qx, qy), 1e-12);
+    tx = std::clamp((qx * r / q + ex) / a, 0.0, 1.0);
+    ty = std::clamp((qy * r / q + ey) / b, 0.0, 1.0);
+    const double t = std::max(std::hypot(tx, ty), 1e-12);
+    tx /= t;
+    ty /= t;
+  }
+  return {a * tx, b * ty};
+}
+
+/// Validates the def, naming the field, and derives the shape.
+RibShape ShapeFor(const RibDef& d) {
+  RequirePositive(d.length_m, "rib.length_m");
+  RequirePositive(d.beam_m, "rib.beam_m");
+  RequirePositive(d.tube_diameter_m, "rib.tube_diameter_m");
+  RequirePositive(d.hull_depth_m, "rib.hull_depth_m");
+  RequirePositive(d.sole_height_m, "rib.sole_height_m");
+  RequirePositive(d.tube_height_m, "rib.tube_height_m");
+  RequirePositive(d.rigid_density_kgpm3, "rib.rigid_density_kgpm3");
+  RequirePositive(d.inflatable_density_kgpm3, "rib.inflatable_density_kgpm3");
+  RequireCubeSize(d.cube_size_m, "rib.cube_size_m");
+  if (!(d.deadrise_deg >= 0.0 && d.deadrise_deg <= 45.0)) {
+    throw HullError("rib.deadrise_deg: must be between 0 and 45 (got " + Num(d.deadrise_deg) + ")");
+  }
+  if (!(d.tube_aft_m >= 0.0 && d.tube_aft_m <= 0.2 * d.length_m)) {
+    throw HullError("rib.tube_aft_m: must be between 0 and a fifth of the length (got " +
+                    Num(d.tube_aft_m) + ")");
+  }
+  if (!(d.tube_diameter_m < 0.5 * d.beam_m)) {
+    throw HullError("rib.tube_diameter_m: must be less than half the beam (got " +
+                    Num(d.tube_diameter_m) + " for a beam of " + Num(d.beam_m) + ")");
+  }
+  RibShape s;
+  s.radius = 0.5 * d.tube_diameter_m;
+  s.half_beam = 0.5 * (d.beam_m - d.tube_diameter_m);
+  // The tube nose is at the overall length; the stem sits under its centre.
+  s.x_stem = d.length_m - d.tube_aft_m - s.radius;
+  s.taper_len = kTaperFraction * d.length_m;
+  s.x_taper = s.x_stem - s.taper_len;
+  s.x_flat = kFlatFraction * d.length_m - d.tube_aft_m;
+  s.tube_x_aft = -d.tube_aft_m + s.radius;
+  if (!(s.x_taper > std::max(0.0, s.tube_x_aft) && s.x_flat > 0.0 && s.x_flat < s.x_stem)) {
+    throw HullError("rib.length_m: " + Num(d.length_m) + " m is too short for tubes of " +
+                    Num(d.tube_diameter_m) + " m running " + Num(d.tube_aft_m) + " m aft");
+  }
+  s.rise = d.hull_depth_m;
+  s.deadrise_rad = DegToRad(d.deadrise_deg);
+  s.bow_deadrise_rad = DegToRad(std::min(d.deadrise_deg + kBowDeadriseExtraDeg, kMaxDeadriseDeg));
+  s.tan_deadrise = std::tan(s.deadrise_rad);
+  s.sole = d.sole_height_m;
+  s.tube_z = d.tube_height_m;
+  s.console_x = kConsoleX * s.x_stem;
+  s.console_z = s.sole + s.Keel(s.console_x);
+  return s;
+}
+
+bool InRigidHull(const RibShape& s, const Eigen::Vector3d& p) {
+  if (p.x() < 0.0 || p.x() > s.x_stem) return false;
+  const double ay = std::abs(p.y());
+  if (ay > s.HalfBeam(p.x())) return false;
+  // Between the V-bottom and the sole (the sole follows the keel's rise).
+  const double keel = s.Keel(p.x());
+  return p.z() >= keel + s.TanDeadrise(p.x()) * ay && p.z() <= keel + s.sole;
+}
+
+/// The rigid hull under a tube, below the tube's centre: closes the slot
+/// between the V-bottom and the tube where the sole is lower than the chine.
+bool UnderTube(const RibShape& s, const Eigen::Vector3d& p, const Eigen::Vector2d& centre) {
+  if (p.x() < 0.0 || p.x() > s.x_stem) return false;
+  const double ay = std::abs(p.y());
+  const double dx = p.x() - centre.x(), dy = ay - centre.y();
+  if (dx * dx + dy * dy > s.radius * s.radius || ay > s.HalfBeam(p.x())) return false;
+  const double keel = s.Keel(p.x());
+  return p.z() >= keel + s.TanDeadrise(p.x()) * ay && p.z() <= s.TubeZ(centre.x());
+}
+
+bool InConsole(const RibShape& s, const Eigen::Vector3d& p) {
+  return std::abs(p.x() - s.console_x) <= 0.5 * kConsoleLength_m &&
+         std::abs(p.y()) <= 0.5 * kConsoleWidth_m && p.z() >= s.console_z &&
+         p.z() <= s.console_z + kConsoleHeight_m;
+}
+
+/// Closest point of the tube centre line to p in plan view (port side; y mirrored).
+Eigen::Vector2d TubeCentreInPlan(const RibShape& s, const Eigen::Vector3d& p) {
+  if (p.x() <= s.x_taper) return {std::max(p.x(), s.tube_x_aft), s.half_beam};
+  const Eigen::Vector2d e =
+      ClosestOnQuarterEllipse(s.taper_len, s.half_beam, p.x() - s.x_taper, std::abs(p.y()));
+  return {s.x_taper + e.x(), e.y()};
+}
+
+/// Inside the circular section round the centre line, at the centre line's height there.
+bool InTube(const RibShape& s, const Eigen::Vector3d& p, const Eigen::Vector2d& c) {
+  const double dx = p.x() - c.x(), dy = std::abs(p.y()) - c.y(), dz = p.z() - s.TubeZ(c.x());
+  return dx * dx + dy * dy + dz * dz <= s.radius * s.radius;
+}
+
+}  // namespace
+
+Eigen::Vector3d RibConsoleAft(const RibDef& def) {
+  const RibShape s = ShapeFor(def);
+  return {s.console_x - 0.5 * kConsoleLength_m, 0.0, s.console_z};
+}
+
+VoxelHull MakeRib(const RibDef& def) {
+  const RibShape shape = ShapeFor(def);
+  const double cs = def.cube_size_m;
+
+  // Grid: x from the tubes' aft end with the transom (x = 0) on a cell
+  // boundary, y symmetric about the centreline, and z with the sole on a cell
+  // boundary. The sole is the one large flat face not aligned with the V, so
+  // aligning it keeps a partly filled row of cubes from appearing or vanishing
+  // as the cube size changes (the sloped bottom averages out by itself).
+  GridSpec grid;
+  grid.cube_size_m = cs;
+  const int aft_cells = static_cast<int>(std::ceil(def.tube_aft_m / cs - 1e-9));
+  const double top = std::max({shape.TubeZ(shape.x_stem) + shape.radius,
+                               shape.console_z + kConsoleHeight_m, shape.rise + shape.sole});
+  grid.nx = aft_cells + static_cast<int>(std::ceil((def.length_m - def.tube_aft_m) / cs));
+  grid.ny = 2 * static_cast<int>(std::ceil(0.5 * def.beam_m / cs));
+  const int below_sole = static_cast<int>(std::ceil(shape.sole / cs - 1e-9));
+  const double z0 = shape.sole - below_sole * cs;
+  grid.nz = static_cast<int>(std::ceil((top - z0) / cs));
+  grid.origin_m = Eigen::Vector3d(-aft_cells * cs, -0.5 * grid.ny * cs, z0);
+
+  // Hull below the sole first, then the tube, then the hull under the tube.
+  const auto classify = [&shape](const Eigen::Vector3d& p) {
+    if (InRigidHull(shape, p) || InConsole(shape, p)) return Sample::kRigid;
+    const Eigen::Vector2d c = TubeCentreInPlan(shape, p);
+    if (InTube(shape, p, c)) return Sample::kInflatable;
+    if (UnderTube(shape, p, c)) return Sample::kRigid;
+    return Sample::kNone;
+  };
+  FillDensities densities{def.rigid_density_kgpm3, def.inflatable_density_kgpm3};
+  const long cells = static_cast<long>(grid.nx) * grid.ny * grid.nz;
+  return FillGrid(grid, SubsamplesFor(cells), classify, densities, "rib");
+}
+
+}  // namespace cox::hull
