@@ -6,3 +6,5 @@ coxswain_module(coxswain_motion_udp motion_udp coxswain_motion Boost::system Thr
 
 # --- networked server (issue 3) below this line ---
 add_subdirectory(tools)
+# Sessions, hub and listener: sockets only, no physics ("net/session.h").
+coxswain_module(coxswain_net net coxswain_protocol Boost::system Threads::Threads spdlog::spdlog)

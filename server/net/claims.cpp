@@ -1,0 +1,73 @@
+#include "net/claims.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "net/snapshot.h"
+
+namespace cox::net {
+
+uint64_t SteadyNowNs() {
+  return static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                   std::chrono::steady_clock::now().time_since_epoch())
+                                   .count());
+}
+
+ClaimRegistry::Result ClaimRegistry::Claim(uint32_t boat, const std::string& identity,
+                                           uint64_t session, std::string* holder) {
+  std::lock_guard lock(mu_);
+  auto it = by_boat_.find(boat);
+  if (it != by_boat_.end() && it->second.identity != identity) {
+    *holder = it->second.identity;
+    return Result::kTakenByOther;
+  }
+  // One boat per identity: release any other boat it held.
+  for (auto o = by_boat_.begin(); o != by_boat_.end();) {
+    o = (o->first != boat && o->second.identity == identity) ? by_boat_.erase(o) : std::next(o);
+  }
+  by_boat_[boat] = Holder{identity, session};
+  return Result::kClaimed;
+}
+
+std::optional<uint32_t> ClaimRegistry::BoatOf(const std::string& identity) const {
+  std::lock_guard lock(mu_);
+  for (const auto& [boat, h] : by_boat_) {
+    if (h.identity == identity) return boat;
+  }
+  return std::nullopt;
+}
+
+std::string ClaimRegistry::OwnerOf(uint32_t boat) const {
+  std::lock_guard lock(mu_);
+  auto it = by_boat_.find(boat);
+  return it == by_boat_.end() ? std::string() : it->second.identity;
+}
+
+bool ClaimRegistry::IsSteering(uint32_t boat, uint64_t session) const {
+  std::lock_guard lock(mu_);
+  auto it = by_boat_.find(boat);
+  return it != by_boat_.end() && it->second.session == session && session != 0;
+}
+
+void ClaimRegistry::SessionClosed(uint64_t session) {
+  std::lock_guard lock(mu_);
+  for (auto& [boat, h] : by_boat_) {
+    if (h.session == session) h.session = 0;
+  }
+}
+
+void ClaimRegistry::BoatRemoved(uint32_t boat) {
+  std::lock_guard lock(mu_);
+  by_boat_.erase(boat);
+}
+
+void ClaimRegistry::RetainOnly(const std::vector<uint32_t>& alive) {
+  std::lock_guard lock(mu_);
+  for (auto it = by_boat_.begin(); it != by_boat_.end();) {
+    bool keep = false;
+    for (uint32_t id : alive) keep = keep || id == it->first;
+    it = keep ? std::next(it) : by_boat_.erase(it);
+  }
+}
+
+}  // namespace cox::net

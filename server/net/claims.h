@@ -1,0 +1,47 @@
+#pragma once
+/// Which trainee identity holds which boat. A boat stays with its identity
+/// across disconnects, so a trainee who reconnects with the same identity gets
+/// its boat back; the newest session of that identity is the one that steers.
+/// Thread-safe: sessions (io threads) claim, the loop reads owners for State.
+
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cox::net {
+
+class ClaimRegistry {
+ public:
+  enum class Result { kClaimed, kTakenByOther };
+
+  /// Gives `boat` to `identity` and makes `session` its steering session.
+  /// An identity holds at most one boat: claiming another releases the old.
+  /// Returns kTakenByOther (and *holder) if another identity holds it.
+  Result Claim(uint32_t boat, const std::string& identity, uint64_t session,
+               std::string* holder);
+  /// The boat this identity holds, if any.
+  std::optional<uint32_t> BoatOf(const std::string& identity) const;
+  /// The identity holding the boat ("" if free).
+  std::string OwnerOf(uint32_t boat) const;
+  /// True if `session` is the current steering session of `boat`.
+  bool IsSteering(uint32_t boat, uint64_t session) const;
+  /// The session ended: its boat stays claimed by its identity, but nobody steers it.
+  void SessionClosed(uint64_t session);
+  /// The boat left the world: whoever held it holds nothing now.
+  void BoatRemoved(uint32_t boat);
+  /// Drops claims on boats not in `alive`; call after a scenario load.
+  void RetainOnly(const std::vector<uint32_t>& alive);
+
+ private:
+  struct Holder {
+    std::string identity;
+    uint64_t session{0};  ///< 0 = no live session
+  };
+  mutable std::mutex mu_;
+  std::map<uint32_t, Holder> by_boat_;
+};
+
+}  // namespace cox::net

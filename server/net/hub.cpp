@@ -1,0 +1,237 @@
+#include "net/hub.h"
+
+#include <boost/asio/post.hpp>
+#include <spdlog/spdlog.h>
+#include <vector>
+
+#include "net/session.h"
+#include "wire/framing.h"
+
+namespace cox::net {
+
+namespace {
+
+/// Compares secrets in time independent of where they differ.
+bool SameSecret(const std::string& a, const std::string& b) {
+  unsigned char diff = a.size() == b.size() ? 0 : 1;
+  for (size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    diff |= static_cast<unsigned char>(a[i] ^ b[i]);
+  }
+  return diff == 0;
+}
+
+std::string BoatList(const SnapshotPtr& s) {
+  if (!s || s->boats.empty()) return "there are no boats yet";
+  std::string out = "boats are";
+  for (const auto& b : s->boats) out += " " + std::to_string(b.id) + " '" + b.name + "',";
+  out.pop_back();
+  return out;
+}
+
+Admission Refuse(wire::RefusalCode code, const std::string& reason) {
+  Admission a;
+  a.reply = wire::MakeRefused(code, reason);
+  return a;
+}
+
+}  // namespace
+
+Hub::Hub(boost::asio::io_context& ioc, HubOptions options, CommandSink* sink)
+    : ioc_(ioc), options_(std::move(options)), sink_(sink) {}
+
+void Hub::Join(uint64_t id, const std::shared_ptr<Session>& session) {
+  std::lock_guard lock(sessions_mu_);
+  sessions_[id] = session;
+}
+
+void Hub::Leave(uint64_t id) {
+  std::lock_guard lock(sessions_mu_);
+  sessions_.erase(id);
+}
+
+size_t Hub::client_count() const {
+  std::lock_guard lock(sessions_mu_);
+  return sessions_.size();
+}
+
+Admission Hub::Admit(const wire::Hello& hello, uint64_t session, const std::string& remote) {
+  const std::string name = hello.identity().empty() ? std::string("anonymous") : hello.identity();
+  // Versions first: an incompatible peer learns what this server speaks.
+  if (hello.protocol_version() != wire::kProtocolVersion) {
+    spdlog::warn("session {} ({}): refused {}: protocol version {} (server speaks {})", session,
+                 remote, name, hello.protocol_version(), wire::kProtocolVersion);
+    return Refuse(wire::REFUSAL_VERSION,
+                  "incompatible protocol: the client speaks version " +
+                      std::to_string(hello.protocol_version()) + ", this server speaks version " +
+                      std::to_string(wire::kProtocolVersion) +
+                      "; use a client and server from the same coxswain release");
+  }
+  if (client_count() > options_.max_clients) {
+    return Refuse(wire::REFUSAL_SERVER_FULL,
+                  "server full (" + std::to_string(options_.max_clients) + " clients)");
+  }
+  Admission a;
+  switch (hello.role()) {
+    case wire::ROLE_INSTRUCTOR:
+      if (options_.instructor_token.empty()) {
+        spdlog::warn("session {} ({}): refused instructor {}: no token configured", session,
+                     remote, name);
+        return Refuse(wire::REFUSAL_BAD_TOKEN,
+                      "the instructor role is disabled on this server: no token configured "
+                      "(set instructor_token in the config or COXSWAIN_TOKEN)");
+      }
+      if (!SameSecret(hello.token(), options_.instructor_token)) {
+        spdlog::warn("session {} ({}): refused instructor {}: wrong token", session, remote, name);
+        return Refuse(wire::REFUSAL_BAD_TOKEN, "wrong instructor token");
+      }
+      break;
+    case wire::ROLE_TRAINEE:
+      a = AdmitTrainee(hello, session);
+      if (!a.ok) {
+        spdlog::warn("session {} ({}): refused trainee {}: {}", session, remote, name,
+                     a.reply.refused().reason());
+        return a;
+      }
+      break;
+    case wire::ROLE_CHANNEL:
+    case wire::ROLE_OBSERVER:
+      break;
+    default:
+      return Refuse(wire::REFUSAL_BAD_HELLO,
+                    "Hello without a role: say instructor, trainee, channel or observer");
+  }
+  // Welcome: what the client needs to know to follow the stream.
+  a.ok = true;
+  a.who = std::string(wire::RoleName(hello.role())) + " " + name + " (session " +
+          std::to_string(session) + ")";
+  auto* w = a.reply.mutable_welcome();
+  w->set_protocol_version(wire::kProtocolVersion);
+  w->set_session_id(session);
+  w->set_role(hello.role());
+  w->set_boat_id(a.boat);
+  w->set_physics_rate_hz(options_.physics_rate_hz);
+  w->set_state_rate_hz(options_.state_rate_hz);
+  w->set_server("coxswain-server");
+  if (a.boat != 0) {
+    if (auto s = Latest()) {
+      for (const auto& b : s->boats) {
+        if (b.id == a.boat) w->set_boat_name(b.name);
+      }
+    }
+  }
+  spdlog::info("session {} ({}): admitted {}{}", session, remote, a.who,
+               a.boat ? " steering boat " + std::to_string(a.boat) : std::string());
+  return a;
+}
+
+Admission Hub::AdmitTrainee(const wire::Hello& hello, uint64_t session) {
+  if (hello.identity().empty()) {
+    return Refuse(wire::REFUSAL_BAD_HELLO,
+                  "a trainee needs an identity (who you are), so a reconnect gets the same boat");
+  }
+  const SnapshotPtr s = Latest();
+  uint32_t boat = 0;
+  // Resolve the claim: by id, by name, or the boat this identity held before.
+  switch (hello.claim().by_case()) {
+    case wire::BoatClaim::kBoatId:
+      if (s) {
+        for (const auto& b : s->boats) {
+          if (b.id == hello.claim().boat_id()) boat = b.id;
+        }
+      }
+      if (boat == 0) {
+        return Refuse(wire::REFUSAL_NO_SUCH_BOAT, "no boat " +
+                                                      std::to_string(hello.claim().boat_id()) +
+                                                      "; " + BoatList(s));
+      }
+      break;
+    case wire::BoatClaim::kBoatName:
+      if (s) {
+        for (const auto& b : s->boats) {
+          if (b.name == hello.claim().boat_name()) boat = b.id;
+        }
+      }
+      if (boat == 0) {
+        return Refuse(wire::REFUSAL_NO_SUCH_BOAT,
+                      "no boat named '" + hello.claim().boat_name() + "'; " + BoatList(s));
+      }
+      break;
+    default:
+      if (auto held = claims_.BoatOf(hello.identity())) boat = *held;
+      if (boat == 0) {
+        return Refuse(wire::REFUSAL_NO_SUCH_BOAT,
+                      "claim a boat by id or name (you held none before); " + BoatList(s));
+      }
+  }
+  std::string holder;
+  if (claims_.Claim(boat, hello.identity(), session, &holder) ==
+      ClaimRegistry::Result::kTakenByOther) {
+    return Refuse(wire::REFUSAL_BOAT_TAKEN, "boat " + std::to_string(boat) +
+                                                " is held by trainee '" + holder +
+                                                "'; claim another boat");
+  }
+  Admission a;
+  a.ok = true;
+  a.boat = boat;
+  return a;
+}
+
+void Hub::PublishSnapshot(SnapshotPtr snapshot) {
+  {
+    std::lock_guard lock(latest_mu_);
+    latest_ = snapshot;
+  }
+  // One post from the loop thread; the fan-out happens on the io_context.
+  boost::asio::post(ioc_, [this, snapshot = std::move(snapshot)] {
+    std::vector<std::shared_ptr<Session>> live;
+    {
+      std::lock_guard lock(sessions_mu_);
+      for (auto& [id, w] : sessions_) {
+        if (auto s = w.lock()) live.push_back(std::move(s));
+      }
+    }
+    for (auto& s : live) s->DeliverState(snapshot->frame);
+  });
+}
+
+SnapshotPtr Hub::Latest() const {
+  std::lock_guard lock(latest_mu_);
+  return latest_;
+}
+
+void Hub::SendTo(uint64_t session, std::shared_ptr<const std::string> frame) {
+  boost::asio::post(ioc_, [this, session, frame = std::move(frame)] {
+    std::shared_ptr<Session> s;
+    {
+      std::lock_guard lock(sessions_mu_);
+      if (auto it = sessions_.find(session); it != sessions_.end()) s = it->second.lock();
+    }
+    if (s) s->Deliver(frame);
+  });
+}
+
+void Hub::Broadcast(std::shared_ptr<const std::string> frame) {
+  boost::asio::post(ioc_, [this, frame = std::move(frame)] {
+    std::vector<std::shared_ptr<Session>> live;
+    {
+      std::lock_guard lock(sessions_mu_);
+      for (auto& [id, w] : sessions_) {
+        if (auto s = w.lock()) live.push_back(std::move(s));
+      }
+    }
+    for (auto& s : live) s->Deliver(frame);
+  });
+}
+
+void Hub::CloseAll() {
+  std::vector<std::shared_ptr<Session>> live;
+  {
+    std::lock_guard lock(sessions_mu_);
+    for (auto& [id, w] : sessions_) {
+      if (auto s = w.lock()) live.push_back(std::move(s));
+    }
+  }
+  for (auto& s : live) s->Close();
+}
+
+}  // namespace cox::net

@@ -1,0 +1,97 @@
+#pragma once
+/// The meeting point of sessions and the real-time loop. Sessions (io
+/// threads) are admitted here, hand commands and controls to a CommandSink
+/// (the loop's queue), and read the latest Snapshot. The loop publishes
+/// snapshots, command results and events here; the hub fans them out to
+/// sessions on the io_context, so the loop only ever posts and never waits.
+/// Sessions are known by id, never by pointer, outside this class.
+
+#include <boost/asio/io_context.hpp>
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "coxswain.pb.h"
+#include "net/claims.h"
+#include "net/snapshot.h"
+
+namespace cox::net {
+
+class Session;
+
+/// Where admitted sessions send what they want changed. Implemented by the
+/// server's command queue; a fake in unit tests. Must be thread-safe.
+class CommandSink {
+ public:
+  virtual ~CommandSink() = default;
+  /// An instructor command; `who` names the sender for the event log.
+  virtual void PushCommand(uint64_t session, const std::string& who, wire::Command cmd) = 0;
+  /// A trainee's controls for its own boat (already checked).
+  virtual void PushControls(uint32_t boat, const wire::Controls& controls) = 0;
+};
+
+struct HubOptions {
+  std::string instructor_token;          ///< "" = instructors refused
+  size_t max_frame_bytes{1u << 20};      ///< largest accepted client frame [bytes]
+  size_t max_queue_bytes{4u << 20};      ///< reliable send queue cap per session [bytes]
+  size_t max_clients{256};
+  double physics_rate_hz{240.0};         ///< told to clients in Welcome
+  double state_rate_hz{60.0};
+  double close_linger_s{2.0};            ///< how long a closing session may drain
+};
+
+/// What Admit() decided for a Hello.
+struct Admission {
+  bool ok{false};
+  wire::ServerMessage reply;   ///< Welcome or Refused
+  uint32_t boat{0};            ///< trainee: the boat it steers
+  std::string who;             ///< "trainee alice (session 4)", for events and logs
+};
+
+class Hub {
+ public:
+  Hub(boost::asio::io_context& ioc, HubOptions options, CommandSink* sink);
+
+  const HubOptions& options() const { return options_; }
+  CommandSink& sink() { return *sink_; }
+  ClaimRegistry& claims() { return claims_; }
+
+  /// A new session id (never 0, never reused).
+  uint64_t NextSessionId() { return next_session_.fetch_add(1); }
+  void Join(uint64_t id, const std::shared_ptr<Session>& session);
+  void Leave(uint64_t id);
+  size_t client_count() const;
+
+  /// Decides a Hello (version, role, token, boat claim). Thread-safe.
+  Admission Admit(const wire::Hello& hello, uint64_t session, const std::string& remote);
+
+  /// Loop thread: the newest state; every admitted session gets it (stale replaced).
+  void PublishSnapshot(SnapshotPtr snapshot);
+  SnapshotPtr Latest() const;
+  /// Loop thread: a reliable message to one session (command results).
+  void SendTo(uint64_t session, std::shared_ptr<const std::string> frame);
+  /// Loop thread: a reliable message to every admitted session (events).
+  void Broadcast(std::shared_ptr<const std::string> frame);
+  /// Closes every session (server shutdown).
+  void CloseAll();
+
+ private:
+  Admission AdmitTrainee(const wire::Hello& hello, uint64_t session);
+
+  boost::asio::io_context& ioc_;
+  HubOptions options_;
+  CommandSink* sink_;
+  ClaimRegistry claims_;
+  std::atomic<uint64_t> next_session_{1};
+
+  mutable std::mutex sessions_mu_;
+  std::map<uint64_t, std::weak_ptr<Session>> sessions_;
+
+  mutable std::mutex latest_mu_;
+  SnapshotPtr latest_;
+};
+
+}  // namespace cox::net

@@ -1,0 +1,48 @@
+#include "net/listener.h"
+
+#include <boost/asio/strand.hpp>
+#include <spdlog/spdlog.h>
+
+#include "net/session.h"
+
+namespace cox::net {
+
+namespace asio = boost::asio;
+using asio::ip::tcp;
+
+Listener::Listener(asio::io_context& ioc, Hub& hub, const std::string& address, uint16_t port)
+    : ioc_(ioc), acceptor_(ioc), hub_(hub) {
+  const tcp::endpoint ep(asio::ip::make_address(address), port);
+  acceptor_.open(ep.protocol());
+  acceptor_.set_option(asio::socket_base::reuse_address(true));
+  acceptor_.bind(ep);
+  acceptor_.listen(asio::socket_base::max_listen_connections);
+  port_ = acceptor_.local_endpoint().port();
+}
+
+void Listener::Start() { DoAccept(); }
+
+void Listener::Stop() {
+  asio::post(acceptor_.get_executor(), [self = shared_from_this()] {
+    boost::system::error_code ec;
+    self->acceptor_.close(ec);
+  });
+}
+
+void Listener::DoAccept() {
+  // Each session gets its own strand.
+  acceptor_.async_accept(asio::make_strand(ioc_),
+                         [self = shared_from_this()](boost::system::error_code ec, tcp::socket s) {
+                           if (ec) {
+                             if (ec != asio::error::operation_aborted) {
+                               spdlog::warn("accept: {}", ec.message());
+                               self->DoAccept();
+                             }
+                             return;
+                           }
+                           std::make_shared<Session>(std::move(s), self->hub_)->Start();
+                           self->DoAccept();
+                         });
+}
+
+}  // namespace cox::net

@@ -1,0 +1,313 @@
+#include "net/session.h"
+
+#include <boost/asio/post.hpp>
+#include <boost/asio/write.hpp>
+#include <cmath>
+#include <spdlog/spdlog.h>
+
+namespace cox::net {
+
+namespace asio = boost::asio;
+using boost::system::error_code;
+
+Session::Session(asio::ip::tcp::socket socket, Hub& hub)
+    : socket_(std::move(socket)),
+      linger_(socket_.get_executor()),
+      hub_(hub),
+      id_(hub.NextSessionId()),
+      decoder_(hub.options().max_frame_bytes) {
+  error_code ec;
+  const auto ep = socket_.remote_endpoint(ec);
+  remote_ = ec ? std::string("?") : ep.address().to_string() + ":" + std::to_string(ep.port());
+  socket_.set_option(asio::ip::tcp::no_delay(true), ec);
+}
+
+Session::~Session() {
+  spdlog::debug("session {} ({}) gone: {} states sent, {} stale replaced", id_, remote_,
+                states_sent_, states_replaced_);
+}
+
+void Session::Start() {
+  hub_.Join(id_, shared_from_this());
+  spdlog::info("session {}: connected from {}", id_, remote_);
+  asio::post(socket_.get_executor(), [self = shared_from_this()] { self->DoRead(); });
+}
+
+void Session::fail(error_code ec, const char* what) {
+  // Expected ends of a connection are not errors.
+  if (ec == asio::error::operation_aborted || ec == asio::error::eof ||
+      ec == asio::error::connection_reset || ec == asio::error::broken_pipe ||
+      ec == asio::error::not_connected || ec == asio::error::bad_descriptor) {
+    return;
+  }
+  spdlog::warn("session {} ({}): {}: {}", id_, remote_, what, ec.message());
+}
+
+// ---------------------------------------------------------------- reading
+
+void Session::DoRead() {
+  socket_.async_read_some(asio::buffer(rbuf_), [self = shared_from_this()](error_code ec, size_t n) {
+    self->OnRead(ec, n);
+  });
+}
+
+void Session::OnRead(error_code ec, size_t n) {
+  if (phase_ != Phase::kHandshake && phase_ != Phase::kActive) return;
+  if (ec) {
+    // The stream ended inside a frame: say so (the peer may only have half-closed).
+    if (ec == asio::error::eof && decoder_.HasPartialFrame()) {
+      spdlog::warn("session {} ({}): truncated frame ({} bytes buffered) at end of stream", id_,
+                   remote_, decoder_.buffered());
+      SendAndClose(wire::MakeError(wire::ERROR_TRUNCATED_FRAME,
+                                   "the stream ended inside a frame (" +
+                                       std::to_string(decoder_.buffered()) +
+                                       " bytes of an unfinished frame); closing"));
+      return;
+    }
+    fail(ec, "read");
+    spdlog::info("session {} ({}): disconnected", id_, remote_);
+    CloseNow();
+    return;
+  }
+  // Hand every complete frame on, in order.
+  decoder_.Feed(rbuf_.data(), n);
+  for (;;) {
+    const auto status = decoder_.Next(&payload_);
+    if (status == wire::FrameDecoder::Status::kNeedMore) break;
+    if (status == wire::FrameDecoder::Status::kOversized) {
+      spdlog::warn("session {} ({}): oversized frame of {} bytes", id_, remote_,
+                   decoder_.oversized_length());
+      SendAndClose(wire::MakeError(
+          wire::ERROR_OVERSIZED_FRAME,
+          "frame of " + std::to_string(decoder_.oversized_length()) +
+              " bytes exceeds the maximum of " + std::to_string(decoder_.max_frame_bytes()) +
+              " bytes; closing"));
+      return;
+    }
+    HandlePayload(payload_);
+    if (phase_ != Phase::kHandshake && phase_ != Phase::kActive) return;
+  }
+  DoRead();
+}
+
+void Session::HandlePayload(const std::string& payload) {
+  wire::ClientMessage m;
+  std::string why;
+  if (!wire::ParseClientMessage(payload, &m, &why)) {
+    spdlog::warn("session {} ({}): malformed frame: {}", id_, remote_, why);
+    SendAndClose(wire::MakeError(wire::ERROR_MALFORMED_FRAME, "malformed frame: " + why + "; closing"));
+    return;
+  }
+  if (phase_ == Phase::kHandshake) {
+    if (m.body_case() != wire::ClientMessage::kHello) {
+      SendAndClose(wire::MakeError(wire::ERROR_UNEXPECTED,
+                                   "the first message must be a Hello; closing"));
+      return;
+    }
+    HandleHello(m.hello());
+    return;
+  }
+  switch (m.body_case()) {
+    case wire::ClientMessage::kHello:
+      Send(wire::MakeError(wire::ERROR_UNEXPECTED, "already admitted; Hello ignored"));
+      break;
+    case wire::ClientMessage::kControls:
+      HandleControls(m.controls());
+      break;
+    case wire::ClientMessage::kCommand:
+      HandleCommand(m.command());
+      break;
+    case wire::ClientMessage::kPing: {
+      wire::ServerMessage pong;
+      pong.mutable_pong()->set_client_stamp_ns(m.ping().client_stamp_ns());
+      pong.mutable_pong()->set_server_stamp_ns(SteadyNowNs());
+      Send(pong);
+      break;
+    }
+    default:
+      break;
+  }
+}
+
+void Session::HandleHello(const wire::Hello& hello) {
+  Admission a = hub_.Admit(hello, id_, remote_);
+  if (!a.ok) {
+    SendAndClose(a.reply);
+    return;
+  }
+  role_ = hello.role();
+  boat_ = a.boat;
+  who_ = a.who;
+  phase_ = Phase::kActive;
+  Send(a.reply);
+  // Start the stream right away with the newest state.
+  if (auto s = hub_.Latest(); s && s->frame) {
+    pending_state_ = s->frame;
+    MaybeWrite();
+  }
+}
+
+void Session::HandleControls(const wire::Controls& c) {
+  // Only a trainee, only for its own boat, only while it is the steering session.
+  if (role_ != wire::ROLE_TRAINEE) {
+    Send(wire::MakeError(wire::ERROR_UNAUTHORISED,
+                         std::string("a ") + wire::RoleName(role_) +
+                             " cannot send controls; only a trainee steers its own boat"));
+    return;
+  }
+  if (c.boat_id() != 0 && c.boat_id() != boat_) {
+    Send(wire::MakeError(wire::ERROR_UNAUTHORISED,
+                         "you steer boat " + std::to_string(boat_) + " only, not boat " +
+                             std::to_string(c.boat_id()) + "; nothing changed"));
+    return;
+  }
+  if (!hub_.claims().IsSteering(boat_, id_)) {
+    Send(wire::MakeError(wire::ERROR_UNAUTHORISED,
+                         "boat " + std::to_string(boat_) +
+                             " is no longer yours (removed, or taken over by a newer "
+                             "connection of your identity)"));
+    return;
+  }
+  if (!std::isfinite(c.throttle()) || !std::isfinite(c.helm_deg())) {
+    Send(wire::MakeError(wire::ERROR_OUT_OF_RANGE,
+                         "throttle and helm must be finite (throttle 0..1, helm -60..60 deg)"));
+    return;
+  }
+  hub_.sink().PushControls(boat_, c);
+}
+
+void Session::HandleCommand(const wire::Command& command) {
+  if (role_ != wire::ROLE_INSTRUCTOR) {
+    spdlog::warn("session {} ({}): {} sent an instructor command; refused", id_, remote_, who_);
+    Send(wire::MakeError(wire::ERROR_UNAUTHORISED,
+                         std::string("instructor commands need the instructor role; a ") +
+                             wire::RoleName(role_) + " may not send them; nothing changed",
+                         command.request_id()));
+    return;
+  }
+  hub_.sink().PushCommand(id_, who_, command);
+}
+
+// ---------------------------------------------------------------- writing
+
+void Session::DeliverState(std::shared_ptr<const std::string> frame) {
+  asio::post(socket_.get_executor(), [self = shared_from_this(), f = std::move(frame)]() mutable {
+    if (self->phase_ != Phase::kActive) return;
+    // Replace, never queue: the newest state is the only one worth sending.
+    if (self->pending_state_) ++self->states_replaced_;
+    self->pending_state_ = std::move(f);
+    self->MaybeWrite();
+  });
+}
+
+void Session::Deliver(std::shared_ptr<const std::string> frame) {
+  asio::post(socket_.get_executor(), [self = shared_from_this(), f = std::move(frame)]() mutable {
+    if (self->phase_ != Phase::kActive) return;
+    self->Enqueue(std::move(f));
+  });
+}
+
+void Session::Close() {
+  asio::post(socket_.get_executor(), [self = shared_from_this()] { self->CloseNow(); });
+}
+
+void Session::Enqueue(std::shared_ptr<const std::string> frame) {
+  // A client that stopped reading must not grow the queue without bound.
+  if (queued_bytes_ + frame->size() > hub_.options().max_queue_bytes) {
+    spdlog::warn("session {} ({}): send queue over {} bytes (client not reading); closing", id_,
+                 remote_, hub_.options().max_queue_bytes);
+    CloseNow();
+    return;
+  }
+  queued_bytes_ += frame->size();
+  queue_.push_back(std::move(frame));
+  MaybeWrite();
+}
+
+void Session::Send(const wire::ServerMessage& m) {
+  Enqueue(std::make_shared<const std::string>(wire::EncodeMessage(m)));
+}
+
+void Session::SendAndClose(const wire::ServerMessage& m) {
+  if (phase_ == Phase::kClosing || phase_ == Phase::kClosed) return;
+  // Only this message goes out; then the connection ends.
+  queue_.clear();
+  queued_bytes_ = 0;
+  pending_state_.reset();
+  auto f = std::make_shared<const std::string>(wire::EncodeMessage(m));
+  queued_bytes_ = f->size();
+  queue_.push_back(std::move(f));
+  phase_ = Phase::kClosing;
+  // A deadline, in case the peer never reads.
+  linger_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(hub_.options().close_linger_s)));
+  linger_.async_wait([self = shared_from_this()](error_code ec) {
+    if (!ec) self->CloseNow();
+  });
+  MaybeWrite();
+}
+
+void Session::MaybeWrite() {
+  if (writing_ || phase_ == Phase::kClosed) return;
+  // Reliable messages first, then the newest state.
+  if (!queue_.empty()) {
+    in_flight_ = std::move(queue_.front());
+    queue_.pop_front();
+    queued_bytes_ -= in_flight_->size();
+  } else if (pending_state_ && phase_ == Phase::kActive) {
+    in_flight_ = std::move(pending_state_);
+    pending_state_.reset();
+    ++states_sent_;
+  } else {
+    if (phase_ == Phase::kClosing) BeginLinger();
+    return;
+  }
+  writing_ = true;
+  asio::async_write(socket_, asio::buffer(*in_flight_),
+                    [self = shared_from_this()](error_code ec, size_t) { self->OnWrite(ec); });
+}
+
+void Session::OnWrite(error_code ec) {
+  writing_ = false;
+  in_flight_.reset();
+  if (ec) {
+    fail(ec, "write");
+    CloseNow();
+    return;
+  }
+  MaybeWrite();
+}
+
+void Session::BeginLinger() {
+  // Half-close, then read and discard until the peer closes: closing with
+  // unread input would send a RST that can destroy our last message.
+  error_code ec;
+  socket_.shutdown(asio::ip::tcp::socket::shutdown_send, ec);
+  Drain();
+}
+
+void Session::Drain() {
+  socket_.async_read_some(asio::buffer(rbuf_), [self = shared_from_this()](error_code ec, size_t) {
+    if (self->phase_ == Phase::kClosed) return;
+    if (ec) {
+      self->CloseNow();
+      return;
+    }
+    self->Drain();
+  });
+}
+
+void Session::CloseNow() {
+  if (phase_ == Phase::kClosed) return;
+  phase_ = Phase::kClosed;
+  error_code ec;
+  linger_.cancel();
+  socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ec);
+  socket_.close(ec);
+  queue_.clear();
+  pending_state_.reset();
+  hub_.claims().SessionClosed(id_);
+  hub_.Leave(id_);
+}
+
+}  // namespace cox::net
