@@ -19,7 +19,7 @@ enum SaturationFlag : uint32_t {
   kFlagVelocity = 1u << 6,       ///< commanded pose held back by a velocity limit
   kFlagAcceleration = 1u << 7,   ///< commanded pose held back by an acceleration limit
   kFlagWashoutReset = 1u << 8,   ///< washout state went non-finite and was reset
-  kFlagHold = 1u << 9,           ///< the rate-limited pose did not fit the stroke; previous command held
+  kFlagStrokeStep = 1u << 9,     ///< the rate-limited pose did not fit the stroke; the step was shortened
 };
 
 /// "tilt_rate|excursion" style list of the set flags ("none" when empty).
