@@ -28,9 +28,9 @@ constexpr double kBowDeadriseExtraDeg = 20; ///< deadrise grows by this much to 
 constexpr double kMaxDeadriseDeg = 55;
 constexpr double kTubeSheerFactor = 0.7;    ///< tube centre rises by this share of the keel rise
 constexpr double kConsoleX = 0.5;           ///< console centre, share of transom-to-stem
-constexpr double kConsoleLength_m = 0.45;
-constexpr double kConsoleWidth_m = 0.6;
-constexpr double kConsoleHeight_m = 0.7;    ///< above the sole
+constexpr double kConsoleLength_m = 0.4;
+constexpr double kConsoleWidth_m = 0.55;
+constexpr double kConsoleHeight_m = 0.65;   ///< above the sole
 
 /// The derived geometry of one RibDef (metres, hull frame).
 struct RibShape {
@@ -44,6 +44,7 @@ struct RibShape {
   double tan_deadrise{};   ///< at the transom
   double deadrise_rad{}, bow_deadrise_rad{};
   double sole{};           ///< sole height above the keel (aft)
+  double skin{};           ///< least vertical thickness of the rigid bottom
   double tube_z{};         ///< tube centre height (aft)
   double tube_x_aft{};     ///< aft end of the tube centre line (a round cap beyond it)
   double console_x{};      ///< console centre
@@ -101,6 +102,7 @@ RibShape ShapeFor(const RibDef& d) {
   RequirePositive(d.hull_depth_m, "rib.hull_depth_m");
   RequirePositive(d.sole_height_m, "rib.sole_height_m");
   RequirePositive(d.tube_height_m, "rib.tube_height_m");
+  RequirePositive(d.bottom_thickness_m, "rib.bottom_thickness_m");
   RequirePositive(d.rigid_density_kgpm3, "rib.rigid_density_kgpm3");
   RequirePositive(d.inflatable_density_kgpm3, "rib.inflatable_density_kgpm3");
   RequireCubeSize(d.cube_size_m, "rib.cube_size_m");
@@ -133,30 +135,28 @@ RibShape ShapeFor(const RibDef& d) {
   s.bow_deadrise_rad = DegToRad(std::min(d.deadrise_deg + kBowDeadriseExtraDeg, kMaxDeadriseDeg));
   s.tan_deadrise = std::tan(s.deadrise_rad);
   s.sole = d.sole_height_m;
+  s.skin = d.bottom_thickness_m;
   s.tube_z = d.tube_height_m;
   s.console_x = kConsoleX * s.x_stem;
   s.console_z = s.sole + s.Keel(s.console_x);
   return s;
 }
 
+/// The rigid hull: the V between the keel and the chines, solid below the
+/// sole and hollow above it (the cockpit). Outboard of where the V rises
+/// through the sole it stays solid up to the chine line, so the bottom is one
+/// closed surface from the keel to the tubes.
 bool InRigidHull(const RibShape& s, const Eigen::Vector3d& p) {
   if (p.x() < 0.0 || p.x() > s.x_stem) return false;
-  const double ay = std::abs(p.y());
-  if (ay > s.HalfBeam(p.x())) return false;
-  // Between the V-bottom and the sole (the sole follows the keel's rise).
-  const double keel = s.Keel(p.x());
-  return p.z() >= keel + s.TanDeadrise(p.x()) * ay && p.z() <= keel + s.sole;
-}
-
-/// The rigid hull under a tube, below the tube's centre: closes the slot
-/// between the V-bottom and the tube where the sole is lower than the chine.
-bool UnderTube(const RibShape& s, const Eigen::Vector3d& p, const Eigen::Vector2d& centre) {
-  if (p.x() < 0.0 || p.x() > s.x_stem) return false;
-  const double ay = std::abs(p.y());
-  const double dx = p.x() - centre.x(), dy = ay - centre.y();
-  if (dx * dx + dy * dy > s.radius * s.radius || ay > s.HalfBeam(p.x())) return false;
-  const double keel = s.Keel(p.x());
-  return p.z() >= keel + s.TanDeadrise(p.x()) * ay && p.z() <= s.TubeZ(centre.x());
+  const double ay = std::abs(p.y()), half_beam = s.HalfBeam(p.x());
+  if (ay > half_beam) return false;
+  const double keel = s.Keel(p.x()), tan_dr = s.TanDeadrise(p.x());
+  const double bottom = tan_dr * ay;  // above the keel
+  const double z = p.z() - keel;
+  if (z < bottom) return false;
+  // Up to the sole, or a bottom skin's thickness above the V where that is
+  // higher, never above the chine line.
+  return z <= std::max(s.sole, std::min(bottom + s.skin, tan_dr * half_beam));
 }
 
 bool InConsole(const RibShape& s, const Eigen::Vector3d& p) {
@@ -207,17 +207,17 @@ VoxelHull MakeRib(const RibDef& def) {
   grid.nz = static_cast<int>(std::ceil((top - z0) / cs));
   grid.origin_m = Eigen::Vector3d(-aft_cells * cs, -0.5 * grid.ny * cs, z0);
 
-  // Hull below the sole first, then the tube, then the hull under the tube.
+  // Rigid wins where the hull and a tube overlap (the tube sits on the chine).
   const auto classify = [&shape](const Eigen::Vector3d& p) {
     if (InRigidHull(shape, p) || InConsole(shape, p)) return Sample::kRigid;
     const Eigen::Vector2d c = TubeCentreInPlan(shape, p);
-    if (InTube(shape, p, c)) return Sample::kInflatable;
-    if (UnderTube(shape, p, c)) return Sample::kRigid;
-    return Sample::kNone;
+    return InTube(shape, p, c) ? Sample::kInflatable : Sample::kNone;
   };
   FillDensities densities{def.rigid_density_kgpm3, def.inflatable_density_kgpm3};
   const long cells = static_cast<long>(grid.nx) * grid.ny * grid.nz;
-  return FillGrid(grid, SubsamplesFor(cells), classify, densities, "rib");
+  // Mass conserved: the rigid skin and the tubes are only a few cubes thick,
+  // so whole cubes alone would make the mass swing by ~10% with the cube size.
+  return FillGrid(grid, SubsamplesFor(cells), classify, densities, "rib", true);
 }
 
 }  // namespace cox::hull

@@ -5,8 +5,32 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace cox::hull {
+namespace {
+
+/// Samples of each material in one cell.
+struct CellFill {
+  int rigid{0}, inflatable{0};
+};
+
+/// Scales each material's cube density by (shape volume / cube volume) of
+/// that material, so the hull weighs what the sampled shape weighs.
+void ConserveMass(VoxelHull& hull, const CellFill& shape_samples, int samples_per_cell) {
+  int rigid_cubes = 0, inflatable_cubes = 0;
+  for (const Cube& c : hull.cubes) {
+    (c.material == Material::kRigid ? rigid_cubes : inflatable_cubes) += 1;
+  }
+  const auto factor = [&](int samples, int cubes) {
+    return cubes > 0 ? static_cast<double>(samples) / (double(cubes) * samples_per_cell) : 1.0;
+  };
+  const double rigid = factor(shape_samples.rigid, rigid_cubes);
+  const double inflatable = factor(shape_samples.inflatable, inflatable_cubes);
+  for (Cube& c : hull.cubes) c.density_kgpm3 *= c.material == Material::kRigid ? rigid : inflatable;
+}
+
+}  // namespace
 
 std::string Num(double v) {
   char buf[32];
@@ -35,7 +59,7 @@ int SubsamplesFor(long cells) {
 }
 
 VoxelHull FillGrid(const GridSpec& grid, int sub, const Classifier& classify,
-                   const FillDensities& densities, const std::string& what) {
+                   const FillDensities& densities, const std::string& what, bool conserve_mass) {
   const long cells = static_cast<long>(grid.nx) * grid.ny * grid.nz;
   if (grid.nx <= 0 || grid.ny <= 0 || grid.nz <= 0) {
     throw HullError(what + ": nothing to voxelise (empty grid)");
@@ -59,34 +83,56 @@ VoxelHull FillGrid(const GridSpec& grid, int sub, const Classifier& classify,
     return Eigen::Vector3d(grid.origin_m.x() + fx * s, mid_y + (fy - 0.5 * grid.ny) * s,
                            grid.origin_m.z() + fz * s);
   };
-  for (int k = 0; k < grid.nz; ++k) {
-    for (int j = 0; j < grid.ny; ++j) {
-      for (int i = 0; i < grid.nx; ++i) {
-        // Count the samples of each material; offsets are symmetric about the
-        // cell centre so a mirror-symmetric shape gives a mirror-symmetric hull.
-        int rigid = 0, inflatable = 0;
+  const auto add = [&](int i, int j, int k, const CellFill& f) {
+    Cube cube;
+    cube.ix = i;
+    cube.iy = j;
+    cube.iz = k;
+    cube.center_m = at(i + 0.5, j + 0.5, k + 0.5);
+    cube.material = f.rigid >= f.inflatable ? Material::kRigid : Material::kInflatable;
+    cube.density_kgpm3 = cube.material == Material::kRigid ? densities.rigid_kgpm3
+                                                            : densities.inflatable_kgpm3;
+    hull.cubes.push_back(cube);
+  };
+
+  std::vector<CellFill> column(grid.nz);
+  CellFill shape_samples;  // all samples inside the shape, kept or not
+  for (int j = 0; j < grid.ny; ++j) {
+    for (int i = 0; i < grid.nx; ++i) {
+      // Count the samples of each material in every cell of this z column.
+      // Offsets are symmetric about the cell centre, so a mirror-symmetric
+      // shape gives a mirror-symmetric hull.
+      for (int k = 0; k < grid.nz; ++k) {
+        CellFill& f = column[k];
+        f = {};
         for (int c = 0; c < sub; ++c) {
           for (int b = 0; b < sub; ++b) {
             for (int a = 0; a < sub; ++a) {
               const Sample sm = classify(at(i + (a + 0.5) / sub, j + (b + 0.5) / sub,
                                             k + (c + 0.5) / sub));
-              rigid += sm == Sample::kRigid;
-              inflatable += sm == Sample::kInflatable;
+              f.rigid += sm == Sample::kRigid;
+              f.inflatable += sm == Sample::kInflatable;
             }
           }
         }
-        if (2 * (rigid + inflatable) <= total) continue;
-
-        Cube cube;
-        cube.ix = i;
-        cube.iy = j;
-        cube.iz = k;
-        cube.center_m = at(i + 0.5, j + 0.5, k + 0.5);
-        cube.material = rigid >= inflatable ? Material::kRigid : Material::kInflatable;
-        cube.density_kgpm3 = cube.material == Material::kRigid ? densities.rigid_kgpm3
-                                                                : densities.inflatable_kgpm3;
-        hull.cubes.push_back(cube);
       }
+      // Keep the cells more than half full.
+      int kept = 0, fullest = 0, column_samples = 0;
+      for (int k = 0; k < grid.nz; ++k) {
+        const int n = column[k].rigid + column[k].inflatable;
+        column_samples += n;
+        shape_samples.rigid += column[k].rigid;
+        shape_samples.inflatable += column[k].inflatable;
+        if (n > column[fullest].rigid + column[fullest].inflatable) fullest = k;
+        if (2 * n > total) {
+          add(i, j, k, column[k]);
+          ++kept;
+        }
+      }
+      // A thin sloping skin can leave every cell of a column under half full
+      // and open a slot through the bottom; if the column holds at least half
+      // a cube of material, keep its fullest cell (about volume-neutral).
+      if (kept == 0 && 2 * column_samples >= total) add(i, j, fullest, column[fullest]);
     }
   }
   if (static_cast<long>(hull.cubes.size()) > kMaxCubes) {
@@ -98,6 +144,7 @@ VoxelHull FillGrid(const GridSpec& grid, int sub, const Classifier& classify,
     throw HullError(what + ": no cube is more than half inside at cube_size_m " +
                     Num(s) + " (cubes larger than the shape?)");
   }
+  if (conserve_mass) ConserveMass(hull, shape_samples, total);
   ComputeExposedFaces(hull);
   return hull;
 }

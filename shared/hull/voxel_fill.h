@@ -30,13 +30,17 @@ struct FillDensities {
 };
 
 /// Samples every cell of `grid` at `sub`^3 points (sub odd, so there is no tie)
-/// and keeps the cells more than half inside; the material is the majority
-/// one. Sampling several points per cell makes the hull's volume and centre of
+/// and keeps the cells more than half inside, plus the fullest cell of any z
+/// column that holds half a cube in all but keeps no cell (closes thin skins);
+/// the material is the majority one. With `conserve_mass`, each material's
+/// cube density is scaled by (its sampled shape volume / its cube volume) so
+/// the mass does not depend on the cube size (the cubes' volume still does). Sampling several points per cell makes the hull's volume and centre of
 /// mass change smoothly with the cube size instead of jumping by whole rows.
 /// Exposed faces are computed. Throws HullError (prefixed with `what`) if the
 /// grid or the result exceeds kMaxCubes.
 VoxelHull FillGrid(const GridSpec& grid, int sub, const Classifier& classify,
-                   const FillDensities& densities, const std::string& what);
+                   const FillDensities& densities, const std::string& what,
+                   bool conserve_mass = false);
 
 /// Sub-samples per axis for a grid of `cells` cells: 3 while the grid is small,
 /// 1 (cell centres) for very fine grids, where centres are already accurate

@@ -72,7 +72,8 @@ struct RibDef {
   double cube_size_m{0.1};
   double rigid_density_kgpm3{500.0};
   double inflatable_density_kgpm3{150.0};
-  double sole_height_m{0.25};        ///< keel to cockpit floor at the transom (solid below)
+  double sole_height_m{0.2};        ///< keel to cockpit floor at the transom (solid below)
+  double bottom_thickness_m{0.1};   ///< least vertical thickness of the rigid bottom out to the chines
   double tube_height_m{0.45};       ///< keel to the tubes' centre at the transom
   double tube_aft_m{0.3};           ///< how far the tubes run aft of the transom
 };
