@@ -14,6 +14,7 @@ namespace cox::physics {
 
 class BoatBody;    // one boat on its own Simbody system (boat_body.h)
 class TrafficSet;  // scripted traffic vessels (traffic.h)
+class WindField;   // mean wind + gusts (wind_field.h)
 
 class World {
  public:
@@ -74,6 +75,9 @@ class World {
   std::unique_ptr<sea::Sea> sea_;
   std::map<BoatId, std::unique_ptr<BoatBody>> boats_;
   std::unique_ptr<TrafficSet> traffic_;
+  std::unique_ptr<WindField> wind_;
+  std::map<BoatId, std::vector<uint8_t>> shadows_;  ///< per-cube shadowed-face masks
+  int shadow_interval_{8};                          ///< steps between shadow updates
   BoatId next_boat_{1};
   std::vector<WorldEvent> events_;
 };

@@ -7,11 +7,10 @@
 ///  - Headings and environmental directions are nautical: degrees clockwise
 ///    from north. Wind and swell directions say where they come FROM.
 
-#include <numbers>
 
 namespace cox {
 
-inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kGravity_mps2 = 9.80665;
 inline constexpr double kSeaWaterDensity_kgpm3 = 1025.0;
 inline constexpr double kAirDensity_kgpm3 = 1.225;

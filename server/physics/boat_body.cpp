@@ -1,0 +1,236 @@
+#include "physics/boat_body.h"
+
+#include <Simbody.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "math/units.h"
+
+namespace cox::physics {
+namespace {
+
+using SimTK::Vec3;
+
+Vec3 ToVec3(const Eigen::Vector3d& v) { return Vec3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d ToEigen(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+Eigen::Matrix3d ToEigen(const SimTK::Rotation& r) {
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = r[i][j];
+  return m;
+}
+
+// Nautical heading (clockwise from north) -> rotation about world z.
+SimTK::Rotation HeadingRotation(double heading_deg) {
+  return SimTK::Rotation(DegToRad(90.0 - heading_deg), SimTK::ZAxis);
+}
+
+// Sum of the per-cube forces and the thrust, applied to the one free body.
+class HullForceElement : public SimTK::Force::Custom::Implementation {
+ public:
+  HullForceElement(const BoatBody* boat, SimTK::MobilizedBodyIndex body)
+      : boat_(boat), body_(body) {}
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<Vec3>&, SimTK::Vector&) const override {
+    Eigen::Vector3d f, t;
+    boat_->EvaluateForces(s, &f, &t);
+    // Body origin is the CoM, so the torque is about the body origin (ground frame).
+    body_forces[body_] += SimTK::SpatialVec(ToVec3(t), ToVec3(f));
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
+
+ private:
+  const BoatBody* boat_;
+  SimTK::MobilizedBodyIndex body_;
+};
+
+// Runaway limits: far beyond anything a 6-40 m craft does, well short of overflow.
+constexpr double kMaxSpeed_mps = 120.0;
+constexpr double kMaxRate_radps = 30.0;
+constexpr double kMaxHeight_m = 200.0;
+
+}  // namespace
+
+struct BoatBody::Simbody {
+  explicit Simbody(SimTK::MultibodySystem& sys) : matter(sys), forces(sys) {}
+  SimTK::SimbodyMatterSubsystem matter;
+  SimTK::GeneralForceSubsystem forces;
+  SimTK::MobilizedBody::Free body;
+  std::unique_ptr<SimTK::Integrator> integ;
+};
+
+BoatBody::BoatBody(BoatId id, const BoatDef& def, double dt_s, double start_time_s)
+    : id_(id), def_(def), model_(BuildBoatModel(def.config)), dt_(dt_s) {
+  controls_ = def.controls;
+  engine_ = IdleEngine(model_.config.engine);
+  BuildSystem();
+  sea::Sea calm;
+  Reset(def.spawn, start_time_s, calm);
+}
+
+BoatBody::~BoatBody() = default;
+
+void BoatBody::BuildSystem() {
+  system_ = std::make_unique<SimTK::MultibodySystem>();
+  sb_ = std::make_unique<Simbody>(*system_);
+  const auto& I = model_.inertia_com;
+  const SimTK::Inertia inertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
+  SimTK::Body::Rigid body(SimTK::MassProperties(model_.mass_kg, Vec3(0), inertia));
+  sb_->body = SimTK::MobilizedBody::Free(sb_->matter.Ground(), SimTK::Transform(), body,
+                                         SimTK::Transform());
+  SimTK::Force::Custom(sb_->forces, new HullForceElement(this, sb_->body.getMobilizedBodyIndex()));
+  system_->realizeTopology();
+  sb_->integ = std::make_unique<SimTK::SemiExplicitEulerIntegrator>(*system_, dt_);
+}
+
+void BoatBody::Reset(const Pose2& pose, double t, const sea::Sea& sea) {
+  // Float level: bisect the CoM height until buoyancy carries the weight on
+  // the local surface (40 halvings of 20 m is far below a micrometre).
+  const double h0 = sea.Height(pose.x_m, pose.y_m, t);
+  const double s = model_.cube_size_m;
+  const double need = model_.mass_kg / model_.hydro.water_density_kgpm3 / (s * s * s);
+  double lo = h0 - 10.0, hi = h0 + 10.0;
+  for (int it = 0; it < 40; ++it) {
+    const double z = 0.5 * (lo + hi);
+    double sub = 0.0;
+    for (int i = 0; i < model_.cube_count; ++i) {
+      sub += std::clamp((h0 - (z + model_.pz[i])) / s + 0.5, 0.0, 1.0);
+    }
+    (sub > need ? lo : hi) = z;
+  }
+  SimTK::State st = system_->getDefaultState();
+  st.setTime(t);
+  sb_->body.setQToFitTransform(
+      st, SimTK::Transform(HeadingRotation(pose.heading_deg), Vec3(pose.x_m, pose.y_m, lo)));
+  sb_->body.setUToFitVelocity(st, SimTK::SpatialVec(Vec3(0), Vec3(0)));
+  sb_->integ->initialize(st);
+  engine_ = IdleEngine(model_.config.engine);
+  accel_.setZero();
+  ang_accel_b_.setZero();
+  last_forces_ = {};
+  env_.sea = nullptr;
+}
+
+void BoatBody::SetControls(const Controls& c) {
+  controls_.throttle = std::isfinite(c.throttle) ? std::clamp(c.throttle, 0.0, 1.0) : 0.0;
+  controls_.helm_deg =
+      std::isfinite(c.helm_deg) ? std::clamp(c.helm_deg, -kMaxHelmDeg, kMaxHelmDeg) : 0.0;
+  controls_.gear = c.gear;
+}
+
+HullKinematics BoatBody::Kinematics(const SimTK::State& s) const {
+  const SimTK::Transform& X = sb_->body.getBodyTransform(s);
+  const SimTK::SpatialVec& V = sb_->body.getBodyVelocity(s);
+  HullKinematics k;
+  k.rotation = ToEigen(X.R());
+  k.com_m = ToEigen(X.p());
+  k.angular_velocity_radps = ToEigen(V[0]);
+  k.velocity_mps = ToEigen(V[1]);
+  return k;
+}
+
+Eigen::Vector3d BoatBody::ComWorld() const {
+  return ToEigen(sb_->body.getBodyTransform(sb_->integ->getState()).p());
+}
+
+Eigen::Matrix3d BoatBody::Rotation() const {
+  return ToEigen(sb_->body.getBodyTransform(sb_->integ->getState()).R());
+}
+
+void BoatBody::EvaluateForces(const SimTK::State& s, Eigen::Vector3d* force,
+                              Eigen::Vector3d* torque) const {
+  const HullKinematics k = Kinematics(s);
+  ComputeHullForces(model_, k, patch_, env_.wind_mps, env_.shadow, &last_forces_);
+  // Propeller thrust at the lower unit (seed 000 eq. 14), body -> world.
+  const Eigen::Vector3d ft = k.rotation * thrust_body_;
+  const Eigen::Vector3d arm = k.rotation * model_.propeller_m;
+  *force = last_forces_.force_n + ft;
+  *torque = last_forces_.torque_nm + arm.cross(ft);
+}
+
+bool BoatBody::Step(const StepEnvironment& env) {
+  env_ = env;
+  const SimTK::State& s0 = sb_->integ->getState();
+  const double t0 = s0.getTime();
+  system_->realize(s0, SimTK::Stage::Velocity);
+  const HullKinematics k = Kinematics(s0);
+
+  // Sea around the boat at the start of the step (the force is evaluated there).
+  patch_.Sample(*env.sea, t0, k.com_m.x(), k.com_m.y(), model_.bounding_radius_m + 0.5);
+
+  // Engine: advance speed and immersion at the propeller.
+  const Eigen::Vector3d prop_w = k.com_m + k.rotation * model_.propeller_m;
+  const Eigen::Vector3d v_prop = k.velocity_mps + k.angular_velocity_radps.cross(k.rotation * model_.propeller_m);
+  double dx = 1.0, dy = 0.0;
+  DriveDirection(model_.config.engine, model_.config.propeller, controls_.helm_deg, &dx, &dy);
+  const Eigen::Vector3d drive_b(dx, dy, 0.0);
+  const Eigen::Vector3d drive_w = k.rotation * drive_b.normalized();
+  const bool submerged =
+      prop_w.z() < patch_.Height(prop_w.x(), prop_w.y()) + model_.hydro.propeller_ventilation_m;
+  StepEngine(model_.config.engine, model_.config.propeller, controls_, v_prop.dot(drive_w),
+             submerged, model_.hydro.water_density_kgpm3, dt_, &engine_);
+  thrust_body_ = engine_.thrust_n * drive_b;
+
+  // One fixed semi-explicit Euler step.
+  const Eigen::Vector3d v_before = k.velocity_mps;
+  const Eigen::Vector3d w_before_b = k.rotation.transpose() * k.angular_velocity_radps;
+  sb_->integ->stepTo(t0 + dt_);
+  const SimTK::State& s1 = sb_->integ->getState();
+  system_->realize(s1, SimTK::Stage::Velocity);
+  const HullKinematics k1 = Kinematics(s1);
+  accel_ = (k1.velocity_mps - v_before) / dt_;
+  ang_accel_b_ = (k1.rotation.transpose() * k1.angular_velocity_radps - w_before_b) / dt_;
+
+  // Numerical trouble: NaN or a boat launched to orbit.
+  const bool finite = k1.com_m.allFinite() && k1.velocity_mps.allFinite() &&
+                      k1.angular_velocity_radps.allFinite() && std::isfinite(engine_.omega_revps);
+  return finite && k1.velocity_mps.norm() < kMaxSpeed_mps &&
+         k1.angular_velocity_radps.norm() < kMaxRate_radps && std::fabs(k1.com_m.z()) < kMaxHeight_m;
+}
+
+BoatState BoatBody::State() const {
+  const SimTK::State& s = sb_->integ->getState();
+  system_->realize(s, SimTK::Stage::Velocity);
+  const HullKinematics k = Kinematics(s);
+  const Eigen::Matrix3d& R = k.rotation;
+  BoatState b;
+  b.id = id_;
+  b.name = def_.name;
+  b.position_m = k.com_m - R * model_.com_hull_m;
+  b.orientation = Eigen::Quaterniond(R);
+  b.heading_deg = std::fmod(RadToDeg(std::atan2(R(0, 0), R(1, 0))) + 360.0, 360.0);
+  b.pitch_deg = RadToDeg(std::asin(std::clamp(R(2, 0), -1.0, 1.0)));
+  b.roll_deg = RadToDeg(std::atan2(R(2, 1), R(2, 2)));
+  b.velocity_mps = k.velocity_mps;
+  b.angular_velocity_radps = R.transpose() * k.angular_velocity_radps;
+  b.acceleration_mps2 = accel_;
+  b.angular_acceleration_radps2 = ang_accel_b_;
+  // Specific force at the driver's head: a + alpha x r + w x (w x r) - g, body frame.
+  const Eigen::Vector3d w_b = b.angular_velocity_radps;
+  const Eigen::Vector3d a_b = R.transpose() * accel_;
+  const Eigen::Vector3d r = model_.helm_m;
+  const Eigen::Vector3d g_b = R.transpose() * Eigen::Vector3d(0, 0, -kGravity_mps2);
+  b.specific_force_helm_mps2 = a_b + ang_accel_b_.cross(r) + w_b.cross(w_b.cross(r)) - g_b;
+  b.speed_kn = MpsToKnots(std::hypot(k.velocity_mps.x(), k.velocity_mps.y()));
+  b.engine_rpm = engine_.rpm();
+  b.thrust_n = engine_.thrust_n;
+  b.controls = controls_;
+  // Draft: deepest cube bottom below the local surface.
+  double draft = -1e9;
+  for (int i = 0; i < model_.cube_count; ++i) {
+    const Eigen::Vector3d p(model_.px[i], model_.py[i], model_.pz[i]);
+    const Eigen::Vector3d w = k.com_m + R * p;
+    const double h = env_.sea ? patch_.Height(w.x(), w.y()) : 0.0;
+    draft = std::max(draft, h - (w.z() - 0.5 * model_.cube_size_m));
+  }
+  b.draft_m = draft;
+  b.air_force_n = last_forces_.air_drag_n;
+  b.water_force_n = last_forces_.water_drag_n;
+  b.shadowed_faces = last_forces_.shadowed_faces;
+  b.resets = resets_;
+  return b;
+}
+
+}  // namespace cox::physics

@@ -1,0 +1,92 @@
+#pragma once
+/// One boat as one rigid body (MobilizedBody::Free) on its own Simbody
+/// system, driven by a Force::Custom that sums the per-cube forces and the
+/// propeller thrust, integrated with a fixed-step semi-explicit Euler
+/// (one force evaluation per step: the per-cube sum is the cost, and an RK
+/// method would multiply it by 3-4 for no visible gain at 240 Hz).
+/// Each boat owns its system so boats can join and leave a running world;
+/// boats interact only through the wind shadow, computed by the World.
+
+#include <memory>
+#include <vector>
+
+#include "physics/boat_model.h"
+#include "physics/engine.h"
+#include "physics/hull_forces.h"
+#include "physics/world_types.h"
+#include "sea/gerstner.h"
+#include "sea/sea_patch.h"
+
+namespace SimTK {
+class MultibodySystem;
+class State;
+class Integrator;
+}  // namespace SimTK
+
+namespace cox::physics {
+
+/// What the World hands a boat for one step.
+struct StepEnvironment {
+  const sea::Sea* sea{nullptr};
+  Eigen::Vector3d wind_mps{0, 0, 0};   ///< at the boat, world
+  const uint8_t* shadow{nullptr};      ///< per-cube shadowed-face masks, or nullptr
+};
+
+class BoatBody {
+ public:
+  /// Throws boat::ConfigError for a bad boat.
+  BoatBody(BoatId id, const BoatDef& def, double dt_s, double start_time_s);
+  ~BoatBody();
+  BoatBody(const BoatBody&) = delete;
+  BoatBody& operator=(const BoatBody&) = delete;
+
+  /// Advances from the current time by one step dt under `env`.
+  /// Returns false if the state went bad (NaN, runaway); the caller resets.
+  bool Step(const StepEnvironment& env);
+
+  /// Floats level at `pose` at rest, engine idling, at time t.
+  void Reset(const Pose2& pose, double t, const sea::Sea& sea);
+
+  void SetControls(const Controls& c);
+  const Controls& controls() const { return controls_; }
+  BoatState State() const;
+  const BoatModel& model() const { return model_; }
+  const BoatDef& def() const { return def_; }
+  BoatId id() const { return id_; }
+  int resets() const { return resets_; }
+  void CountReset() { ++resets_; }
+
+  /// World pose of the CoM and rotation body -> world (for shadow casting).
+  Eigen::Vector3d ComWorld() const;
+  Eigen::Matrix3d Rotation() const;
+
+  /// Called by the force element inside Simbody's realisation.
+  void EvaluateForces(const SimTK::State& s, Eigen::Vector3d* force, Eigen::Vector3d* torque) const;
+
+ private:
+  void BuildSystem();
+  HullKinematics Kinematics(const SimTK::State& s) const;
+
+  BoatId id_;
+  BoatDef def_;
+  BoatModel model_;
+  double dt_;
+  Controls controls_{};
+  EngineState engine_{};
+  int resets_{0};
+
+  std::unique_ptr<SimTK::MultibodySystem> system_;
+  struct Simbody;                       // matter, forces, body, integrator
+  std::unique_ptr<Simbody> sb_;
+
+  // Inputs for the force element during a step (set by Step()).
+  mutable StepEnvironment env_{};
+  mutable sea::SeaPatch patch_;
+  mutable HullForces last_forces_{};
+  Eigen::Vector3d thrust_body_{0, 0, 0};
+
+  // Previous-step velocities for the accelerations reported in BoatState.
+  Eigen::Vector3d accel_{0, 0, 0}, ang_accel_b_{0, 0, 0};
+};
+
+}  // namespace cox::physics

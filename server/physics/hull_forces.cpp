@@ -1,0 +1,206 @@
+#include "physics/hull_forces.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "math/units.h"
+
+namespace cox::physics {
+namespace {
+
+inline double Clamp01(double v) { return v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v); }
+
+// exp(-x) for x >= 0 to ~1e-3 relative; the orbital-velocity depth decay does
+// not need more, and std::exp per wet cube costs as much as the rest of the loop.
+inline double ExpNeg(double x) {
+  if (x <= 0.0) return 1.0;
+  if (x > 8.0) return 0.0;
+  const double y = 1.0 + x * (1.0 + x * (0.5 + x * (1.0 / 6.0 + x * (1.0 / 24.0))));
+  return 1.0 / y;
+}
+
+// Per-boat constants the cube loop reads, in the body frame.
+struct Frame {
+  Eigen::Matrix3d R, Rt;
+  Eigen::Vector3d v_b, w_b, wind_b, up_b;
+};
+
+Frame MakeFrame(const HullKinematics& kin, const Eigen::Vector3d& wind) {
+  Frame f;
+  f.R = kin.rotation;
+  f.Rt = kin.rotation.transpose();
+  f.v_b = f.Rt * kin.velocity_mps;
+  f.w_b = f.Rt * kin.angular_velocity_radps;
+  f.wind_b = f.Rt * wind;
+  f.up_b = f.Rt.col(2);
+  return f;
+}
+
+// Face bit of the face whose outward normal is +axis (sign > 0) or -axis.
+inline uint8_t FaceBit(int axis, bool positive) {
+  return static_cast<uint8_t>(1u << (2 * axis + (positive ? 0 : 1)));
+}
+
+// Water drag on one wet cube, body frame (SPEC §1: normal-pressure laws).
+// Pressure acts along the cube's smoothed surface normal n on its facet area:
+// near-vertical facets (sides, bow, transom) take the quadratic law (u.n)^2,
+// near-horizontal ones (the bottom) |u|(u.n), the law that planes; a facet's
+// weights between the two are n_z^2 and 1 - n_z^2, and so is its coefficient
+// blend of the per-axis C (Table 2). A facet moving into the water takes the
+// full law, a horizontal one moving out a fraction of it (so heave settles).
+inline Eigen::Vector3d WaterDrag(const BoatModel& m, int i, const Eigen::Vector3d& u,
+                                 uint8_t exposed, double f, double area) {
+  const auto& c = m.config.water_drag_coeff;
+  const double q = 0.5 * m.hydro.water_density_kgpm3;
+  const double speed = u.norm();
+  if (m.hydro.literal_drag) {
+    // Seed 000 eq. 5-6 as printed: every wet exposed face drags along -u.
+    double sum = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const int faces = ((exposed & FaceBit(a, true)) ? 1 : 0) + ((exposed & FaceBit(a, false)) ? 1 : 0);
+      sum += c[a] * faces;
+    }
+    return -q * area * f * sum * speed * u;
+  }
+  const double a_facet = m.facet_area[i];
+  if (a_facet <= 0.0) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d n(m.nx[i], m.ny[i], m.nz[i]);
+  const double un = u.dot(n);
+  const double hz = n.z() * n.z();  // 1 for a horizontal facet, 0 for a vertical one
+  // Wetted share: a downward facet wets as soon as the cube touches the water,
+  // an upward one only when nearly under (quarter-cube bands keep it continuous).
+  const double wz = n.z() < 0.0 ? Clamp01(4.0 * f) : Clamp01(4.0 * f - 3.0);
+  const double wet = hz * wz + (1.0 - hz) * f;
+  const double coeff = c.x() * n.x() * n.x() + c.y() * n.y() * n.y() + c.z() * hz;
+  const double law = (hz * speed + (1.0 - hz) * std::fabs(un)) * un;
+  // Only near-horizontal facets pull when moving out of the water: a vertical
+  // trailing facet (the transom at speed) runs ventilated, with no suction.
+  const double lead = un > 0.0 ? 1.0 : m.hydro.trailing_face_factor * hz;
+  Eigen::Vector3d out = -q * a_facet * wet * coeff * lead * law * n;
+  if (m.hydro.skin_friction_coeff > 0.0) {
+    // Tangential skin friction on the wetted facet.
+    const Eigen::Vector3d ut = u - un * n;
+    out -= q * a_facet * wet * m.hydro.skin_friction_coeff * ut.norm() * ut;
+  }
+  return out;
+}
+
+// Air drag on the dry part of one cube, body frame: quadratic per face normal
+// (eq. 4), with the dry areas split at the water line. `wind` may have had
+// components zeroed by shadowing.
+inline Eigen::Vector3d AirDrag(const BoatModel& m, const Eigen::Vector3d& u, uint8_t exposed,
+                               double f, double area) {
+  const auto& c = m.config.air_drag_coeff;
+  const double q = 0.5 * m.hydro.air_density_kgpm3 * area;
+  Eigen::Vector3d out;
+  for (int a = 0; a < 2; ++a) {
+    const bool pos = u[a] > 0.0;
+    const double w = (exposed & FaceBit(a, pos)) ? (1.0 - f) : 0.0;
+    out[a] = -q * c[a] * w * u[a] * std::fabs(u[a]);
+  }
+  const bool up = u[2] > 0.0;
+  const double dry = up ? ((exposed & hull::kFacePosZ) ? 1.0 - Clamp01(4.0 * f - 3.0) : 0.0)
+                        : ((exposed & hull::kFaceNegZ) ? 1.0 - Clamp01(4.0 * f) : 0.0);
+  out[2] = -q * c[2] * dry * u[2] * std::fabs(u[2]);
+  return out;
+}
+
+// The cube loop, shared by the patch and the direct implementations.
+// SeaFn(x, y, &height, &velocity_world, &decay_k) samples the surface.
+template <class SeaFn>
+void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vector3d& wind,
+                const uint8_t* shadow, SeaFn&& sea, HullForces* out) {
+  const Frame fr = MakeFrame(kin, wind);
+  const double s = m.cube_size_m;
+  const double area = s * s;
+  const double rho_g_vol = m.hydro.water_density_kgpm3 * kGravity_mps2 * s * s * s;
+  const Eigen::Vector3d r0 = fr.R.row(0), r1 = fr.R.row(1), r2 = fr.R.row(2);
+
+  Eigen::Vector3d f_water(0, 0, 0), f_air(0, 0, 0), torque(0, 0, 0);
+  double buoy = 0.0;
+  int wet = 0, shadowed = 0;
+  for (int i = 0; i < m.cube_count; ++i) {
+    const Eigen::Vector3d p(m.px[i], m.py[i], m.pz[i]);
+    // World position of the cube centre and the surface there.
+    const double wx = kin.com_m.x() + r0.dot(p);
+    const double wy = kin.com_m.y() + r1.dot(p);
+    const double wz = kin.com_m.z() + r2.dot(p);
+    double h = 0.0, decay_k = 0.0;
+    Eigen::Vector3d vs_world;
+    sea(wx, wy, &h, &vs_world, &decay_k);
+    // Submerged fraction from the water line through the cube (eq. 2's V).
+    const double f = Clamp01((h - wz) / s + 0.5);
+    const Eigen::Vector3d vc = fr.v_b + fr.w_b.cross(p);
+    const uint8_t exposed = m.exposed[i];
+    Eigen::Vector3d fc(0, 0, 0);
+    if (f > 0.0) {
+      ++wet;
+      // Buoyancy at the centroid of the submerged part (eq. 2).
+      const double fb = rho_g_vol * f;
+      const Eigen::Vector3d centroid = p - fr.up_b * (0.5 * s * (1.0 - f));
+      buoy += fb;
+      torque += centroid.cross(fr.up_b * fb);
+      // Water drag against the swell particle velocity (eq. 5), decayed with depth.
+      const double depth = std::max(0.0, h - wz);
+      const Eigen::Vector3d vs_b = fr.Rt * vs_world * ExpNeg(decay_k * depth);
+      const Eigen::Vector3d fw = WaterDrag(m, i, vc - vs_b, exposed, f, area);
+      f_water += fw;
+      fc += fw;
+    }
+    if (f < 1.0) {
+      // Apparent wind (eq. 3); a shadowed face sees no wind, only its own motion.
+      Eigen::Vector3d wind_face = fr.wind_b;
+      if (shadow && shadow[i]) {
+        const uint8_t sm = shadow[i];
+        for (int a = 0; a < 3; ++a) {
+          // The face the wind blows onto along this axis faces against it.
+          if (sm & FaceBit(a, wind_face[a] < 0.0)) wind_face[a] = 0.0;
+        }
+        shadowed += __builtin_popcount(sm & exposed);
+      }
+      const Eigen::Vector3d fa = AirDrag(m, vc - wind_face, exposed, f, area);
+      f_air += fa;
+      fc += fa;
+    }
+    torque += p.cross(fc);
+  }
+
+  out->buoyancy_n = Eigen::Vector3d(0, 0, buoy);
+  out->water_drag_n = fr.R * f_water;
+  out->air_drag_n = fr.R * f_air;
+  // Weight of every cube and point mass acts at the CoM (eq. 1 summed exactly).
+  const Eigen::Vector3d weight(0, 0, -m.mass_kg * kGravity_mps2);
+  out->force_n = out->buoyancy_n + out->water_drag_n + out->air_drag_n + weight;
+  out->torque_nm = fr.R * torque;
+  out->submerged_volume_m3 = buoy / (m.hydro.water_density_kgpm3 * kGravity_mps2);
+  out->wet_cubes = wet;
+  out->shadowed_faces = shadowed;
+}
+
+}  // namespace
+
+void ComputeHullForces(const BoatModel& model, const HullKinematics& kin,
+                       const sea::SeaPatch& sea, const Eigen::Vector3d& wind_mps,
+                       const uint8_t* shadow, HullForces* out) {
+  const double k = sea.DecayWavenumber();
+  Accumulate(model, kin, wind_mps, shadow,
+             [&](double x, double y, double* h, Eigen::Vector3d* v, double* dk) {
+               sea.Lookup(x, y, h, v);
+               *dk = k;
+             },
+             out);
+}
+
+void ComputeHullForcesDirect(const BoatModel& model, const HullKinematics& kin,
+                             const sea::Sea& sea, double t, const Eigen::Vector3d& wind_mps,
+                             const uint8_t* shadow, HullForces* out) {
+  const double k = sea.PeakWavenumber();
+  Accumulate(model, kin, wind_mps, shadow,
+             [&](double x, double y, double* h, Eigen::Vector3d* v, double* dk) {
+               sea.SurfaceSample(x, y, t, h, v);
+               *dk = k;
+             },
+             out);
+}
+
+}  // namespace cox::physics

@@ -1,0 +1,22 @@
+#pragma once
+/// Tuning of the per-face force laws that seed 000 leaves open. SPEC §1's
+/// prototype notes explain each choice; docs/physics.md has the derivation.
+
+namespace cox::physics {
+
+struct HydroParams {
+  double water_density_kgpm3{1025.0};
+  double air_density_kgpm3{1.225};
+  /// Drag on a face that is moving OUT of the fluid, as a fraction of the law
+  /// for a leading face. Without it heave never settles (SPEC §1).
+  double trailing_face_factor{0.3};
+  /// Seed 000 eq. 4/6 taken literally (force along the apparent velocity on every
+  /// face) instead of the per-face normal laws; documented option, cannot plane.
+  bool literal_drag{false};
+  /// Tangential skin friction on wetted faces, ITTC-like C_f (0 disables).
+  double skin_friction_coeff{0.0};
+  /// The propeller is taken as ventilated (no thrust) this far above the surface.
+  double propeller_ventilation_m{0.05};
+};
+
+}  // namespace cox::physics

@@ -1,0 +1,183 @@
+#include "physics/world.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "physics/boat_body.h"
+#include "physics/traffic.h"
+#include "physics/wind_field.h"
+#include "physics/wind_shadow.h"
+
+namespace cox::physics {
+namespace {
+
+void CheckRate(double hz) {
+  if (!(std::isfinite(hz) && hz >= 30.0 && hz <= 5000.0)) {
+    throw std::invalid_argument("rate_hz: out of range, allowed 30..5000");
+  }
+}
+
+void CheckShadow(const ShadowParams& s) {
+  if (!(std::isfinite(s.reach_m) && s.reach_m > 0.0 && s.reach_m <= 5000.0)) {
+    throw std::invalid_argument("shadow.reach_m: out of range, allowed 0..5000");
+  }
+}
+
+// Wind shadows change as fast as boats move relative to each other, not as
+// fast as the hydrodynamics: 30 updates a second is plenty and keeps the
+// ray casting off most physics steps.
+constexpr double kShadowRate_hz = 30.0;
+
+}  // namespace
+
+World::World(const WorldParams& params) : params_(params) {
+  CheckRate(params.rate_hz);
+  CheckShadow(params.shadow);
+  dt_ = 1.0 / params.rate_hz;
+  shadow_interval_ = std::max(1, static_cast<int>(std::lround(params.rate_hz / kShadowRate_hz)));
+  sea_ = std::make_unique<sea::Sea>(params.sea);
+  wind_ = std::make_unique<WindField>(params.wind);
+  traffic_ = std::make_unique<TrafficSet>();
+}
+
+World::~World() = default;
+
+BoatId World::AddBoat(const BoatDef& def) {
+  const BoatId id = next_boat_++;
+  auto body = std::make_unique<BoatBody>(id, def, dt_, time_s_);
+  body->Reset(def.spawn, time_s_, *sea_);
+  boats_[id] = std::move(body);
+  shadows_[id].assign(boats_[id]->model().cube_count, 0);
+  events_.push_back({WorldEvent::Kind::kBoatAdded, time_s_, id, "boat '" + def.name + "' added"});
+  return id;
+}
+
+bool World::RemoveBoat(BoatId id) {
+  if (boats_.erase(id) == 0) return false;
+  shadows_.erase(id);
+  events_.push_back({WorldEvent::Kind::kBoatRemoved, time_s_, id, "boat removed"});
+  return true;
+}
+
+bool World::ResetBoat(BoatId id) {
+  auto it = boats_.find(id);
+  if (it == boats_.end()) return false;
+  it->second->Reset(it->second->def().spawn, time_s_, *sea_);
+  return true;
+}
+
+bool World::ResetBoat(BoatId id, const Pose2& pose) {
+  auto it = boats_.find(id);
+  if (it == boats_.end()) return false;
+  it->second->Reset(pose, time_s_, *sea_);
+  return true;
+}
+
+bool World::SetControls(BoatId id, const Controls& c) {
+  auto it = boats_.find(id);
+  if (it == boats_.end()) return false;
+  it->second->SetControls(c);
+  return true;
+}
+
+void World::SetSea(const sea::SeaParams& p) {
+  auto next = std::make_unique<sea::Sea>(p);  // throws before anything changes
+  sea_ = std::move(next);
+  params_.sea = p;
+}
+
+void World::SetWind(const WindParams& w) {
+  auto next = std::make_unique<WindField>(w);
+  wind_ = std::move(next);
+  params_.wind = w;
+}
+
+void World::SetShadow(const ShadowParams& s) {
+  CheckShadow(s);
+  params_.shadow = s;
+  if (!s.enabled) {
+    for (auto& [id, m] : shadows_) std::fill(m.begin(), m.end(), 0);
+  }
+}
+
+TrafficId World::AddTraffic(const TrafficDef& def) { return traffic_->Add(def); }
+bool World::RemoveTraffic(TrafficId id) { return traffic_->Remove(id); }
+bool World::MoveTraffic(TrafficId id, const TrafficDef& def) { return traffic_->Replace(id, def); }
+
+Eigen::Vector3d World::WindAt(const Eigen::Vector3d& p) const { return wind_->At(p, time_s_); }
+
+void World::ComputeShadows() {
+  // Every ship as a box: boats from their hulls, traffic from its def.
+  std::vector<Occluder> occ;
+  occ.reserve(boats_.size() + 8);
+  int index = 0;
+  std::map<BoatId, int> owner;
+  for (const auto& [id, b] : boats_) {
+    owner[id] = index;
+    occ.push_back(BoatOccluder(b->model(), b->ComWorld(), b->Rotation(), index++));
+  }
+  for (const auto& t : traffic_->States()) {
+    Occluder o;
+    o.center_m = Eigen::Vector3d(t.pose.x_m, t.pose.y_m, 0.5 * t.height_m);
+    o.rotation = Eigen::AngleAxisd((90.0 - t.pose.heading_deg) * M_PI / 180.0,
+                                   Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    o.half_m = Eigen::Vector3d(0.5 * t.length_m, 0.5 * t.beam_m, 0.5 * t.height_m);
+    o.radius_m = o.half_m.norm();
+    occ.push_back(o);
+  }
+  const Eigen::Vector3d dir = wind_->Direction();
+  for (auto& [id, b] : boats_) {
+    ComputeShadowMask(b->model(), b->ComWorld(), b->Rotation(), owner[id], occ, dir,
+                      params_.shadow.reach_m, 0.0, &shadows_[id]);
+  }
+}
+
+void World::Step() {
+  const bool shadowing = params_.shadow.enabled && boats_.size() + (traffic_->empty() ? 0 : 1) > 1;
+  if (shadowing && steps_ % shadow_interval_ == 0) ComputeShadows();
+  for (auto& [id, b] : boats_) {
+    StepEnvironment env;
+    env.sea = sea_.get();
+    env.wind_mps = wind_->At(b->ComWorld(), time_s_);
+    env.shadow = shadowing ? shadows_[id].data() : nullptr;
+    if (!b->Step(env)) {
+      // Numerical trouble is contained: this boat goes back to its spawn.
+      b->CountReset();
+      b->Reset(b->def().spawn, time_s_ + dt_, *sea_);
+      events_.push_back({WorldEvent::Kind::kBoatReset, time_s_ + dt_, id,
+                         "boat '" + b->def().name + "' reset: state went non-finite or ran away"});
+    }
+  }
+  traffic_->Advance(dt_);
+  ++steps_;
+  time_s_ = static_cast<double>(steps_) * dt_;
+}
+
+void World::StepFor(double seconds) {
+  const double end = time_s_ + seconds - 0.5 * dt_;
+  while (time_s_ < end) Step();
+}
+
+std::vector<BoatState> World::Boats() const {
+  std::vector<BoatState> out;
+  out.reserve(boats_.size());
+  for (const auto& [id, b] : boats_) out.push_back(b->State());
+  return out;
+}
+
+BoatState World::Boat(BoatId id) const {
+  auto it = boats_.find(id);
+  if (it == boats_.end()) throw std::out_of_range("no boat " + std::to_string(id));
+  return it->second->State();
+}
+
+std::vector<TrafficState> World::Traffic() const { return traffic_->States(); }
+
+std::vector<WorldEvent> World::TakeEvents() {
+  std::vector<WorldEvent> out;
+  out.swap(events_);
+  return out;
+}
+
+}  // namespace cox::physics
