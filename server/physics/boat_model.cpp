@@ -23,7 +23,7 @@ void ComputeFacets(const hull::VoxelHull& hull, BoatModel* m) {
   occupied.reserve(hull.cubes.size() * 2);
   for (const auto& c : hull.cubes) occupied.insert(CellKey(c.ix, c.iy, c.iz));
   const double area = hull.cube_size_m * hull.cube_size_m;
-  constexpr int kR = 2;
+  const int kR = std::max(2, static_cast<int>(std::lround(0.3 / hull.cube_size_m)));
   const size_t n = hull.cubes.size();
   m->nx.assign(n, 0.0);
   m->ny.assign(n, 0.0);

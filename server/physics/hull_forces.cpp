@@ -49,7 +49,7 @@ inline uint8_t FaceBit(int axis, bool positive) {
 // blend of the per-axis C (Table 2). A facet moving into the water takes the
 // full law, a horizontal one moving out a fraction of it (so heave settles).
 inline Eigen::Vector3d WaterDrag(const BoatModel& m, int i, const Eigen::Vector3d& u,
-                                 uint8_t exposed, double f, double area) {
+                                 uint8_t exposed, double f, double wet, double area) {
   const auto& c = m.config.water_drag_coeff;
   const double q = 0.5 * m.hydro.water_density_kgpm3;
   const double speed = u.norm();
@@ -67,10 +67,6 @@ inline Eigen::Vector3d WaterDrag(const BoatModel& m, int i, const Eigen::Vector3
   const Eigen::Vector3d n(m.nx[i], m.ny[i], m.nz[i]);
   const double un = u.dot(n);
   const double hz = n.z() * n.z();  // 1 for a horizontal facet, 0 for a vertical one
-  // Wetted share: a downward facet wets as soon as the cube touches the water,
-  // an upward one only when nearly under (quarter-cube bands keep it continuous).
-  const double wz = n.z() < 0.0 ? Clamp01(4.0 * f) : Clamp01(4.0 * f - 3.0);
-  const double wet = hz * wz + (1.0 - hz) * f;
   const double coeff = c.x() * n.x() * n.x() + c.y() * n.y() * n.y() + c.z() * hz;
   const double law = (hz * speed + (1.0 - hz) * std::fabs(un)) * un;
   // Only near-horizontal facets pull when moving out of the water: a vertical
@@ -132,9 +128,23 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
     const double f = Clamp01((h - wz) / s + 0.5);
     const Eigen::Vector3d vc = fr.v_b + fr.w_b.cross(p);
     const uint8_t exposed = m.exposed[i];
+    // Wetted share of the facet from where the facet itself lies, not the
+    // cube centre: the plane of the staircase it stands for sits s/2 * max|n_a|
+    // out from the centre, and spans +-e vertically (at least s/8 so a
+    // horizontal facet wets smoothly). This keeps the wetted bottom area, and
+    // so the planing lift, the same whatever the cube size.
+    double wet_facet = 0.0;
+    if (m.facet_area[i] > 0.0) {
+      const Eigen::Vector3d n(m.nx[i], m.ny[i], m.nz[i]);
+      const double d = 0.5 * s * n.cwiseAbs().maxCoeff();
+      const double nzw = fr.up_b.dot(n);
+      const double zf = wz + d * nzw;
+      const double e = std::max(0.125 * s, 0.5 * s * std::sqrt(std::max(0.0, 1.0 - nzw * nzw)));
+      wet_facet = Clamp01((h - zf) / (2.0 * e) + 0.5);
+    }
     Eigen::Vector3d fc(0, 0, 0);
-    if (f > 0.0) {
-      ++wet;
+    if (f > 0.0 || wet_facet > 0.0) {
+      if (f > 0.0) ++wet;
       // Buoyancy at the centroid of the submerged part (eq. 2).
       const double fb = rho_g_vol * f;
       const Eigen::Vector3d centroid = p - fr.up_b * (0.5 * s * (1.0 - f));
@@ -143,7 +153,7 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
       // Water drag against the swell particle velocity (eq. 5), decayed with depth.
       const double depth = std::max(0.0, h - wz);
       const Eigen::Vector3d vs_b = fr.Rt * vs_world * ExpNeg(decay_k * depth);
-      const Eigen::Vector3d fw = WaterDrag(m, i, vc - vs_b, exposed, f, area);
+      const Eigen::Vector3d fw = WaterDrag(m, i, vc - vs_b, exposed, f, wet_facet, area);
       f_water += fw;
       fc += fw;
     }

@@ -111,11 +111,11 @@ double SteadySpeed(const ManoeuvreOptions& opt, double throttle, double start_kn
 }
 
 // Throttle that holds `target_kn` in steady running: bisection on the steady
-// speed, which rises monotonically with throttle on the plane. 9 halvings of
-// [0.05, 1] resolve 0.002 throttle, well inside the 0.5 kn band.
+// speed, which rises monotonically with throttle on the plane. 7 halvings of
+// [0.05, 1] resolve 0.007 throttle (about 0.2 kn), inside the 0.5 kn band.
 double ThrottleFor(const ManoeuvreOptions& opt, double target_kn) {
   double lo = 0.05, hi = 1.0;
-  for (int it = 0; it < 9; ++it) {
+  for (int it = 0; it < 7; ++it) {
     const double mid = 0.5 * (lo + hi);
     (SteadySpeed(opt, mid, target_kn + 1.0, 25.0) < target_kn ? lo : hi) = mid;
   }

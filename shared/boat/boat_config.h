@@ -76,8 +76,8 @@ struct PropellerConfig {
   double wake_fraction{0.05};       ///< V_a = (1 - w) * V
   double reverse_efficiency{0.6};   ///< thrust factor when running astern
   double thrust_scale{1.0};         ///< calibration factor on thrust
-  PiecewiseLinear kt{{{0.0, 0.50}, {0.4, 0.42}, {0.8, 0.30}, {1.2, 0.13}, {1.45, 0.0}}};
-  PiecewiseLinear kq{{{0.0, 0.085}, {0.4, 0.075}, {0.8, 0.058}, {1.2, 0.035}, {1.6, 0.0}}};
+  PiecewiseLinear kt{{{0.0, 0.55}, {0.4, 0.48}, {0.8, 0.38}, {1.2, 0.22}, {1.6, 0.0}}};
+  PiecewiseLinear kq{{{0.0, 0.090}, {0.4, 0.082}, {0.8, 0.068}, {1.2, 0.045}, {1.7, 0.0}}};
 };
 
 struct BoatConfig {
