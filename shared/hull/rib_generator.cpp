@@ -109,9 +109,8 @@ RibShape ShapeFor(const RibDef& d) {
   if (!(d.deadrise_deg >= 0.0 && d.deadrise_deg <= 45.0)) {
     throw HullError("rib.deadrise_deg: must be between 0 and 45 (got " + Num(d.deadrise_deg) + ")");
   }
-  if (!(d.tube_aft_m >= 0.0 && d.tube_aft_m <= 0.2 * d.length_m)) {
-    throw HullError("rib.tube_aft_m: must be between 0 and a fifth of the length (got " +
-                    Num(d.tube_aft_m) + ")");
+  if (!(d.tube_aft_m >= 0.0 && d.tube_aft_m <= 1.0)) {
+    throw HullError("rib.tube_aft_m: must be between 0 and 1 m (got " + Num(d.tube_aft_m) + ")");
   }
   if (!(d.tube_diameter_m < 0.5 * d.beam_m)) {
     throw HullError("rib.tube_diameter_m: must be less than half the beam (got " +
@@ -126,6 +125,10 @@ RibShape ShapeFor(const RibDef& d) {
   s.x_taper = s.x_stem - s.taper_len;
   s.x_flat = kFlatFraction * d.length_m - d.tube_aft_m;
   s.tube_x_aft = -d.tube_aft_m + s.radius;
+  if (!(d.length_m >= d.beam_m)) {
+    throw HullError("rib.length_m: must be at least the beam (got " + Num(d.length_m) +
+                    " for a beam of " + Num(d.beam_m) + ")");
+  }
   if (!(s.x_taper > std::max(0.0, s.tube_x_aft) && s.x_flat > 0.0 && s.x_flat < s.x_stem)) {
     throw HullError("rib.length_m: " + Num(d.length_m) + " m is too short for tubes of " +
                     Num(d.tube_diameter_m) + " m running " + Num(d.tube_aft_m) + " m aft");
