@@ -19,6 +19,8 @@ constexpr size_t kChunk = 32;
 // Height tolerance of the fast inversion (m) and its pass cap (see Height()).
 constexpr double kHeightTol_m = 1e-3;
 constexpr int kMaxIter = 8;
+// Velocity tolerance of the fast inversion (m/s): 1 mm/s, far below any drag that matters.
+constexpr double kVelocityTol_mps = 1e-3;
 
 // Nautical FROM direction (deg, clockwise from north) -> propagation unit
 // vector in the world frame (x east, y north): a wave from north runs to -y.
@@ -84,9 +86,11 @@ Sea::Sea(const SeaParams& params) : params_(params) {
   }
   // Polished-height error bound (Taylor remainders of z(x0) and of the Newton
   // step): 0.5 |step|^2 [sum A k^2 + sum A k * sum Q A k^2 / (1 - S)].
-  double ak = 0.0, qak2 = 0.0;
+  double ak = 0.0, qak2 = 0.0, awk = 0.0, awk2 = 0.0;
   for (const WaveComponent& c : waves_) {
     ak += c.amplitude_m * c.wavenumber;
+    awk += c.amplitude_m * c.omega * c.wavenumber;
+    awk2 += c.amplitude_m * c.omega * c.wavenumber * c.wavenumber;
     qak2 += c.q * c.amplitude_m * c.wavenumber * c.wavenumber;
     kx_.push_back(c.wavenumber * c.dir_x);
     ky_.push_back(c.wavenumber * c.dir_y);
@@ -94,6 +98,8 @@ Sea::Sea(const SeaParams& params) : params_(params) {
     ph_.push_back(c.phase_rad);
   }
   polish_c_ = s < 1.0 ? std::min(1e12, 0.5 * (ak2 + ak * qak2 / (1.0 - s))) : 1e12;
+  // Same bound for the orbital velocity (v = sum A omega (...), one more omega per term).
+  polish_cv_ = s < 1.0 ? std::min(1e12, 0.5 * (awk2 + awk * qak2 / (1.0 - s))) : 1e12;
   // Trochoid crest curvature A k^2 / (1 - Qk A)^2, summed pessimistically.
   curvature_ = waves_.empty() ? 0.0 : (s < 1.0 ? ak2 / ((1.0 - s) * (1.0 - s)) : kInf);
   min_lambda_m_ = k_max > 0.0 ? 2.0 * kPi / k_max : kInf;
@@ -196,8 +202,11 @@ Sea::Solve Sea::Invert(double x, double y, double t, double tol_m, int max_iter,
       }
     }
     const double step2 = sx * sx + sy * sy;
-    const bool done = polish ? (newton && polish_c_ * step2 <= tol_m) || r2 <= 1e-18
-                             : r2 <= tol_m * tol_m;
+    bool done = polish ? (newton && polish_c_ * step2 <= tol_m) || r2 <= 1e-18
+                       : r2 <= tol_m * tol_m;
+    if constexpr (kVelocity) {
+      done = done && (polish_cv_ * step2 <= kVelocityTol_mps || r2 <= 1e-18);
+    }
     if (done || it + 1 >= max_iter) {
       // Polish: first-order Newton update of the height (and velocity), so the
       // error is O(step^2) instead of slope * |r|.
@@ -249,10 +258,10 @@ Eigen::Vector3d Sea::VelocityAt(double x0, double y0, double t, double depth_m) 
 
 Eigen::Vector3d Sea::ParticleVelocity(const Eigen::Vector3d& p, double t) const {
   if (terms_.empty()) return Current();
-  const Solve s = Invert<true>(p.x(), p.y(), t, kHeightTol_m, kMaxIter, true);
+  const Solve s = Invert<false>(p.x(), p.y(), t, kHeightTol_m, kMaxIter, true);
   // Depth below the local surface; above the surface the surface value holds.
+  // One exact pass at the polished rest point keeps v(z) continuous at z = eta.
   const double depth = std::min(0.0, p.z() - s.z);
-  if (depth == 0.0) return Eigen::Vector3d(s.vx, s.vy, s.vz) + Current();
   return VelocityAt(s.x0, s.y0, t, depth) + Current();
 }
 

@@ -104,6 +104,7 @@ class Sea {
   std::vector<Term> terms_;
   std::vector<double> kx_, ky_, om_, ph_;  // SoA copies for the vectorised phase/sincos loop
   double polish_c_{0.0};                   // polished-height error <= polish_c_ |step|^2 (1/m)
+  double polish_cv_{0.0};                  // same for the velocity (1/(m s))
   double steepness_{0.0};
   double curvature_{0.0};
   double peak_k_{0.0};

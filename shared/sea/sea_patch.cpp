@@ -86,9 +86,9 @@ double SeaPatch::Height(double x, double y) const {
   Locate(x, x0_, inv_h_, nx_, &i, &fx);
   Locate(y, y0_, inv_h_, ny_, &j, &fy);
   const size_t k = static_cast<size_t>(j) * nx_ + i;
-  const double a = z_[k] + fx * (z_[k + 1] - z_[k]);
-  const double b = z_[k + nx_] + fx * (z_[k + nx_ + 1] - z_[k + nx_]);
-  return a + fy * (b - a);
+  // Same weights and order as Lookup(), so both give identical heights.
+  const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+  return w00 * z_[k] + w10 * z_[k + 1] + w01 * z_[k + nx_] + w11 * z_[k + nx_ + 1];
 }
 
 void SeaPatch::Lookup(double x, double y, double* height_m, Eigen::Vector3d* velocity_mps) const {

@@ -55,7 +55,13 @@ double PiersonMoskowitzDensity(double omega, double hs_m, double tp_s) {
 }
 
 double JonswapDensity(double omega, double hs_m, double tp_s, double gamma) {
-  return JonswapNorm(gamma) * JonswapShape(omega, hs_m, tp_s, gamma);
+  // C(gamma) costs 4000 evaluations: remember the last one (per thread).
+  thread_local double last_gamma = -1.0, last_norm = 0.0;
+  if (gamma != last_gamma) {
+    last_norm = JonswapNorm(gamma);
+    last_gamma = gamma;
+  }
+  return last_norm * JonswapShape(omega, hs_m, tp_s, gamma);
 }
 
 std::vector<WaveComponent> DiscretiseSeaState(const SeaStateDef& def, double hs_m, double tp_s) {
