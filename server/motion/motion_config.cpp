@@ -208,6 +208,13 @@ MotionConfig ReadPlatform(Reader r) {
   return c;
 }
 
+// Radians to degrees for the file; a value within 1e-9 deg of a whole
+// micro-degree is snapped to it so 30 deg prints as 30, not 29.999999999999996.
+double Deg(double rad) {
+  const double d = rad / kDegToRad, r = std::round(d * 1e6) / 1e6;
+  return std::abs(d - r) < 1e-9 ? r : d;
+}
+
 json HighPassJson(const HighPassParams& h) {
   return {{"zeta", h.zeta}, {"wn_radps", h.wn_radps}, {"wb_radps", h.wb_radps}};
 }
@@ -218,7 +225,7 @@ std::vector<MotionConfig> ParseMotionConfigs(const std::string& text, const std:
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e99999
     throw ConfigError(file, "(json)", e.what());
   }
   std::vector<MotionConfig> out;
@@ -257,7 +264,6 @@ MotionConfig LoadMotionConfig(const std::string& path) {
 }
 
 json ToJson(const MotionConfig& c) {
-  constexpr double kRadToDeg = 1.0 / kDegToRad;
   const WashoutParams& w = c.washout;
   json scale, thp, rhp, exc;
   for (int i = 0; i < 3; ++i) {
@@ -267,7 +273,7 @@ json ToJson(const MotionConfig& c) {
     rhp[kRot[i]] = HighPassJson(w.rotational_hp[i]);
   }
   for (int i = 0; i < kNumAxes; ++i) {
-    exc[kExcursionKeys[i]] = c.limits.excursion[i] * (i < 3 ? 1.0 : kRadToDeg);
+    exc[kExcursionKeys[i]] = i < 3 ? c.limits.excursion[i] : Deg(c.limits.excursion[i]);
   }
   const StewartGeometry& g = c.geometry;
   return {
@@ -276,21 +282,21 @@ json ToJson(const MotionConfig& c) {
       {"washout",
        {{"scale", scale},
         {"specific_force_limit_mps2", w.force_limit_mps2},
-        {"angular_rate_limit_degps", w.rate_limit_radps * kRadToDeg},
+        {"angular_rate_limit_degps", Deg(w.rate_limit_radps)},
         {"gravity_mps2", w.gravity_mps2},
         {"translational_hp", thp},
         {"tilt",
          {{"enabled", w.tilt.enabled},
           {"zeta", w.tilt.zeta},
           {"wn_radps", w.tilt.wn_radps},
-          {"rate_limit_degps", w.tilt.rate_limit_radps * kRadToDeg},
-          {"limit_deg", w.tilt.limit_rad * kRadToDeg}}},
+          {"rate_limit_degps", Deg(w.tilt.rate_limit_radps)},
+          {"limit_deg", Deg(w.tilt.limit_rad)}}},
         {"rotational_hp", rhp}}},
       {"geometry",
        {{"base_radius_m", g.base_radius_m},
         {"platform_radius_m", g.platform_radius_m},
-        {"base_half_angle_deg", g.base_half_angle_rad * kRadToDeg},
-        {"platform_half_angle_deg", g.platform_half_angle_rad * kRadToDeg},
+        {"base_half_angle_deg", Deg(g.base_half_angle_rad)},
+        {"platform_half_angle_deg", Deg(g.platform_half_angle_rad)},
         {"neutral_height_m", g.neutral_height_m},
         {"min_length_m", g.min_length_m},
         {"max_length_m", g.max_length_m}}},
@@ -298,10 +304,10 @@ json ToJson(const MotionConfig& c) {
        {{"excursion", exc},
         {"velocity",
          {{"linear_mps", c.limits.linear_velocity_mps},
-          {"angular_degps", c.limits.angular_velocity_radps * kRadToDeg}}},
+          {"angular_degps", Deg(c.limits.angular_velocity_radps)}}},
         {"acceleration",
          {{"linear_mps2", c.limits.linear_acceleration_mps2},
-          {"angular_degps2", c.limits.angular_acceleration_radps2 * kRadToDeg}}}}},
+          {"angular_degps2", Deg(c.limits.angular_acceleration_radps2)}}}}},
       {"udp",
        {{"enabled", c.udp.enabled},
         {"host", c.udp.host},

@@ -1,5 +1,6 @@
 #include "motion/motion_cueing.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -10,9 +11,9 @@ std::string FlagNames(uint32_t flags) {
   static const char* const kNames[] = {"input_invalid", "input_clipped", "tilt_rate",
                                        "tilt_limit",    "excursion",     "workspace",
                                        "velocity",      "acceleration",  "washout_reset",
-                                       "stroke_step"};
+                                       "stroke_brake",  "stroke_step"};
   std::string out;
-  for (int i = 0; i < 10; ++i) {
+  for (int i = 0; i < 11; ++i) {
     if (flags & (1u << i)) {
       if (!out.empty()) out += '|';
       out += kNames[i];
@@ -53,8 +54,32 @@ PlatformCommand MotionCueing::Step(const WashoutInput& in, double dt_s, MotionCu
   const Vector6d prev_pose = lim.pose, prev_vel = lim.velocity;
   cmd.flags |= LimitStep(limits_, fitted, dt_s, lim);
 
-  // The stroke region is not convex in rotation, so a step between two poses
-  // that fit can (rarely) leave it: shorten that step to the part that fits.
+  // Stroke: keep a way to stop inside it. If braking every axis at its limit
+  // from the new pose and velocity would leave the stroke, blend the velocity
+  // toward full braking (which the previous step guaranteed to stop inside)
+  // until it does. Both ends respect the acceleration limits, so the blend does.
+  if (!StopsInsideStroke(platform_, limits_, lim.pose, lim.velocity, dt_s)) {
+    const Vector6d v_lim = lim.velocity;
+    Vector6d v_brake;
+    for (int i = 0; i < kNumAxes; ++i) {
+      const double dv = std::min(std::abs(prev_vel[i]), AxisAccelerationLimit(limits_, i) * dt_s);
+      v_brake[i] = prev_vel[i] - std::copysign(dv, prev_vel[i]);
+    }
+    // Why 12 halvings: the blend is then within 1/4096 of the step's velocity
+    // change of the fastest safe one; each halving costs one stopping check.
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < 12; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      const Vector6d v = v_brake + mid * (v_lim - v_brake);
+      (StopsInsideStroke(platform_, limits_, prev_pose + v * dt_s, v, dt_s) ? lo : hi) = mid;
+    }
+    lim.velocity = v_brake + lo * (v_lim - v_brake);
+    lim.pose = prev_pose + lim.velocity * dt_s;
+    ClampToExcursion(limits_, lim.pose);  // rounding only: both velocities brake for the box
+    cmd.flags |= kFlagStrokeBrake;
+  }
+
+  // Backstop for the invariant above (never expected): shorten the step to the part that fits.
   ActuatorLengths lengths = platform_.InverseKinematics(FromVector(lim.pose));
   if (!platform_.Fits(lengths)) {
     const Vector6d step = lim.pose - prev_pose;

@@ -86,6 +86,40 @@ double BrakingSpeed(double distance, double accel, double dt_s) {
   return (m + f) * accel * dt_s;
 }
 
+bool StopsInsideStroke(const StewartPlatform& platform, const PlatformLimits& l,
+                       const Vector6d& pose, const Vector6d& velocity, double dt_s) {
+  const StewartGeometry& g = platform.geometry();
+  const ActuatorLengths len = platform.InverseKinematics(FromVector(pose));
+  if (!platform.Fits(len)) return false;
+  double margin = 1e300;
+  for (double v : len) margin = std::min({margin, v - g.min_length_m, g.max_length_m - v});
+
+  // Stopping distance per axis is at most v^2 / (2 a) (+ v dt for the step in
+  // progress); a joint at radius r moves at most |translation| + r * |rotation|.
+  Eigen::Vector3d trans;
+  double rot = 0.0;
+  int steps = 0;
+  for (int i = 0; i < kNumAxes; ++i) {
+    const double a = AxisAccelerationLimit(l, i), v = std::abs(velocity[i]);
+    const double d = v * v / (2.0 * a) + v * dt_s;
+    if (i < 3) trans[i] = d; else rot += d;
+    steps = std::max(steps, static_cast<int>(std::ceil(v / (a * dt_s))));
+  }
+  if (trans.norm() + g.platform_radius_m * rot < margin) return true;
+
+  // Near an end: simulate the stop step by step.
+  Vector6d p = pose, v = velocity;
+  for (int k = 0; k < steps; ++k) {
+    for (int i = 0; i < kNumAxes; ++i) {
+      const double dv = std::min(std::abs(v[i]), AxisAccelerationLimit(l, i) * dt_s);
+      v[i] -= std::copysign(dv, v[i]);
+    }
+    p += v * dt_s;
+    if (!platform.Fits(FromVector(p))) return false;
+  }
+  return true;
+}
+
 uint32_t LimitStep(const PlatformLimits& l, const Vector6d& target, double dt_s, LimiterState& s) {
   uint32_t flags = 0;
   for (int i = 0; i < kNumAxes; ++i) {

@@ -6,7 +6,8 @@
 ///    six lengths fit the actuator stroke (bisection);
 ///  - LimitStep: a per-axis velocity and acceleration limiter that follows the
 ///    target exactly when it can, brakes so it never leaves the excursion box,
-///    and so never jumps, whatever the target does.
+///    and so never jumps, whatever the target does;
+///  - StopsInsideStroke: the check MotionCueing uses to brake before the stroke ends.
 
 #include <array>
 #include <cstdint>
@@ -54,6 +55,14 @@ double FitToStroke(const StewartPlatform& platform, const Vector6d& pose, Vector
 /// discrete (not the continuous sqrt(2 a d)) curve is what makes the
 /// excursion box hold exactly.
 double BrakingSpeed(double distance, double accel, double dt_s);
+
+/// True when braking every axis at its acceleration limit from (pose,
+/// velocity), in steps of dt, keeps every pose on the way inside the stroke
+/// (the pose itself included). Cheap when far from the stroke ends: a bound
+/// on how far the legs can still move (translation distance plus platform
+/// radius times rotation) settles it without simulating the stop.
+bool StopsInsideStroke(const StewartPlatform& platform, const PlatformLimits& l,
+                       const Vector6d& pose, const Vector6d& velocity, double dt_s);
 
 /// Commanded pose and velocity carried from step to step.
 struct LimiterState {

@@ -19,7 +19,8 @@ enum SaturationFlag : uint32_t {
   kFlagVelocity = 1u << 6,       ///< commanded pose held back by a velocity limit
   kFlagAcceleration = 1u << 7,   ///< commanded pose held back by an acceleration limit
   kFlagWashoutReset = 1u << 8,   ///< washout state went non-finite and was reset
-  kFlagStrokeStep = 1u << 9,     ///< the rate-limited pose did not fit the stroke; the step was shortened
+  kFlagStrokeBrake = 1u << 9,    ///< slowed so that braking at the limits still stops inside the stroke
+  kFlagStrokeStep = 1u << 10,    ///< backstop (should never show): a step was shortened to fit the stroke
 };
 
 /// "tilt_rate|excursion" style list of the set flags ("none" when empty).
