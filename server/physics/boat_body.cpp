@@ -46,9 +46,12 @@ class HullForceElement : public SimTK::Force::Custom::Implementation {
   SimTK::MobilizedBodyIndex body_;
 };
 
-// Runaway limits: far beyond anything a 6-40 m craft does, well short of overflow.
-constexpr double kMaxSpeed_mps = 120.0;
-constexpr double kMaxRate_radps = 30.0;
+// Runaway limits: far beyond anything a 6-40 m craft does (the fastest
+// offshore racers touch 50 m/s; no hull leaves the water at 20 m/s upward),
+// so crossing one means the numbers went bad, not that the boat is fast.
+constexpr double kMaxSpeed_mps = 60.0;
+constexpr double kMaxClimb_mps = 20.0;
+constexpr double kMaxRate_radps = 20.0;
 constexpr double kMaxHeight_m = 200.0;
 
 }  // namespace
@@ -187,6 +190,7 @@ bool BoatBody::Step(const StepEnvironment& env) {
   const bool finite = k1.com_m.allFinite() && k1.velocity_mps.allFinite() &&
                       k1.angular_velocity_radps.allFinite() && std::isfinite(engine_.omega_revps);
   return finite && k1.velocity_mps.norm() < kMaxSpeed_mps &&
+         std::fabs(k1.velocity_mps.z()) < kMaxClimb_mps &&
          k1.angular_velocity_radps.norm() < kMaxRate_radps && std::fabs(k1.com_m.z()) < kMaxHeight_m;
 }
 
