@@ -103,7 +103,11 @@ BoatConfig DefaultBoatConfig();
 /// Parses a boat from JSON; missing fields keep their defaults, present fields
 /// are validated. Throws ConfigError(source, field, reason).
 BoatConfig ParseBoatConfig(const nlohmann::json& j, const std::string& source);
-/// Loads and parses a boat file (JSON). Throws ConfigError.
+/// Parses boat JSON text (a file's contents, a message). Throws ConfigError,
+/// field "<json>" for text that is not JSON.
+BoatConfig ParseBoatConfigText(const std::string& text, const std::string& source);
+/// Loads and parses a boat file (JSON). Throws ConfigError (field "<file>"
+/// when it cannot be read). The result's `source` is `path`.
 BoatConfig LoadBoatConfig(const std::string& path);
 /// Serialises every field (round-trips through ParseBoatConfig).
 nlohmann::json BoatConfigToJson(const BoatConfig& c);

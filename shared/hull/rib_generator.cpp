@@ -200,6 +200,13 @@ VoxelHull MakeRib(const RibDef& def) {
   // as the cube size changes (the sloped bottom averages out by itself).
   GridSpec grid;
   grid.cube_size_m = cs;
+  // Refuse absurd sizes before any of them is turned into an int.
+  if (def.length_m * def.beam_m * (def.hull_depth_m + def.tube_diameter_m + 1.0) >
+      8.0 * kMaxCubes * def.cube_size_m * def.cube_size_m * def.cube_size_m) {
+    throw HullError("rib.cube_size_m: " + Num(cs) + " m cubes on a " + Num(def.length_m) + " x " +
+                    Num(def.beam_m) + " m RIB are more than " + std::to_string(kMaxCubes) +
+                    " cubes (use larger cubes)");
+  }
   const int aft_cells = static_cast<int>(std::ceil(def.tube_aft_m / cs - 1e-9));
   const double top = std::max({shape.TubeZ(shape.x_stem) + shape.radius,
                                shape.console_z + kConsoleHeight_m, shape.rise + shape.sole});

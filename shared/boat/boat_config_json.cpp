@@ -1,0 +1,246 @@
+/// Boat files: JSON <-> BoatConfig. Keys, units and defaults: docs/boat-config.md.
+/// Missing keys keep DefaultBoatConfig()'s value; unknown keys are an error at
+/// every level, so a typo never silently falls back to a default.
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "boat/boat_config.h"
+#include "boat/json_fields.h"
+
+namespace cox::boat {
+namespace {
+
+using nlohmann::json;
+
+// Enum spellings in boat files.
+constexpr const char* kHullKinds[] = {"rib", "box", "mesh"};
+constexpr const char* kModes[] = {"open_water", "literal"};
+
+void ParseRib(const JsonObject& o, hull::RibDef& d) {
+  o.AllowOnly({"length_m", "beam_m", "tube_diameter_m", "deadrise_deg", "hull_depth_m",
+               "sole_height_m", "tube_height_m", "tube_aft_m", "bottom_thickness_m",
+               "rigid_density_kgpm3", "inflatable_density_kgpm3"});
+  o.Number("length_m", d.length_m, Rule::kPositive);
+  o.Number("beam_m", d.beam_m, Rule::kPositive);
+  o.Number("tube_diameter_m", d.tube_diameter_m, Rule::kPositive);
+  o.Number("deadrise_deg", d.deadrise_deg, Rule::kNonNegative);
+  o.Number("hull_depth_m", d.hull_depth_m, Rule::kPositive);
+  o.Number("sole_height_m", d.sole_height_m, Rule::kPositive);
+  o.Number("tube_height_m", d.tube_height_m, Rule::kPositive);
+  o.Number("tube_aft_m", d.tube_aft_m, Rule::kNonNegative);
+  o.Number("bottom_thickness_m", d.bottom_thickness_m, Rule::kPositive);
+  o.Number("rigid_density_kgpm3", d.rigid_density_kgpm3, Rule::kPositive);
+  o.Number("inflatable_density_kgpm3", d.inflatable_density_kgpm3, Rule::kPositive);
+}
+
+void ParseBox(const JsonObject& o, hull::BoxDef& d) {
+  o.AllowOnly({"length_m", "beam_m", "height_m", "density_kgpm3"});
+  o.Number("length_m", d.length_m, Rule::kPositive);
+  o.Number("beam_m", d.beam_m, Rule::kPositive);
+  o.Number("height_m", d.height_m, Rule::kPositive);
+  o.Number("density_kgpm3", d.density_kgpm3, Rule::kPositive);
+}
+
+void ParseMesh(const JsonObject& o, hull::MeshVoxelDef& d) {
+  o.AllowOnly({"path", "scale", "density_kgpm3"});
+  o.String("path", d.path);  // required only when the kind is "mesh"
+  o.Number("scale", d.scale, Rule::kPositive);
+  o.Number("density_kgpm3", d.density_kgpm3, Rule::kPositive);
+}
+
+/// The string at key must be one of `names`; returns its index.
+template <size_t N>
+int Enum(const JsonObject& o, const char* key, const char* const (&names)[N], int current) {
+  if (!o.Has(key)) return current;
+  std::string s;
+  o.String(key, s);
+  std::string list;
+  for (size_t i = 0; i < N; ++i) {
+    if (s == names[i]) return int(i);
+    list += std::string(i ? ", " : "") + "\"" + names[i] + "\"";
+  }
+  o.Fail(o.Field(key), "unknown value \"" + s + "\"; one of " + list);
+}
+
+void ParseHull(const JsonObject& o, HullConfig& h) {
+  o.AllowOnly({"kind", "cube_size_m", "rib", "box", "mesh"});
+  h.kind = HullKind(Enum(o, "kind", kHullKinds, int(h.kind)));
+  o.Number("cube_size_m", h.cube_size_m, Rule::kCubeSize);
+  if (o.Has("rib")) ParseRib(o.Child("rib"), h.rib);
+  if (o.Has("box")) ParseBox(o.Child("box"), h.box);
+  if (o.Has("mesh")) ParseMesh(o.Child("mesh"), h.mesh);
+  // One cube size for whichever kind is built.
+  h.rib.cube_size_m = h.box.cube_size_m = h.mesh.cube_size_m = h.cube_size_m;
+  if (h.kind == HullKind::kMesh && h.mesh.path.empty()) {
+    o.Fail(o.Field("mesh") + ".path", "a mesh hull needs the mesh file (relative to the boat file)");
+  }
+}
+
+std::vector<PointMass> ParsePointMasses(const json& v, const std::string& field,
+                                        const std::string& file) {
+  if (!v.is_array()) throw ConfigError(file, field, std::string("must be an array, not ") + v.type_name());
+  std::vector<PointMass> out;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const JsonObject o(v[i], field + "[" + std::to_string(i) + "]", file);
+    o.AllowOnly({"name", "mass_kg", "position_m"});
+    PointMass p;
+    p.name = "mass " + std::to_string(i);
+    o.String("name", p.name);
+    if (!o.Has("mass_kg")) o.Fail(o.Field("mass_kg"), "required");
+    if (!o.Has("position_m")) o.Fail(o.Field("position_m"), "required");
+    o.Number("mass_kg", p.mass_kg, Rule::kNonNegative);
+    o.Vector3("position_m", p.position_m);
+    out.push_back(p);
+  }
+  return out;
+}
+
+void ParseEngine(const JsonObject& o, EngineConfig& e) {
+  o.AllowOnly({"torque_curve", "k1_nm", "k2", "k3", "inertia", "idle_rpm", "max_rpm",
+               "helix_efficiency", "differential_ratio", "advance_ratio_coeff", "steering_x",
+               "steering_y"});
+  o.Curve("torque_curve", e.torque_curve, Rule::kNonNegative);
+  o.Number("k1_nm", e.k1_nm, Rule::kNonNegative);
+  o.Number("k2", e.k2, Rule::kNonNegative);
+  o.Number("k3", e.k3, Rule::kNonNegative);
+  o.Number("inertia", e.inertia, Rule::kPositive);
+  o.Number("idle_rpm", e.idle_rpm, Rule::kPositive);
+  o.Number("max_rpm", e.max_rpm, Rule::kPositive);
+  if (!(e.max_rpm > e.idle_rpm)) {
+    o.Fail(o.Field("max_rpm"), "must be above idle_rpm (" + std::to_string(e.idle_rpm) + ")");
+  }
+  o.Curve("helix_efficiency", e.helix_efficiency, Rule::kNonNegative);
+  o.Number("differential_ratio", e.differential_ratio, Rule::kPositive);
+  o.Number("advance_ratio_coeff", e.advance_ratio_coeff, Rule::kNonNegative);
+  o.Curve("steering_x", e.steering_x);
+  o.Curve("steering_y", e.steering_y);
+}
+
+void ParsePropeller(const JsonObject& o, PropellerConfig& p) {
+  o.AllowOnly({"mode", "diameter_m", "gear_ratio", "wake_fraction", "reverse_efficiency",
+               "thrust_scale", "kt", "kq"});
+  p.mode = PropulsionMode(Enum(o, "mode", kModes, int(p.mode)));
+  o.Number("diameter_m", p.diameter_m, Rule::kPositive);
+  o.Number("gear_ratio", p.gear_ratio, Rule::kPositive);
+  o.Number("wake_fraction", p.wake_fraction, Rule::kBelowOne);
+  o.Number("reverse_efficiency", p.reverse_efficiency, Rule::kUnit);
+  o.Number("thrust_scale", p.thrust_scale, Rule::kPositive);
+  o.Curve("kt", p.kt);
+  o.Curve("kq", p.kq);
+}
+
+json CurveJson(const PiecewiseLinear& c) {
+  json a = json::array();
+  for (const auto& [x, y] : c.points()) a.push_back({x, y});
+  return a;
+}
+
+json VecJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+BoatConfig ParseBoatConfig(const json& j, const std::string& source) {
+  BoatConfig c = DefaultBoatConfig();
+  c.source = source;
+  const JsonObject o(j, "", source);
+  o.AllowOnly({"name", "hull", "point_masses", "engine", "propeller", "air_drag_coeff",
+               "water_drag_coeff", "helix_point_m", "propeller_depth_m", "helm_point_m"});
+  o.String("name", c.name);
+  if (o.Has("hull")) ParseHull(o.Child("hull"), c.hull);
+  if (o.Has("point_masses")) {
+    c.point_masses = ParsePointMasses(o.Raw("point_masses"), "point_masses", source);
+  }
+  if (o.Has("engine")) ParseEngine(o.Child("engine"), c.engine);
+  if (o.Has("propeller")) ParsePropeller(o.Child("propeller"), c.propeller);
+  o.Vector3("air_drag_coeff", c.air_drag_coeff, Rule::kNonNegative);
+  o.Vector3("water_drag_coeff", c.water_drag_coeff, Rule::kNonNegative);
+  o.Vector3("helix_point_m", c.helix_point_m);
+  o.Number("propeller_depth_m", c.propeller_depth_m, Rule::kNonNegative);
+  o.Vector3("helm_point_m", c.helm_point_m);
+  return c;
+}
+
+BoatConfig ParseBoatConfigText(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw ConfigError(source, "<json>", std::string("not valid JSON: ") + e.what());
+  }
+  return ParseBoatConfig(j, source);
+}
+
+BoatConfig LoadBoatConfig(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, "<file>", std::string("cannot open: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ConfigError(path, "<file>", "read error");
+  BoatConfig c = ParseBoatConfigText(text.str(), path);
+  // A mesh is looked for beside the boat file: say so now, not at spawn time.
+  if (c.hull.kind == HullKind::kMesh) {
+    namespace fs = std::filesystem;
+    fs::path mesh(c.hull.mesh.path);
+    if (mesh.is_relative()) mesh = fs::path(path).parent_path() / mesh;
+    std::error_code ec;
+    if (!fs::is_regular_file(mesh, ec)) {
+      throw ConfigError(path, "hull.mesh.path",
+                        "no such file: " + mesh.lexically_normal().string() +
+                            " (paths are relative to the boat file's folder)");
+    }
+  }
+  return c;
+}
+
+json BoatConfigToJson(const BoatConfig& c) {
+  const hull::RibDef& r = c.hull.rib;
+  json hull = {
+      {"kind", kHullKinds[int(c.hull.kind)]},
+      {"cube_size_m", c.hull.cube_size_m},
+      {"rib",
+       {{"length_m", r.length_m}, {"beam_m", r.beam_m}, {"tube_diameter_m", r.tube_diameter_m},
+        {"deadrise_deg", r.deadrise_deg}, {"hull_depth_m", r.hull_depth_m},
+        {"sole_height_m", r.sole_height_m}, {"tube_height_m", r.tube_height_m},
+        {"tube_aft_m", r.tube_aft_m}, {"bottom_thickness_m", r.bottom_thickness_m},
+        {"rigid_density_kgpm3", r.rigid_density_kgpm3},
+        {"inflatable_density_kgpm3", r.inflatable_density_kgpm3}}},
+      {"box",
+       {{"length_m", c.hull.box.length_m}, {"beam_m", c.hull.box.beam_m},
+        {"height_m", c.hull.box.height_m}, {"density_kgpm3", c.hull.box.density_kgpm3}}},
+  };
+  hull["mesh"] = {{"path", c.hull.mesh.path}, {"scale", c.hull.mesh.scale},
+                  {"density_kgpm3", c.hull.mesh.density_kgpm3}};
+  json masses = json::array();
+  for (const PointMass& p : c.point_masses) {
+    masses.push_back({{"name", p.name}, {"mass_kg", p.mass_kg}, {"position_m", VecJson(p.position_m)}});
+  }
+  const EngineConfig& e = c.engine;
+  const PropellerConfig& p = c.propeller;
+  return {
+      {"name", c.name},
+      {"hull", hull},
+      {"point_masses", masses},
+      {"engine",
+       {{"torque_curve", CurveJson(e.torque_curve)}, {"k1_nm", e.k1_nm}, {"k2", e.k2},
+        {"k3", e.k3}, {"inertia", e.inertia}, {"idle_rpm", e.idle_rpm}, {"max_rpm", e.max_rpm},
+        {"helix_efficiency", CurveJson(e.helix_efficiency)},
+        {"differential_ratio", e.differential_ratio},
+        {"advance_ratio_coeff", e.advance_ratio_coeff}, {"steering_x", CurveJson(e.steering_x)},
+        {"steering_y", CurveJson(e.steering_y)}}},
+      {"propeller",
+       {{"mode", kModes[int(p.mode)]}, {"diameter_m", p.diameter_m}, {"gear_ratio", p.gear_ratio},
+        {"wake_fraction", p.wake_fraction}, {"reverse_efficiency", p.reverse_efficiency},
+        {"thrust_scale", p.thrust_scale}, {"kt", CurveJson(p.kt)}, {"kq", CurveJson(p.kq)}}},
+      {"air_drag_coeff", VecJson(c.air_drag_coeff)},
+      {"water_drag_coeff", VecJson(c.water_drag_coeff)},
+      {"helix_point_m", VecJson(c.helix_point_m)},
+      {"propeller_depth_m", c.propeller_depth_m},
+      {"helm_point_m", VecJson(c.helm_point_m)},
+  };
+}
+
+}  // namespace cox::boat
