@@ -29,7 +29,9 @@ struct Cube {
   int ix{0}, iy{0}, iz{0};            ///< integer grid cell (centre = origin + (i + 0.5) * size)
 };
 
-/// Thrown by generators and the voxeliser with a message naming what and why.
+/// Thrown by generators and the voxeliser. The message starts with the def
+/// field at fault, "rib.beam_m: must be ...", "mesh.path: FILE: not closed ...",
+/// so the boat loader can report it as field "hull.rib.beam_m".
 class HullError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -47,7 +49,8 @@ struct VoxelHull {
   Eigen::Matrix3d InertiaAboutCom() const;
   Eigen::Vector3d MinCorner() const;       ///< bounding box, hull frame
   Eigen::Vector3d MaxCorner() const;
-  /// Index of the cube containing hull-frame point p, or -1.
+  /// Index of the cube containing hull-frame point p, or -1. A linear scan:
+  /// for load time (helix cube), not per physics step.
   int CubeAt(const Eigen::Vector3d& p) const;
   /// Number of exposed faces over all cubes.
   int ExposedFaceCount() const;
@@ -58,11 +61,10 @@ struct VoxelHull {
 void ComputeExposedFaces(VoxelHull& hull);
 
 /// Parametric RIB: a rigid V-bottom hull (deadrise, bow rocker, beam tapering
-/// to the bow) from the keel to deck level, with inflatable tubes along both
-/// sides and round the bow.
-/// Shape in docs/boat-config.md: the rigid hull is solid from the V-bottom up
-/// to the cockpit sole and hollow above it (the cockpit) except for a console
-/// block; the tubes are circular, centred over the chines, joined round the bow.
+/// to the bow) with inflatable tubes along both sides and round the bow.
+/// The rigid hull is solid from the V-bottom up to the cockpit sole and hollow
+/// above it (the cockpit) except for a console block; the tubes are circular,
+/// centred over the chines. Shape and defaults: docs/boat-config.md.
 struct RibDef {
   double length_m{6.2};             ///< overall, tube ends to tube nose
   double beam_m{2.5};               ///< overall beam including tubes
@@ -77,7 +79,9 @@ struct RibDef {
   double tube_height_m{0.45};       ///< keel to the tubes' centre at the transom
   double tube_aft_m{0.3};           ///< how far the tubes run aft of the transom
 };
-/// Throws HullError for non-positive or inconsistent dimensions (names the field).
+/// Left/right symmetric; cube densities are scaled a few per cent so the mass
+/// is the shape's at any cube size. Throws HullError for non-positive or
+/// inconsistent dimensions (names the field), or more than 2,000,000 cubes.
 VoxelHull MakeRib(const RibDef& def);
 /// Where MakeRib puts the console: centre of its aft face at sole level
 /// (hull frame), for placing the driver. Throws HullError like MakeRib.
@@ -88,7 +92,8 @@ struct BoxDef {
   double cube_size_m{0.1};
   double density_kgpm3{500.0};
 };
-/// A solid box with x in [0, L], y in [-B/2, B/2], z in [0, H]. Throws HullError.
+/// A solid box with x in [0, L], y in [-B/2, B/2], z in [0, H], each side
+/// rounded to whole cubes. Throws HullError.
 VoxelHull MakeBox(const BoxDef& def);
 
 struct MeshVoxelDef {
@@ -97,10 +102,12 @@ struct MeshVoxelDef {
   double scale{1.0};                ///< mesh units -> metres
   double density_kgpm3{500.0};
 };
-/// Voxelises a closed mesh (cell centres inside by ray parity), placing the
-/// result so x = 0 is the aftmost point, y = 0 the centre, z = 0 the lowest point.
+/// Voxelises a closed mesh: cells more than half inside, measured by ray parity
+/// along z (nine jittered rays per column), become cubes; densities are scaled
+/// so the mass is the mesh's at any cube size. The result is placed so x = 0 is
+/// the aftmost point, y = 0 the centre, z = 0 the lowest point.
 /// Throws HullError naming the file and why (unreadable, no triangles,
-/// not closed / no interior, too many cubes for the cube size).
+/// not closed, nothing inside, more than 2,000,000 cubes).
 VoxelHull VoxeliseMesh(const MeshVoxelDef& def);
 
 }  // namespace cox::hull

@@ -4,6 +4,7 @@
 /// engine and steering function in this form).
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -14,9 +15,15 @@ namespace cox {
 class PiecewiseLinear {
  public:
   PiecewiseLinear() = default;
-  /// Throws std::invalid_argument if points is empty or x is not strictly increasing.
+  /// Throws std::invalid_argument if points is empty, not finite, or x is not
+  /// strictly increasing.
   explicit PiecewiseLinear(std::vector<std::pair<double, double>> points) : pts_(std::move(points)) {
     if (pts_.empty()) throw std::invalid_argument("curve has no points");
+    for (size_t i = 0; i < pts_.size(); ++i) {
+      if (!std::isfinite(pts_[i].first) || !std::isfinite(pts_[i].second)) {
+        throw std::invalid_argument("curve point " + std::to_string(i) + " is not finite");
+      }
+    }
     for (size_t i = 1; i < pts_.size(); ++i) {
       if (!(pts_[i].first > pts_[i - 1].first)) {
         throw std::invalid_argument("curve x values must be strictly increasing (point " +
@@ -25,8 +32,10 @@ class PiecewiseLinear {
     }
   }
 
+  /// NaN in, NaN out (a NaN would otherwise send the search past the end).
   double operator()(double x) const {
     if (pts_.empty()) return 0.0;
+    if (std::isnan(x)) return x;
     if (x <= pts_.front().first) return pts_.front().second;
     if (x >= pts_.back().first) return pts_.back().second;
     auto it = std::upper_bound(pts_.begin(), pts_.end(), x,
