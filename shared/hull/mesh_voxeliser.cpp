@@ -168,6 +168,46 @@ GridSpec PlaceMesh(std::vector<Triangle>& tris, const MeshVoxelDef& def) {
   return g;
 }
 
+/// Counts of rays that met the mesh, and of those with an odd number of crossings.
+struct RayStats {
+  long rays{0}, odd{0};
+};
+
+/// Fills `fill` with each cell's inside share of height in column (i, j),
+/// averaged over the rays that voted; returns how many voted (0: no verdict).
+int ColumnFill(const std::vector<Triangle>& tris, const std::vector<int>& candidates,
+               const GridSpec& g, int i, int j, std::vector<double>& fill, RayStats& stats) {
+  const double s = g.cube_size_m;
+  std::fill(fill.begin(), fill.end(), 0.0);
+  std::vector<double> hits;
+  int voters = 0;
+  for (const auto& at : RayOffsets()) {
+    const double x = g.origin_m.x() + (i + at[0]) * s;
+    const double y = g.origin_m.y() + (j + at[1]) * s;
+    hits.clear();
+    double z = 0.0;
+    for (int t : candidates) {
+      if (CrossZ(tris[size_t(t)], x, y, &z)) hits.push_back(z);
+    }
+    if (hits.empty()) {
+      ++voters;  // a ray that misses the mesh says "outside" all the way up
+      continue;
+    }
+    ++stats.rays;
+    if (hits.size() % 2 != 0) {
+      ++stats.odd;  // grazed an edge, or went through a hole: no vote
+      continue;
+    }
+    ++voters;
+    std::sort(hits.begin(), hits.end());
+    AddInsideLengths(hits, g, fill);
+  }
+  if (voters > 0) {
+    for (double& f : fill) f /= voters;
+  }
+  return voters;
+}
+
 }  // namespace
 
 VoxelHull VoxeliseMesh(const MeshVoxelDef& def) {
@@ -184,42 +224,16 @@ VoxelHull VoxeliseMesh(const MeshVoxelDef& def) {
   VoxelHull hull;
   hull.cube_size_m = s;
   hull.grid_origin_m = g.origin_m;
-  long rays = 0, odd_rays = 0;
-  double inside_cells = 0.0;  // sampled mesh volume in cubes
+  RayStats stats;
+  double inside_cells = 0.0;  // sampled mesh volume, in cubes
   std::vector<double> fill(size_t(g.nz));
-  std::vector<double> hits;
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       const std::vector<int>& candidates = bins.At(i, j);
-      if (candidates.empty()) continue;
-      std::fill(fill.begin(), fill.end(), 0.0);
-      int good_rays = 0;
-      for (const auto& at : RayOffsets()) {
-        const double x = g.origin_m.x() + (i + at[0]) * s;
-        const double y = g.origin_m.y() + (j + at[1]) * s;
-        hits.clear();
-        double z = 0.0;
-        for (int t : candidates) {
-          if (CrossZ(tris[size_t(t)], x, y, &z)) hits.push_back(z);
-        }
-        if (hits.empty()) {
-          ++good_rays;  // a ray that misses the mesh says "outside" everywhere
-          continue;
-        }
-        ++rays;
-        if (hits.size() % 2 != 0) {
-          ++odd_rays;  // grazed an edge or went through a hole: no vote
-          continue;
-        }
-        ++good_rays;
-        std::sort(hits.begin(), hits.end());
-        AddInsideLengths(hits, g, fill);
-      }
-      if (good_rays == 0) continue;
+      if (candidates.empty() || ColumnFill(tris, candidates, g, i, j, fill, stats) == 0) continue;
       for (int k = 0; k < g.nz; ++k) {
-        const double f = fill[size_t(k)] / good_rays;
-        inside_cells += f;
-        if (f <= 0.5) continue;  // keep cells more than half inside
+        inside_cells += fill[size_t(k)];
+        if (fill[size_t(k)] <= 0.5) continue;  // keep cells more than half inside
         Cube c;
         c.ix = i;
         c.iy = j;
@@ -228,22 +242,22 @@ VoxelHull VoxeliseMesh(const MeshVoxelDef& def) {
         c.density_kgpm3 = def.density_kgpm3;
         hull.cubes.push_back(c);
       }
+      if (long(hull.cubes.size()) > kMaxCubes) {
+        throw HullError(Prefix(def) + "more than " + std::to_string(kMaxCubes) +
+                        " cubes at cube_size_m " + Num(s) + " (use larger cubes or check scale)");
+      }
     }
   }
 
   // An open surface gives odd crossing counts and a nonsense interior.
-  if (rays > 0 && double(odd_rays) > kMaxOddRayShare * double(rays)) {
-    throw HullError(Prefix(def) + "is not closed: " + std::to_string(odd_rays) + " of " +
-                    std::to_string(rays) +
+  if (stats.rays > 0 && double(stats.odd) > kMaxOddRayShare * double(stats.rays)) {
+    throw HullError(Prefix(def) + "is not closed: " + std::to_string(stats.odd) + " of " +
+                    std::to_string(stats.rays) +
                     " vertical rays cross its surface an odd number of times (holes or open edges)");
   }
   if (hull.cubes.empty()) {
     throw HullError(Prefix(def) + "nothing inside at cube_size_m " + Num(s) +
                     " (is the mesh closed? is it smaller than a cube? check scale)");
-  }
-  if (long(hull.cubes.size()) > kMaxCubes) {
-    throw HullError(Prefix(def) + std::to_string(hull.cubes.size()) + " cubes at cube_size_m " +
-                    Num(s) + ", more than " + std::to_string(kMaxCubes) + " (use larger cubes)");
   }
   // Same mass at every cube size: the density carries the cubes' volume error.
   const double factor = inside_cells / double(hull.cubes.size());

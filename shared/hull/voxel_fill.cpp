@@ -58,6 +58,62 @@ int SubsamplesFor(long cells) {
   return cells <= kSupersampleLimit ? 3 : 1;
 }
 
+namespace {
+
+/// Grid coordinates -> hull frame. y is measured from the grid's middle so
+/// that the cells of a grid centred on y = 0 mirror exactly, bit for bit
+/// (origin + f * s would round differently on the two sides).
+struct GridPoints {
+  const GridSpec& g;
+  double mid_y;
+  explicit GridPoints(const GridSpec& grid)
+      : g(grid), mid_y(grid.origin_m.y() + 0.5 * grid.ny * grid.cube_size_m) {}
+  Eigen::Vector3d At(double fx, double fy, double fz) const {
+    const double s = g.cube_size_m;
+    return {g.origin_m.x() + fx * s, mid_y + (fy - 0.5 * g.ny) * s, g.origin_m.z() + fz * s};
+  }
+};
+
+/// Counts the samples of each material in every cell of z column (i, j).
+/// Offsets are symmetric about the cell centre, so a mirror-symmetric shape
+/// gives a mirror-symmetric hull.
+void SampleColumn(const GridPoints& pts, int sub, const Classifier& classify, int i, int j,
+                  std::vector<CellFill>& column) {
+  for (size_t k = 0; k < column.size(); ++k) {
+    CellFill& f = column[k];
+    f = {};
+    for (int c = 0; c < sub; ++c) {
+      for (int b = 0; b < sub; ++b) {
+        for (int a = 0; a < sub; ++a) {
+          const Sample sm = classify(
+              pts.At(i + (a + 0.5) / sub, j + (b + 0.5) / sub, double(k) + (c + 0.5) / sub));
+          f.rigid += sm == Sample::kRigid;
+          f.inflatable += sm == Sample::kInflatable;
+        }
+      }
+    }
+  }
+}
+
+/// The cells of one sampled column that become cubes.
+void KeepColumn(const std::vector<CellFill>& column, int total, std::vector<int>& keep) {
+  keep.clear();
+  int fullest = 0, column_samples = 0;
+  const auto n = [&](int k) { return column[size_t(k)].rigid + column[size_t(k)].inflatable; };
+  for (int k = 0; k < int(column.size()); ++k) {
+    column_samples += n(k);
+    if (n(k) > n(fullest)) fullest = k;
+    if (2 * n(k) > total) keep.push_back(k);  // more than half full
+  }
+  // A thin sloping skin can leave every cell of a column under half full and
+  // open a slot through the bottom. If the column holds at least half a cube
+  // of material, keep its fullest cell (this adds volume; ConserveMass keeps
+  // the mass right).
+  if (keep.empty() && 2 * column_samples >= total) keep.push_back(fullest);
+}
+
+}  // namespace
+
 VoxelHull FillGrid(const GridSpec& grid, int sub, const Classifier& classify,
                    const FillDensities& densities, const std::string& what, bool conserve_mass) {
   const long cells = static_cast<long>(grid.nx) * grid.ny * grid.nz;
@@ -65,84 +121,49 @@ VoxelHull FillGrid(const GridSpec& grid, int sub, const Classifier& classify,
     throw HullError(what + ": nothing to voxelise (empty grid)");
   }
   if (cells > 8 * kMaxCubes) {
-    throw HullError(what + ": cube_size_m " + Num(grid.cube_size_m) +
-                    " gives a grid of " + std::to_string(cells) +
-                    " cells, too many (use larger cubes)");
+    throw HullError(what + ": cube_size_m " + Num(grid.cube_size_m) + " gives a grid of " +
+                    std::to_string(cells) + " cells, too many (use larger cubes)");
   }
   if (sub < 1 || sub % 2 == 0) sub = 1;
+  const int total = sub * sub * sub;
+  const GridPoints pts(grid);
 
   VoxelHull hull;
   hull.cube_size_m = grid.cube_size_m;
   hull.grid_origin_m = grid.origin_m;
-  const double s = grid.cube_size_m;
-  const int total = sub * sub * sub;
-  // y is measured from the grid's middle so that the cells of a grid centred
-  // on y = 0 mirror exactly, bit for bit (origin + f * s would round unevenly).
-  const double mid_y = grid.origin_m.y() + 0.5 * grid.ny * s;
-  const auto at = [&](double fx, double fy, double fz) {
-    return Eigen::Vector3d(grid.origin_m.x() + fx * s, mid_y + (fy - 0.5 * grid.ny) * s,
-                           grid.origin_m.z() + fz * s);
-  };
-  const auto add = [&](int i, int j, int k, const CellFill& f) {
-    Cube cube;
-    cube.ix = i;
-    cube.iy = j;
-    cube.iz = k;
-    cube.center_m = at(i + 0.5, j + 0.5, k + 0.5);
-    cube.material = f.rigid >= f.inflatable ? Material::kRigid : Material::kInflatable;
-    cube.density_kgpm3 = cube.material == Material::kRigid ? densities.rigid_kgpm3
-                                                            : densities.inflatable_kgpm3;
-    hull.cubes.push_back(cube);
-  };
-
-  std::vector<CellFill> column(grid.nz);
+  std::vector<CellFill> column(size_t(grid.nz));
+  std::vector<int> keep;
   CellFill shape_samples;  // all samples inside the shape, kept or not
   for (int j = 0; j < grid.ny; ++j) {
     for (int i = 0; i < grid.nx; ++i) {
-      // Count the samples of each material in every cell of this z column.
-      // Offsets are symmetric about the cell centre, so a mirror-symmetric
-      // shape gives a mirror-symmetric hull.
-      for (int k = 0; k < grid.nz; ++k) {
-        CellFill& f = column[k];
-        f = {};
-        for (int c = 0; c < sub; ++c) {
-          for (int b = 0; b < sub; ++b) {
-            for (int a = 0; a < sub; ++a) {
-              const Sample sm = classify(at(i + (a + 0.5) / sub, j + (b + 0.5) / sub,
-                                            k + (c + 0.5) / sub));
-              f.rigid += sm == Sample::kRigid;
-              f.inflatable += sm == Sample::kInflatable;
-            }
-          }
-        }
+      SampleColumn(pts, sub, classify, i, j, column);
+      for (const CellFill& f : column) {
+        shape_samples.rigid += f.rigid;
+        shape_samples.inflatable += f.inflatable;
       }
-      // Keep the cells more than half full.
-      int kept = 0, fullest = 0, column_samples = 0;
-      for (int k = 0; k < grid.nz; ++k) {
-        const int n = column[k].rigid + column[k].inflatable;
-        column_samples += n;
-        shape_samples.rigid += column[k].rigid;
-        shape_samples.inflatable += column[k].inflatable;
-        if (n > column[fullest].rigid + column[fullest].inflatable) fullest = k;
-        if (2 * n > total) {
-          add(i, j, k, column[k]);
-          ++kept;
-        }
+      KeepColumn(column, total, keep);
+      for (int k : keep) {
+        const CellFill& f = column[size_t(k)];
+        Cube cube;
+        cube.ix = i;
+        cube.iy = j;
+        cube.iz = k;
+        cube.center_m = pts.At(i + 0.5, j + 0.5, k + 0.5);
+        cube.material = f.rigid >= f.inflatable ? Material::kRigid : Material::kInflatable;
+        cube.density_kgpm3 = cube.material == Material::kRigid ? densities.rigid_kgpm3
+                                                                : densities.inflatable_kgpm3;
+        hull.cubes.push_back(cube);
       }
-      // A thin sloping skin can leave every cell of a column under half full
-      // and open a slot through the bottom; if the column holds at least half
-      // a cube of material, keep its fullest cell (about volume-neutral).
-      if (kept == 0 && 2 * column_samples >= total) add(i, j, fullest, column[fullest]);
     }
-  }
-  if (static_cast<long>(hull.cubes.size()) > kMaxCubes) {
-    throw HullError(what + ": " + std::to_string(hull.cubes.size()) + " cubes at cube_size_m " +
-                    Num(s) + ", more than " + std::to_string(kMaxCubes) +
-                    " (use larger cubes)");
+    // Stop early rather than fill memory with a hull that will be refused.
+    if (static_cast<long>(hull.cubes.size()) > kMaxCubes) {
+      throw HullError(what + ": more than " + std::to_string(kMaxCubes) + " cubes at cube_size_m " +
+                      Num(grid.cube_size_m) + " (use larger cubes)");
+    }
   }
   if (hull.cubes.empty()) {
     throw HullError(what + ": no cube is more than half inside at cube_size_m " +
-                    Num(s) + " (cubes larger than the shape?)");
+                    Num(grid.cube_size_m) + " (cubes larger than the shape?)");
   }
   if (conserve_mass) ConserveMass(hull, shape_samples, total);
   ComputeExposedFaces(hull);
