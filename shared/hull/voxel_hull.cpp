@@ -2,6 +2,7 @@
 
 #include "hull/voxel_hull.h"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -11,14 +12,30 @@
 namespace cox::hull {
 namespace {
 
-/// Packs a grid cell into one 64-bit key: 21 bits per axis, offset so that
-/// cells from -2^20 to 2^20-1 map uniquely (far more than any hull needs).
-uint64_t CellKey(int ix, int iy, int iz) {
-  constexpr int64_t kOffset = int64_t{1} << 20;
-  constexpr uint64_t kMask = (uint64_t{1} << 21) - 1;
-  const auto pack = [&](int v) { return static_cast<uint64_t>(v + kOffset) & kMask; };
-  return pack(ix) | (pack(iy) << 21) | (pack(iz) << 42);
-}
+/// Maps grid cells (and their neighbours, one cell beyond the hull's index
+/// range) to distinct 64-bit keys: a linear index into the padded range.
+struct CellKeys {
+  int64_t min_x{0}, min_y{0}, min_z{0}, nx{1}, ny{1};
+  explicit CellKeys(const std::vector<Cube>& cubes) {
+    if (cubes.empty()) return;
+    int64_t max_x = cubes[0].ix, max_y = cubes[0].iy;
+    min_x = max_x;
+    min_y = max_y;
+    min_z = cubes[0].iz;
+    for (const Cube& c : cubes) {
+      min_x = std::min<int64_t>(min_x, c.ix);
+      max_x = std::max<int64_t>(max_x, c.ix);
+      min_y = std::min<int64_t>(min_y, c.iy);
+      max_y = std::max<int64_t>(max_y, c.iy);
+      min_z = std::min<int64_t>(min_z, c.iz);
+    }
+    nx = max_x - min_x + 3;
+    ny = max_y - min_y + 3;
+  }
+  uint64_t operator()(int64_t ix, int64_t iy, int64_t iz) const {
+    return static_cast<uint64_t>(((iz - min_z + 1) * ny + (iy - min_y + 1)) * nx + (ix - min_x + 1));
+  }
+};
 
 /// Face bit, its neighbour's grid offset, in Face order.
 struct FaceNeighbour {
@@ -108,13 +125,16 @@ int VoxelHull::ExposedFaceCount() const {
 
 void ComputeExposedFaces(VoxelHull& hull) {
   // Occupied cells, then one lookup per face.
+  const CellKeys key(hull.cubes);
   std::unordered_set<uint64_t> occupied;
   occupied.reserve(hull.cubes.size() * 2);
-  for (const Cube& c : hull.cubes) occupied.insert(CellKey(c.ix, c.iy, c.iz));
+  for (const Cube& c : hull.cubes) occupied.insert(key(c.ix, c.iy, c.iz));
   for (Cube& c : hull.cubes) {
     uint8_t mask = 0;
     for (const FaceNeighbour& f : kNeighbours) {
-      if (!occupied.contains(CellKey(c.ix + f.dx, c.iy + f.dy, c.iz + f.dz))) mask |= f.bit;
+      if (!occupied.contains(key(int64_t{c.ix} + f.dx, int64_t{c.iy} + f.dy, int64_t{c.iz} + f.dz))) {
+        mask |= f.bit;
+      }
     }
     c.exposed = mask;
   }

@@ -124,6 +124,22 @@ TEST(VoxelHull, ExposedFacesFollowEditsToTheCubeList) {
   EXPECT_EQ(hull.ExposedFaceCount(), 54 + 6);
 }
 
+TEST(VoxelHull, ExposedFacesWorkForAnyGridIndices) {
+  // Cubes far apart in index space (a hand-built hull) never alias each other.
+  VoxelHull hull;
+  for (int ix : {-3'000'000, -2'999'999, 0, 1 << 21, 5'000'000}) {
+    Cube c;
+    c.ix = ix;
+    c.iy = -ix / 3;
+    c.iz = 7;
+    hull.cubes.push_back(c);
+  }
+  hull.cubes[1].iy = hull.cubes[0].iy;  // touches cube 0 along x
+  ComputeExposedFaces(hull);
+  EXPECT_EQ(hull.ExposedFaceCount(), 5 * 6 - 2);
+  EXPECT_EQ(hull.cubes[0].exposed, kAllFaces & ~kFacePosX);
+}
+
 TEST(VoxelHull, BoxSidesRoundToWholeCubes) {
   const VoxelHull hull = Box(1.04, 0.96, 0.5, 0.1);
   EXPECT_EQ(hull.cubes.size(), 10u * 10u * 5u);
