@@ -10,6 +10,14 @@
 #include "sea/sincos.h"
 #include "sea/spectrum.h"
 
+// Bit-identical seas on every machine: never fuse a*b+c into an FMA (GCC
+// contracts by default when the target has FMA, e.g. -march=native).
+#if defined(__clang__)
+#pragma clang fp contract(off)
+#elif defined(__GNUC__)
+#pragma GCC optimize("fp-contract=off")
+#endif
+
 namespace cox::sea {
 namespace {
 
@@ -32,7 +40,11 @@ void PropagationFrom(double from_deg, double* dx, double* dy) {
 
 }  // namespace
 
-Sea::Sea(const SeaParams& params) : params_(params) {
+// The body lives in Build(): GCC does not apply the fp-contract pragma to
+// constructors, and these sums set Q and the solver's stop bounds.
+Sea::Sea(const SeaParams& params) : params_(params) { Build(); }
+
+void Sea::Build() {
   Validate(params_);
 
   // Explicit swell trains: A = H/2, omega = 2 pi/T, deep water k = omega^2/g.
@@ -230,9 +242,10 @@ Sea::Solve Sea::Invert(double x, double y, double t, double tol_m, int max_iter,
 
 double Sea::Height(double x, double y, double t) const {
   // Stop when the polished error bound polish_c_ |step|^2 is <= 1 mm (a tenth of
-  // the 1 cm budget). From the guess x0 = x Newton typically needs 2-3 passes
-  // (one pass = one sincos per wave); 8 caps near-cusp points of S -> 1 seas,
-  // where Newton is rejected and the fixed point (rate S) takes over.
+  // the 1 cm budget). From the guess x0 = x that takes 1-2 passes (one pass =
+  // one sincos per wave; measured: WMO 1-7 never needed a third); 8 caps
+  // near-cusp points of S -> 1 seas, where Newton steps get rejected and the
+  // fixed point (contraction rate S) takes over. Tests measure the worst error.
   return Invert<false>(x, y, t, kHeightTol_m, kMaxIter, true).z;
 }
 

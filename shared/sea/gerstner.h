@@ -97,6 +97,7 @@ class Sea {
   // polish: stop when the estimated polished-height error <= tol_m (else |residual| <= tol_m).
   template <bool kVelocity>
   Solve Invert(double x, double y, double t, double tol_m, int max_iter, bool polish) const;
+  void Build();
   Eigen::Vector3d VelocityAt(double x0, double y0, double t, double depth_m) const;
 
   SeaParams params_;

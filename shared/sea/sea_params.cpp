@@ -12,6 +12,14 @@
 
 #include "math/units.h"
 
+// Bit-identical seas on every machine: never fuse a*b+c into an FMA (GCC
+// contracts by default when the target has FMA, e.g. -march=native).
+#if defined(__clang__)
+#pragma clang fp contract(off)
+#elif defined(__GNUC__)
+#pragma GCC optimize("fp-contract=off")
+#endif
+
 namespace cox::sea {
 namespace {
 

@@ -10,6 +10,12 @@
 #include <bit>
 #include <cstdint>
 
+// No FMA contraction here either (bit-identical results), scoped to this header.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC push_options
+#pragma GCC optimize("fp-contract=off")
+#endif
+
 namespace cox::sea {
 
 /// sin(x) and cos(x) for |x| < 2^50 rad (Cody-Waite reduction by pi/2).
@@ -49,3 +55,7 @@ inline void SinCos(double x, double* s, double* c) {
 }
 
 }  // namespace cox::sea
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC pop_options
+#endif

@@ -43,7 +43,8 @@ uint64_t HashHeights(const Sea& sea) {
   for (double t : {0.0, 7.5, 3600.25}) {
     for (int j = 0; j < 32; ++j) {
       for (int i = 0; i < 32; ++i) {
-        const uint64_t b = std::bit_cast<uint64_t>(sea.Height(-80.0 + 5.1 * i, -60.0 + 4.7 * j, t));
+        // Binary-exact coordinates: an FMA-contracted test build must ask the same points.
+        const uint64_t b = std::bit_cast<uint64_t>(sea.Height(-80.0 + 5.125 * i, -60.0 + 4.75 * j, t));
         for (int k = 0; k < 8; ++k) {
           h ^= (b >> (8 * k)) & 0xff;
           h *= 1099511628211ull;
@@ -71,15 +72,15 @@ TEST(Gerstner, DifferentSeedsGiveDifferentSeas) {
 
 // Golden hash of a height grid. The sea must be the same on every machine
 // (server and clients regenerate it), and the hot path uses only IEEE
-// arithmetic (sea/sincos.h), so this holds across compilers as long as FMA
-// contraction stays off (GCC's default in ISO C++ mode). If the model changes
-// on purpose, update the value printed by the failure.
+// arithmetic (sea/sincos.h) with FMA contraction disabled in the sea sources,
+// so this holds for any -march (checked with -march=native on an AVX-512/FMA
+// machine). If the model changes on purpose, update the value printed by the failure.
 TEST(Gerstner, GoldenHashOfHeightGrid) {
   SeaParams p = WmoSea(4, 20260101);
   p.swell.push_back(Swell(0.8, 10.0, 300.0, 1.0, 1.0));
   p.current_east_mps = 0.4;
   const uint64_t h = HashHeights(Sea(p));
-  constexpr uint64_t kGolden = 0xecb5ee93be480932ull;
+  constexpr uint64_t kGolden = 0x685d2aa0fc21092aull;
   EXPECT_EQ(h, kGolden) << "golden hash changed: 0x" << std::hex << h;
 }
 
