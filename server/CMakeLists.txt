@@ -11,3 +11,13 @@ coxswain_module(coxswain_motion_udp motion_udp coxswain_motion Boost::system Thr
 add_subdirectory(tools)
 # Sessions, hub and listener: sockets only, no physics ("net/session.h").
 coxswain_module(coxswain_net net coxswain_protocol Boost::system Threads::Threads spdlog::spdlog)
+# The server proper: real-time loop, commands, scenarios, config ("app/server.h"),
+# as a library for the program and the in-process tests.
+file(GLOB cox_server_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+list(REMOVE_ITEM cox_server_srcs ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
+add_library(coxswain_server STATIC ${cox_server_srcs})
+target_include_directories(coxswain_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(coxswain_server PRIVATE ${COXSWAIN_WARNINGS})
+target_link_libraries(coxswain_server PUBLIC coxswain_net coxswain_physics coxswain_boat
+  nlohmann_json::nlohmann_json spdlog::spdlog)
+coxswain_program(coxswain-server SOURCES app/main.cpp LIBS coxswain_server CLI11::CLI11)

@@ -1,0 +1,299 @@
+#include "instructor/command_line.h"
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace cox::instructor {
+
+namespace {
+
+constexpr double kKnToMs = 1852.0 / 3600.0;
+
+/// "x,y:x,y" -> poses (heading 0).
+void AddWaypoints(const std::string& text, wire::TrafficDef* def) {
+  std::stringstream ss(text);
+  std::string part;
+  while (std::getline(ss, part, ':')) {
+    const auto comma = part.find(',');
+    if (comma == std::string::npos) throw std::invalid_argument("waypoint '" + part + "' is not x,y");
+    auto* p = def->add_waypoints();
+    try {
+      p->set_x_m(std::stod(part.substr(0, comma)));
+      p->set_y_m(std::stod(part.substr(comma + 1)));
+    } catch (const std::exception&) {
+      throw std::invalid_argument("waypoint '" + part + "' is not x,y");
+    }
+  }
+}
+
+/// "H,T,FROM[,STEEPNESS]" -> a swell component.
+void AddComponent(const std::string& text, wire::SetSwell* s) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string part;
+  try {
+    while (std::getline(ss, part, ',')) v.push_back(std::stod(part));
+  } catch (const std::exception&) {
+    v.clear();
+  }
+  if (v.size() < 3 || v.size() > 4) {
+    throw std::invalid_argument("swell component '" + text + "' is not HEIGHT_M,PERIOD_S,FROM_DEG[,STEEPNESS]");
+  }
+  auto* c = s->add_swell();
+  c->set_height_m(v[0]);
+  c->set_period_s(v[1]);
+  c->set_from_deg(v[2]);
+  c->set_steepness(v.size() == 4 ? v[3] : 0.5);
+}
+
+/// A boat given as an id or a name.
+void SetBoat(const std::string& boat, uint32_t* id, Parsed* p) {
+  char* end = nullptr;
+  const unsigned long n = std::strtoul(boat.c_str(), &end, 10);
+  if (!boat.empty() && end && *end == '\0') {
+    *id = static_cast<uint32_t>(n);
+  } else {
+    p->boat_name = boat;
+  }
+}
+
+}  // namespace
+
+std::string CommandHelp() {
+  return "commands:\n"
+         "  wind [--speed KN | --speed-mps M/S] [--from DEG] [--gust KN | --gust-mps M/S] [--gust-period S]\n"
+         "  swell [--component H,T,FROM[,Q]]... [--sea-state WMO | --hs M --tp S] [--spectrum jonswap|pm]\n"
+         "        [--from DEG] [--spread DEG] [--components N] [--seed N]   (nothing = calm sea)\n"
+         "  shadow on|off [--reach M]          current --east M/S --north M/S\n"
+         "  pause      resume      time-scale X\n"
+         "  reset BOAT [--x M --y M --heading DEG]\n"
+         "  spawn NAME [--boat-file SERVER_PATH] [--x M] [--y M] [--heading DEG]\n"
+         "  remove BOAT\n"
+         "  traffic-add NAME --waypoints x,y:x,y [--speed M/S] [--length M] [--beam M] [--height M] [--no-loop]\n"
+         "  traffic-move ID --waypoints x,y:x,y [same options]      traffic-remove ID\n"
+         "  scenario FILE [--server-path]      (default: send the local file's contents)\n"
+         "  state [--json]      events [SECONDS]      wait SECONDS      help\n"
+         "BOAT is an id or a name.\n";
+}
+
+std::vector<std::string> SplitLine(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false, any = false;
+  for (char ch : line) {
+    if (ch == '"') {
+      quoted = !quoted;
+      any = true;
+    } else if (ch == '#' && !quoted) {
+      break;
+    } else if (std::isspace(static_cast<unsigned char>(ch)) && !quoted) {
+      if (any) out.push_back(cur);
+      cur.clear();
+      any = false;
+    } else {
+      cur += ch;
+      any = true;
+    }
+  }
+  if (any) out.push_back(cur);
+  return out;
+}
+
+Parsed ParseCommand(const std::vector<std::string>& words) {
+  if (words.empty()) throw std::invalid_argument("no command; try 'help'");
+  Parsed p;
+  const std::string& verb = words[0];
+  // CLI11 parses the rest of the words for this verb.
+  CLI::App app{verb};
+  app.allow_windows_style_options(false);
+  std::vector<std::string> rest(words.rbegin(), words.rend() - 1);  // CLI11 wants reversed args
+
+  wire::Command& cmd = p.command;
+  double kn = NAN, mps = NAN, from = NAN, gust_kn = NAN, gust_mps = NAN, gust_period = NAN;
+  double x = 0, y = 0, heading = 0, speed = 3, length = 0, beam = 0, height = 0, reach = NAN;
+  double hs = NAN, tp = NAN, spread = NAN, value = NAN;
+  int wmo = -2, components = 0;
+  uint64_t seed = 0;
+  std::string name, file, spectrum, waypoints, onoff, boat;
+  std::vector<std::string> comps;
+  bool no_loop = false, server_path = false;
+
+  if (verb == "help" || verb == "--help" || verb == "-h") {
+    p.kind = Parsed::Kind::kHelp;
+    p.output = CommandHelp();
+    return p;
+  } else if (verb == "wind") {
+    app.add_option("--speed", kn, "knots");
+    app.add_option("--speed-mps", mps, "m/s");
+    app.add_option("--from", from, "deg");
+    app.add_option("--gust", gust_kn, "knots");
+    app.add_option("--gust-mps", gust_mps, "m/s");
+    app.add_option("--gust-period", gust_period, "s");
+  } else if (verb == "swell") {
+    app.add_option("--component", comps, "H,T,FROM[,Q]");
+    app.add_option("--sea-state", wmo, "WMO 0..9");
+    app.add_option("--hs", hs, "m");
+    app.add_option("--tp", tp, "s");
+    app.add_option("--spectrum", spectrum, "jonswap|pm");
+    app.add_option("--from", from, "deg");
+    app.add_option("--spread", spread, "deg");
+    app.add_option("--components", components, "count");
+    app.add_option("--seed", seed, "seed");
+  } else if (verb == "shadow") {
+    app.add_option("state", onoff, "on|off");
+    app.add_option("--reach", reach, "m");
+  } else if (verb == "current") {
+    app.add_option("--east", x, "m/s");
+    app.add_option("--north", y, "m/s");
+  } else if (verb == "time-scale") {
+    app.add_option("scale", value, "x")->required();
+  } else if (verb == "reset" || verb == "remove") {
+    app.add_option("boat", boat, "id or name")->required();
+    if (verb == "reset") {
+      app.add_option("--x", x);
+      app.add_option("--y", y);
+      app.add_option("--heading", heading);
+    }
+  } else if (verb == "spawn") {
+    app.add_option("name", name)->required();
+    app.add_option("--boat-file", file, "boat JSON on the server");
+    app.add_option("--x", x);
+    app.add_option("--y", y);
+    app.add_option("--heading", heading);
+  } else if (verb == "traffic-add" || verb == "traffic-move") {
+    app.add_option(verb == "traffic-add" ? "name" : "id", name)->required();
+    app.add_option("--waypoints", waypoints, "x,y:x,y")->required();
+    app.add_option("--speed", speed, "m/s");
+    app.add_option("--length", length);
+    app.add_option("--beam", beam);
+    app.add_option("--height", height);
+    app.add_flag("--no-loop", no_loop);
+    if (verb == "traffic-move") app.add_option("--name", file, "new name");
+  } else if (verb == "traffic-remove") {
+    app.add_option("id", name)->required();
+  } else if (verb == "scenario") {
+    app.add_option("file", file)->required();
+    app.add_flag("--server-path", server_path, "the path is on the server");
+  } else if (verb == "state") {
+    app.add_flag("--json", p.json);
+  } else if (verb == "events" || verb == "wait") {
+    app.add_option("seconds", p.seconds, "s");
+  } else if (verb != "pause" && verb != "resume") {
+    throw std::invalid_argument("unknown command '" + verb + "'\n" + CommandHelp());
+  }
+  try {
+    app.parse(rest);
+  } catch (const CLI::ParseError& e) {
+    throw std::invalid_argument(verb + ": " + e.what() + "\n" + CommandHelp());
+  }
+
+  // Words -> the command.
+  if (verb == "wind") {
+    auto* w = cmd.mutable_wind();
+    if (!std::isnan(kn)) w->set_speed_mps(kn * kKnToMs);
+    if (!std::isnan(mps)) w->set_speed_mps(mps);
+    if (!std::isnan(from)) w->set_from_deg(from);
+    if (!std::isnan(gust_kn)) w->set_gust_mps(gust_kn * kKnToMs);
+    if (!std::isnan(gust_mps)) w->set_gust_mps(gust_mps);
+    if (!std::isnan(gust_period)) w->set_gust_period_s(gust_period);
+  } else if (verb == "swell") {
+    auto* s = cmd.mutable_swell();
+    for (const auto& c : comps) AddComponent(c, s);
+    if (wmo != -2 || !std::isnan(hs)) {
+      auto* ss = s->mutable_sea_state();
+      // Defaults of cox::sea::SeaStateDef.
+      ss->set_wmo_code(wmo != -2 ? wmo : -1);
+      ss->set_hs_m(std::isnan(hs) ? 1.0 : hs);
+      ss->set_tp_s(std::isnan(tp) ? 6.0 : tp);
+      ss->set_spectrum(spectrum == "pm" ? wire::SPECTRUM_PIERSON_MOSKOWITZ : wire::SPECTRUM_JONSWAP);
+      if (!spectrum.empty() && spectrum != "pm" && spectrum != "jonswap") {
+        throw std::invalid_argument("swell: --spectrum is jonswap or pm");
+      }
+      ss->set_gamma(3.3);
+      ss->set_from_deg(std::isnan(from) ? 0.0 : from);
+      ss->set_spreading_deg(std::isnan(spread) ? 30.0 : spread);
+      ss->set_components(components > 0 ? components : 16);
+      ss->set_seed(seed ? seed : 1);
+      ss->set_steepness(0.5);
+    }
+  } else if (verb == "shadow") {
+    auto* s = cmd.mutable_shadow();
+    if (onoff == "on") s->set_enabled(true);
+    else if (onoff == "off") s->set_enabled(false);
+    else if (!onoff.empty()) throw std::invalid_argument("shadow: say on or off");
+    if (!std::isnan(reach)) s->set_reach_m(reach);
+  } else if (verb == "current") {
+    cmd.mutable_current()->set_east_mps(x);
+    cmd.mutable_current()->set_north_mps(y);
+  } else if (verb == "pause") {
+    cmd.mutable_pause();
+  } else if (verb == "resume") {
+    cmd.mutable_resume();
+  } else if (verb == "time-scale") {
+    cmd.mutable_time_scale()->set_scale(value);
+  } else if (verb == "reset") {
+    auto* r = cmd.mutable_reset_boat();
+    uint32_t id = 0;
+    SetBoat(boat, &id, &p);
+    r->set_boat_id(id);
+    if (app.count("--x") || app.count("--y") || app.count("--heading")) {
+      r->mutable_pose()->set_x_m(x);
+      r->mutable_pose()->set_y_m(y);
+      r->mutable_pose()->set_heading_deg(heading);
+    }
+  } else if (verb == "remove") {
+    uint32_t id = 0;
+    SetBoat(boat, &id, &p);
+    cmd.mutable_remove_boat()->set_boat_id(id);
+  } else if (verb == "spawn") {
+    auto* s = cmd.mutable_spawn_boat();
+    s->set_name(name);
+    s->set_boat_file(file);
+    s->mutable_spawn()->set_x_m(x);
+    s->mutable_spawn()->set_y_m(y);
+    s->mutable_spawn()->set_heading_deg(heading);
+  } else if (verb == "traffic-add" || verb == "traffic-move") {
+    wire::TrafficDef def;
+    def.set_name(verb == "traffic-add" ? name : file);
+    AddWaypoints(waypoints, &def);
+    def.set_speed_mps(speed);
+    def.set_length_m(length);
+    def.set_beam_m(beam);
+    def.set_height_m(height);
+    def.set_loop(!no_loop);
+    if (verb == "traffic-add") {
+      *cmd.mutable_add_traffic()->mutable_def() = def;
+    } else {
+      cmd.mutable_move_traffic()->set_traffic_id(static_cast<uint32_t>(std::stoul(name)));
+      *cmd.mutable_move_traffic()->mutable_def() = def;
+    }
+  } else if (verb == "traffic-remove") {
+    try {
+      cmd.mutable_remove_traffic()->set_traffic_id(static_cast<uint32_t>(std::stoul(name)));
+    } catch (const std::exception&) {
+      throw std::invalid_argument("traffic-remove: ID must be a number");
+    }
+  } else if (verb == "scenario") {
+    if (server_path) {
+      cmd.mutable_load_scenario()->set_path(file);
+    } else {
+      std::ifstream in(file);
+      if (!in) throw std::invalid_argument("scenario: cannot open " + file);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      cmd.mutable_load_scenario()->set_json(ss.str());
+    }
+  } else if (verb == "state") {
+    p.kind = Parsed::Kind::kState;
+  } else if (verb == "events") {
+    p.kind = Parsed::Kind::kEvents;
+  } else if (verb == "wait") {
+    p.kind = Parsed::Kind::kWait;
+  }
+  return p;
+}
+
+}  // namespace cox::instructor

@@ -1,0 +1,196 @@
+// coxswain-instructor: every instructor command, one-shot or interactive.
+//   coxswain-instructor wind --speed 10 --from 270
+//   coxswain-instructor state --json
+//   coxswain-instructor < drill.txt          (one command per line)
+// Exit status: 0 all applied, 1 a command was refused, 2 usage, 3 cannot connect.
+#include <google/protobuf/util/json_util.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <thread>
+
+#include "common/connection.h"
+#include "instructor/command_line.h"
+
+namespace {
+
+using namespace cox;
+
+void PrintState(const wire::State& s, bool json) {
+  if (json) {
+    std::string out;
+    google::protobuf::util::JsonPrintOptions o;
+    o.add_whitespace = true;
+    o.always_print_primitive_fields = true;
+    o.preserve_proto_field_names = true;
+    google::protobuf::util::MessageToJsonString(s, &out, o);
+    std::cout << out << std::flush;
+    return;
+  }
+  const auto& e = s.environment();
+  std::printf("sim time %.2f s%s, time scale %gx\n", s.sim_time_s(), e.paused() ? " (paused)" : "",
+              e.time_scale());
+  std::printf("wind %.1f m/s (%.1f kn) from %.0f deg, gusts %.1f m/s; shadowing %s, reach %g m\n",
+              e.wind().speed_mps(), e.wind().speed_mps() * 3600 / 1852, e.wind().from_deg(),
+              e.wind().gust_mps(), e.shadow().enabled() ? "on" : "off", e.shadow().reach_m());
+  std::printf("sea: %d swell components%s; current east %g north %g m/s\n", e.sea().swell_size(),
+              e.sea().has_sea_state() ? " + sea state" : "", e.sea().current_east_mps(),
+              e.sea().current_north_mps());
+  std::printf("%4s %-12s %-12s %9s %9s %6s %6s %7s %5s %s %6s\n", "id", "name", "owner", "x m", "y m",
+              "hdg", "kn", "rpm", "thr", "g", "helm");
+  for (const auto& b : s.boats()) {
+    std::printf("%4u %-12s %-12s %9.1f %9.1f %6.1f %6.1f %7.0f %5.2f %s %+6.1f\n", b.id(),
+                b.name().c_str(), b.owner().empty() ? "-" : b.owner().c_str(), b.position_m().x(),
+                b.position_m().y(), b.heading_deg(), b.speed_kn(), b.engine_rpm(), b.throttle(),
+                b.gear() == wire::GEAR_FORWARD ? "F" : b.gear() == wire::GEAR_REVERSE ? "R" : "N",
+                b.helm_deg());
+  }
+  for (const auto& t : s.traffic()) {
+    std::printf("traffic %u '%s' %gx%g m at (%.1f, %.1f) hdg %.0f, %.1f m/s\n", t.id(),
+                t.name().c_str(), t.length_m(), t.beam_m(), t.pose().x_m(), t.pose().y_m(),
+                t.pose().heading_deg(), t.speed_mps());
+  }
+  std::fflush(stdout);
+}
+
+void PrintEvent(const wire::Event& e) {
+  std::printf("[%.2f s] %s: %s: %s -> %s\n", e.sim_time_s(), e.who().c_str(), e.what().c_str(),
+              e.old_value().empty() ? "-" : e.old_value().c_str(),
+              e.new_value().empty() ? "-" : e.new_value().c_str());
+  std::fflush(stdout);
+}
+
+/// Runs one parsed line. Returns 0 ok, 1 refused, 2 usage error.
+int Run(client::Connection& c, instructor::Parsed p, bool quiet) {
+  switch (p.kind) {
+    case instructor::Parsed::Kind::kHelp:
+      std::cout << p.output;
+      return 0;
+    case instructor::Parsed::Kind::kWait:
+      std::this_thread::sleep_for(std::chrono::duration<double>(p.seconds));
+      return 0;
+    case instructor::Parsed::Kind::kEvents: {
+      const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(p.seconds);
+      do {
+        for (const auto& e : c.TakeEvents()) PrintEvent(e);
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      } while (std::chrono::steady_clock::now() < until);
+      return 0;
+    }
+    case instructor::Parsed::Kind::kState: {
+      auto s = c.LatestState();
+      if (!s) s = c.WaitState(0, 3.0);
+      if (!s) {
+        std::cerr << "coxswain-instructor: no state from the server\n";
+        return 1;
+      }
+      PrintState(*s, p.json);
+      return 0;
+    }
+    case instructor::Parsed::Kind::kCommand:
+      break;
+  }
+  // A boat given by name: look it up in the newest state.
+  if (p.boat_name) {
+    auto s = c.LatestState();
+    if (!s) s = c.WaitState(0, 3.0);
+    uint32_t id = 0;
+    if (s) {
+      for (const auto& b : s->boats()) {
+        if (b.name() == *p.boat_name) id = b.id();
+      }
+    }
+    if (id == 0) {
+      std::cerr << "refused: no boat named '" << *p.boat_name << "'\n";
+      return 1;
+    }
+    if (p.command.has_reset_boat()) p.command.mutable_reset_boat()->set_boat_id(id);
+    if (p.command.has_remove_boat()) p.command.mutable_remove_boat()->set_boat_id(id);
+  }
+  const wire::CommandResult r = c.Execute(p.command, 30.0);
+  if (!r.ok()) {
+    std::cerr << "refused: " << r.reason() << "\n";
+    return 1;
+  }
+  if (!quiet) {
+    std::string ids;
+    for (auto id : r.boat_ids()) ids += " boat " + std::to_string(id);
+    for (auto id : r.traffic_ids()) ids += " traffic " + std::to_string(id);
+    std::cout << "ok" << ids << "\n" << std::flush;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"coxswain-instructor: control a coxswain-server exercise.\n" +
+               instructor::CommandHelp() +
+               "With no command, reads commands from stdin, one per line."};
+  client::ConnectOptions o;
+  o.role = wire::ROLE_INSTRUCTOR;
+  o.software = "coxswain-instructor";
+  o.identity = std::getenv("USER") ? std::getenv("USER") : "instructor";
+  bool quiet = false, keep_going = false;
+  cli.add_option("--host", o.host, "server host (127.0.0.1)");
+  cli.add_option("-p,--port", o.port, "server TCP port (7700)");
+  cli.add_option("--token", o.token, "instructor token (default: $COXSWAIN_TOKEN)");
+  cli.add_option("--identity", o.identity, "your name in the event log");
+  cli.add_flag("-q,--quiet", quiet, "print only errors and requested output");
+  cli.add_flag("-k,--keep-going", keep_going, "interactive: continue after a refusal");
+  cli.prefix_command();  // everything after the global flags is the command
+  CLI11_PARSE(cli, argc, argv);
+  if (o.token.empty()) {
+    if (const char* t = std::getenv("COXSWAIN_TOKEN")) o.token = t;
+  }
+  const std::vector<std::string> words = cli.remaining();
+
+  // Parse before connecting, so a typo never reaches the server.
+  std::optional<instructor::Parsed> one;
+  if (!words.empty()) {
+    try {
+      one = instructor::ParseCommand(words);
+    } catch (const std::exception& e) {
+      std::cerr << "coxswain-instructor: " << e.what();
+      return 2;
+    }
+    if (one->kind == instructor::Parsed::Kind::kHelp) {
+      std::cout << one->output;
+      return 0;
+    }
+  }
+  try {
+    client::Connection c(o);
+    if (one) return Run(c, *one, quiet);
+    // Interactive / scripted: one command per line.
+    int status = 0;
+    std::string line;
+    while (std::getline(std::cin, line)) {
+      const auto w = instructor::SplitLine(line);
+      if (w.empty()) continue;
+      if (w[0] == "quit" || w[0] == "exit") break;
+      int rc;
+      try {
+        rc = Run(c, instructor::ParseCommand(w), quiet);
+      } catch (const std::exception& e) {
+        std::cerr << e.what();
+        rc = 2;
+      }
+      if (rc != 0) {
+        status = rc;
+        if (!keep_going && !isatty(0)) return status;
+      }
+      if (c.closed()) {
+        std::cerr << "coxswain-instructor: the server closed the connection\n";
+        return 3;
+      }
+    }
+    return status;
+  } catch (const client::ConnectError& e) {
+    std::cerr << "coxswain-instructor: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,30 @@
+#include "app/command_queue.h"
+
+namespace cox::app {
+
+void CommandQueue::PushCommand(uint64_t session, const std::string& who, wire::Command cmd) {
+  std::lock_guard lock(mu_);
+  auto& dest = commands_.size() < kMaxPending ? commands_ : overflow_;
+  // Overflowed commands keep only what is needed to refuse them.
+  if (&dest == &overflow_ && overflow_.size() >= kMaxPending) return;
+  dest.push_back(Inbound{session, who, std::move(cmd)});
+}
+
+void CommandQueue::PushControls(uint32_t boat, const wire::Controls& controls) {
+  std::lock_guard lock(mu_);
+  controls_[boat] = controls;
+}
+
+void CommandQueue::Drain(std::vector<Inbound>* commands,
+                         std::map<uint32_t, wire::Controls>* controls,
+                         std::vector<Inbound>* overflowed) {
+  commands->clear();
+  controls->clear();
+  overflowed->clear();
+  std::lock_guard lock(mu_);
+  commands->swap(commands_);
+  controls->swap(controls_);
+  overflowed->swap(overflow_);
+}
+
+}  // namespace cox::app

@@ -1,0 +1,43 @@
+#pragma once
+/// The mutex-protected hand-over from sessions (io threads) to the real-time
+/// loop: instructor commands in arrival order, and the newest controls per
+/// boat (older controls for the same boat are superseded, never queued).
+
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "coxswain.pb.h"
+#include "net/hub.h"
+
+namespace cox::app {
+
+/// One instructor command waiting for the next tick.
+struct Inbound {
+  uint64_t session{0};   ///< who gets the CommandResult
+  std::string who;       ///< for the event log
+  wire::Command command;
+};
+
+class CommandQueue : public net::CommandSink {
+ public:
+  /// Commands beyond this many pending are refused (a runaway script).
+  static constexpr size_t kMaxPending = 1024;
+
+  void PushCommand(uint64_t session, const std::string& who, wire::Command cmd) override;
+  void PushControls(uint32_t boat, const wire::Controls& controls) override;
+
+  /// Loop thread: takes everything pending. `overflowed` receives commands
+  /// dropped because the queue was full (to be refused).
+  void Drain(std::vector<Inbound>* commands, std::map<uint32_t, wire::Controls>* controls,
+             std::vector<Inbound>* overflowed);
+
+ private:
+  std::mutex mu_;
+  std::vector<Inbound> commands_;
+  std::vector<Inbound> overflow_;
+  std::map<uint32_t, wire::Controls> controls_;
+};
+
+}  // namespace cox::app

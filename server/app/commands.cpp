@@ -1,0 +1,449 @@
+#include "app/commands.h"
+
+#include <cmath>
+#include <spdlog/fmt/fmt.h>
+#include <stdexcept>
+
+#include "boat/boat_config.h"
+#include "sea/gerstner.h"
+#include "wire/sea_convert.h"
+
+namespace cox::app {
+
+namespace {
+
+constexpr double kMsToKn = 3600.0 / 1852.0;
+/// Positions farther than this from the origin are typos, not exercises.
+constexpr double kMaxPosition_m = 100000.0;
+
+/// A refusal raised while validating; caught in Apply().
+struct Refused {
+  wire::ErrorCode code;
+  std::string reason;
+};
+
+/// Refuses unless lo <= v <= hi (and finite), naming the allowed range.
+void Range(const std::string& what, double v, double lo, double hi, const char* unit) {
+  if (std::isfinite(v) && v >= lo && v <= hi) return;
+  throw Refused{wire::ERROR_OUT_OF_RANGE,
+                fmt::format("{} {:g} {} is out of range: allowed {:g}..{:g} {}", what, v, unit, lo,
+                            hi, unit)};
+}
+
+void CheckPose(const std::string& what, const wire::Pose2& p) {
+  Range(what + " x", p.x_m(), -kMaxPosition_m, kMaxPosition_m, "m");
+  Range(what + " y", p.y_m(), -kMaxPosition_m, kMaxPosition_m, "m");
+  Range(what + " heading", p.heading_deg(), 0.0, 360.0, "deg");
+}
+
+physics::Pose2 FromWire(const wire::Pose2& p) { return {p.x_m(), p.y_m(), p.heading_deg()}; }
+
+std::string Describe(const physics::WindParams& w) {
+  return fmt::format("{:.1f} m/s ({:.1f} kn) from {:.0f} deg, gusts {:.1f} m/s every {:g} s",
+                     w.speed_mps, w.speed_mps * kMsToKn, w.from_deg, w.gust_mps, w.gust_period_s);
+}
+
+std::string DescribeWaves(const sea::SeaParams& s) {
+  std::string out;
+  for (const auto& c : s.swell) {
+    out += fmt::format("{}swell {:g} m {:g} s from {:g} deg", out.empty() ? "" : "; ", c.height_m,
+                       c.period_s, c.from_deg);
+  }
+  if (s.sea_state) {
+    const auto& d = *s.sea_state;
+    out += fmt::format("{}sea state {}{} from {:g} deg ({}, {} components)", out.empty() ? "" : "; ",
+                       d.wmo_code >= 0 ? fmt::format("WMO {}", d.wmo_code) : std::string(),
+                       d.wmo_code >= 0 ? std::string() : fmt::format("Hs {:g} m Tp {:g} s", d.hs_m, d.tp_s),
+                       d.from_deg, d.spectrum == sea::Spectrum::kJonswap ? "JONSWAP" : "Pierson-Moskowitz",
+                       d.components);
+  }
+  return out.empty() ? "calm" : out;
+}
+
+std::string Describe(const physics::ShadowParams& s) {
+  return fmt::format("{}, reach {:g} m", s.enabled ? "on" : "off", s.reach_m);
+}
+
+std::string Describe(const physics::Pose2& p) {
+  return fmt::format("({:.1f}, {:.1f}) m heading {:.0f} deg", p.x_m, p.y_m, p.heading_deg);
+}
+
+void CheckSwell(const wire::SwellComponent& c, const std::string& what) {
+  Range(what + " height", c.height_m(), 0.0, 50.0, "m");
+  Range(what + " period", c.period_s(), 0.1, 60.0, "s");
+  Range(what + " direction", c.from_deg(), 0.0, 360.0, "deg");
+  Range(what + " steepness", c.steepness(), 0.0, 1.0, "");
+}
+
+void CheckSeaState(const wire::SeaState& s) {
+  Range("sea state WMO code", s.wmo_code(), -1, 9, "(-1 = use Hs/Tp)");
+  if (s.wmo_code() < 0) {
+    Range("sea state Hs", s.hs_m(), 0.0, 30.0, "m");
+    Range("sea state Tp", s.tp_s(), 0.5, 30.0, "s");
+  }
+  Range("sea state gamma", s.gamma(), 1.0, 10.0, "");
+  Range("sea state direction", s.from_deg(), 0.0, 360.0, "deg");
+  Range("sea state spreading", s.spreading_deg(), 0.0, 90.0, "deg");
+  Range("sea state components", s.components(), 1, 256, "");
+  Range("sea state steepness", s.steepness(), 0.0, 1.0, "");
+}
+
+void CheckTraffic(const physics::TrafficDef& d) {
+  Range("traffic length", d.length_m, 1.0, 500.0, "m");
+  Range("traffic beam", d.beam_m, 1.0, 100.0, "m");
+  Range("traffic height", d.height_m, 1.0, 100.0, "m");
+  Range("traffic speed", d.speed_mps, 0.0, 30.0, "m/s");
+  if (d.waypoints.empty()) {
+    throw Refused{wire::ERROR_OUT_OF_RANGE, "traffic needs at least one waypoint"};
+  }
+  for (const auto& p : d.waypoints) {
+    Range("traffic waypoint x", p.x_m, -kMaxPosition_m, kMaxPosition_m, "m");
+    Range("traffic waypoint y", p.y_m, -kMaxPosition_m, kMaxPosition_m, "m");
+  }
+}
+
+physics::TrafficDef TrafficFromWire(const wire::TrafficDef& w) {
+  physics::TrafficDef d;
+  if (!w.name().empty()) d.name = w.name();
+  // Zero means "the default" for the dimensions.
+  if (w.length_m() != 0) d.length_m = w.length_m();
+  if (w.beam_m() != 0) d.beam_m = w.beam_m();
+  if (w.height_m() != 0) d.height_m = w.height_m();
+  d.speed_mps = w.speed_mps();
+  d.loop = w.loop();
+  for (const auto& p : w.waypoints()) d.waypoints.push_back({p.x_m(), p.y_m(), 0.0});
+  CheckTraffic(d);
+  return d;
+}
+
+std::string DescribeTraffic(const physics::TrafficDef& d) {
+  return fmt::format("'{}' {:g} x {:g} m, {} waypoints at {:g} m/s{}", d.name, d.length_m,
+                     d.beam_m, d.waypoints.size(), d.speed_mps, d.loop ? ", looping" : "");
+}
+
+}  // namespace
+
+Outcome Refusal(wire::ErrorCode code, const std::string& reason) {
+  Outcome o;
+  o.result.set_ok(false);
+  o.result.set_code(code);
+  o.result.set_reason(reason);
+  return o;
+}
+
+CommandProcessor::CommandProcessor(physics::World& world, LoopControl& control,
+                                   net::ClaimRegistry& claims)
+    : world_(world), control_(control), claims_(claims) {}
+
+Outcome CommandProcessor::Changed(const std::string& what, const std::string& old_value,
+                                  const std::string& new_value, uint32_t boat) {
+  Outcome o;
+  o.result.set_ok(true);
+  wire::Event e;
+  e.set_seq(++seq_);
+  e.set_who(who_);
+  e.set_what(what);
+  e.set_sim_time_s(world_.time_s());
+  e.set_old_value(old_value);
+  e.set_new_value(new_value);
+  e.set_boat_id(boat);
+  o.events.push_back(std::move(e));
+  return o;
+}
+
+Outcome CommandProcessor::Apply(const std::string& who, const wire::Command& c) {
+  who_ = who;
+  Outcome o;
+  try {
+    switch (c.cmd_case()) {
+      case wire::Command::kWind: o = Wind(c.wind()); break;
+      case wire::Command::kSwell: o = Swell(c.swell()); break;
+      case wire::Command::kShadow: o = Shadow(c.shadow()); break;
+      case wire::Command::kCurrent: o = Current(c.current()); break;
+      case wire::Command::kPause: o = Pause(true); break;
+      case wire::Command::kResume: o = Pause(false); break;
+      case wire::Command::kTimeScale: o = TimeScale(c.time_scale()); break;
+      case wire::Command::kResetBoat: o = Reset(c.reset_boat()); break;
+      case wire::Command::kSpawnBoat: o = Spawn(c.spawn_boat()); break;
+      case wire::Command::kRemoveBoat: o = Remove(c.remove_boat()); break;
+      case wire::Command::kAddTraffic: o = AddTraffic(c.add_traffic()); break;
+      case wire::Command::kMoveTraffic: o = MoveTraffic(c.move_traffic()); break;
+      case wire::Command::kRemoveTraffic: o = RemoveTraffic(c.remove_traffic()); break;
+      case wire::Command::kLoadScenario: o = Load(c.load_scenario()); break;
+      default: o = Refusal(wire::ERROR_INVALID, "empty or unknown command (newer client?)");
+    }
+  } catch (const Refused& r) {
+    o = Refusal(r.code, r.reason);
+  } catch (const ScenarioError& e) {
+    o = Refusal(wire::ERROR_INVALID, e.what());
+  } catch (const boat::ConfigError& e) {
+    o = Refusal(wire::ERROR_INVALID, e.what());
+  } catch (const std::invalid_argument& e) {
+    // The World's own checks: out of range by its rules.
+    o = Refusal(wire::ERROR_OUT_OF_RANGE, e.what());
+  } catch (const std::exception& e) {
+    o = Refusal(wire::ERROR_INTERNAL, e.what());
+  }
+  o.result.set_request_id(c.request_id());
+  return o;
+}
+
+// ---------------------------------------------------------------- environment
+
+Outcome CommandProcessor::Wind(const wire::SetWind& c) {
+  const physics::WindParams old = world_.params().wind;
+  physics::WindParams w = old;
+  if (c.has_speed_mps()) w.speed_mps = c.speed_mps();
+  if (c.has_from_deg()) w.from_deg = c.from_deg();
+  if (c.has_gust_mps()) w.gust_mps = c.gust_mps();
+  if (c.has_gust_period_s()) w.gust_period_s = c.gust_period_s();
+  if (c.has_seed()) w.seed = c.seed();
+  if (!(std::isfinite(w.speed_mps) && w.speed_mps >= 0 && w.speed_mps <= 60)) {
+    throw Refused{wire::ERROR_OUT_OF_RANGE,
+                  fmt::format("wind speed {:g} m/s ({:.1f} kn) is out of range: allowed 0..60 m/s "
+                              "(0..{:.0f} kn)",
+                              w.speed_mps, w.speed_mps * kMsToKn, 60 * kMsToKn)};
+  }
+  Range("wind direction", w.from_deg, 0.0, 360.0, "deg");
+  Range("gust amplitude", w.gust_mps, 0.0, 30.0, "m/s");
+  Range("gust period", w.gust_period_s, 0.5, 600.0, "s");
+  world_.SetWind(w);
+  return Changed("wind", Describe(old), Describe(w));
+}
+
+Outcome CommandProcessor::Swell(const wire::SetSwell& c) {
+  for (int i = 0; i < c.swell_size(); ++i) CheckSwell(c.swell(i), fmt::format("swell {}", i + 1));
+  if (c.swell_size() > 64) Range("swell component count", c.swell_size(), 0, 64, "");
+  if (c.has_sea_state()) CheckSeaState(c.sea_state());
+  const sea::SeaParams old = world_.params().sea;
+  sea::SeaParams next = old;
+  next.swell.clear();
+  for (const auto& s : c.swell()) next.swell.push_back(wire::FromWire(s));
+  next.sea_state.reset();
+  if (c.has_sea_state()) next.sea_state = wire::FromWire(c.sea_state());
+  world_.SetSea(next);
+  return Changed("swell", DescribeWaves(old), DescribeWaves(next));
+}
+
+Outcome CommandProcessor::Shadow(const wire::SetShadow& c) {
+  const physics::ShadowParams old = world_.params().shadow;
+  physics::ShadowParams s = old;
+  if (c.has_enabled()) s.enabled = c.enabled();
+  if (c.has_reach_m()) s.reach_m = c.reach_m();
+  Range("shadow reach", s.reach_m, 1.0, 5000.0, "m");
+  world_.SetShadow(s);
+  return Changed("wind shadowing", Describe(old), Describe(s));
+}
+
+Outcome CommandProcessor::Current(const wire::SetCurrent& c) {
+  Range("current east", c.east_mps(), -10.0, 10.0, "m/s");
+  Range("current north", c.north_mps(), -10.0, 10.0, "m/s");
+  const sea::SeaParams old = world_.params().sea;
+  sea::SeaParams next = old;
+  next.current_east_mps = c.east_mps();
+  next.current_north_mps = c.north_mps();
+  world_.SetSea(next);
+  return Changed("current",
+                 fmt::format("east {:g} m/s, north {:g} m/s", old.current_east_mps,
+                             old.current_north_mps),
+                 fmt::format("east {:g} m/s, north {:g} m/s", next.current_east_mps,
+                             next.current_north_mps));
+}
+
+Outcome CommandProcessor::Pause(bool pause) {
+  const bool old = control_.paused;
+  control_.paused = pause;
+  return Changed("simulation", old ? "paused" : "running", pause ? "paused" : "running");
+}
+
+Outcome CommandProcessor::TimeScale(const wire::SetTimeScale& c) {
+  Range("time scale", c.scale(), kMinTimeScale, kMaxTimeScale, "x");
+  const double old = control_.time_scale;
+  control_.time_scale = c.scale();
+  return Changed("time scale", fmt::format("{:g}x", old), fmt::format("{:g}x", c.scale()));
+}
+
+// ---------------------------------------------------------------- boats
+
+Outcome CommandProcessor::Reset(const wire::ResetBoat& c) {
+  if (!world_.HasBoat(c.boat_id())) {
+    throw Refused{wire::ERROR_NOT_FOUND, fmt::format("no boat {}", c.boat_id())};
+  }
+  const physics::BoatState b = world_.Boat(c.boat_id());
+  const physics::Pose2 was{b.position_m.x(), b.position_m.y(), b.heading_deg};
+  if (c.has_pose()) {
+    CheckPose("reset pose", c.pose());
+    world_.ResetBoat(c.boat_id(), FromWire(c.pose()));
+  } else {
+    world_.ResetBoat(c.boat_id());
+  }
+  const physics::BoatState now = world_.Boat(c.boat_id());
+  return Changed("boat reset", Describe(was),
+                 Describe(physics::Pose2{now.position_m.x(), now.position_m.y(), now.heading_deg}), c.boat_id());
+}
+
+Outcome CommandProcessor::Spawn(const wire::SpawnBoat& c) {
+  const std::vector<physics::BoatState> boats = world_.Boats();
+  if (boats.size() >= kMaxBoats) {
+    throw Refused{wire::ERROR_OUT_OF_RANGE, fmt::format("at most {} boats", kMaxBoats)};
+  }
+  const std::string name = c.name().empty() ? fmt::format("boat{}", boats.size() + 1) : c.name();
+  if (name.size() > 64) throw Refused{wire::ERROR_OUT_OF_RANGE, "boat name longer than 64 characters"};
+  // Names are how trainees claim boats: they must be unique.
+  for (const auto& b : boats) {
+    if (b.name == name) {
+      throw Refused{wire::ERROR_INVALID, fmt::format("a boat named '{}' exists (boat {})", name, b.id)};
+    }
+  }
+  CheckPose("spawn", c.spawn());
+  physics::BoatDef def;
+  def.name = name;
+  def.spawn = FromWire(c.spawn());
+  if (!c.boat_file().empty()) def.config = boat::LoadBoatConfig(c.boat_file());
+  const physics::BoatId id = world_.AddBoat(def);
+  world_.TakeEvents();  // our own event says it better
+  Outcome o = Changed("boat spawned", "",
+                      fmt::format("boat {} '{}' at {} ({})", id, name, Describe(def.spawn),
+                                  c.boat_file().empty() ? "default boat" : c.boat_file()),
+                      id);
+  o.result.add_boat_ids(id);
+  o.boats_changed = true;
+  return o;
+}
+
+Outcome CommandProcessor::Remove(const wire::RemoveBoat& c) {
+  if (!world_.HasBoat(c.boat_id())) {
+    throw Refused{wire::ERROR_NOT_FOUND, fmt::format("no boat {}", c.boat_id())};
+  }
+  const std::string name = world_.Boat(c.boat_id()).name;
+  world_.RemoveBoat(c.boat_id());
+  world_.TakeEvents();
+  claims_.BoatRemoved(c.boat_id());
+  Outcome o = Changed("boat removed", fmt::format("boat {} '{}'", c.boat_id(), name), "",
+                      c.boat_id());
+  o.boats_changed = true;
+  return o;
+}
+
+// ---------------------------------------------------------------- traffic
+
+Outcome CommandProcessor::AddTraffic(const wire::AddTraffic& c) {
+  if (world_.Traffic().size() >= kMaxTraffic) {
+    throw Refused{wire::ERROR_OUT_OF_RANGE, fmt::format("at most {} traffic vessels", kMaxTraffic)};
+  }
+  const physics::TrafficDef d = TrafficFromWire(c.def());
+  const physics::TrafficId id = world_.AddTraffic(d);
+  Outcome o = Changed("traffic added", "", fmt::format("traffic {} {}", id, DescribeTraffic(d)));
+  o.result.add_traffic_ids(id);
+  return o;
+}
+
+Outcome CommandProcessor::MoveTraffic(const wire::MoveTraffic& c) {
+  const physics::TrafficDef d = TrafficFromWire(c.def());
+  std::string old;
+  for (const auto& t : world_.Traffic()) {
+    if (t.id == c.traffic_id()) old = fmt::format("traffic {} '{}' at {}", t.id, t.name, Describe(t.pose));
+  }
+  if (old.empty() || !world_.MoveTraffic(c.traffic_id(), d)) {
+    throw Refused{wire::ERROR_NOT_FOUND, fmt::format("no traffic vessel {}", c.traffic_id())};
+  }
+  return Changed("traffic moved", old, fmt::format("traffic {} {}", c.traffic_id(), DescribeTraffic(d)));
+}
+
+Outcome CommandProcessor::RemoveTraffic(const wire::RemoveTraffic& c) {
+  if (!world_.RemoveTraffic(c.traffic_id())) {
+    throw Refused{wire::ERROR_NOT_FOUND, fmt::format("no traffic vessel {}", c.traffic_id())};
+  }
+  return Changed("traffic removed", fmt::format("traffic {}", c.traffic_id()), "");
+}
+
+// ---------------------------------------------------------------- scenarios
+
+Outcome CommandProcessor::Load(const wire::LoadScenario& c) {
+  Scenario s;
+  if (c.source_case() == wire::LoadScenario::kPath) {
+    s = LoadScenarioFile(c.path());
+  } else if (c.source_case() == wire::LoadScenario::kJson) {
+    s = ParseScenarioText(c.json(), "scenario from " + who_);
+  } else {
+    throw Refused{wire::ERROR_INVALID, "LoadScenario needs a path or the scenario JSON"};
+  }
+  return ApplyScenario(who_, s);
+}
+
+Outcome CommandProcessor::ApplyScenario(const std::string& who, const Scenario& s) {
+  who_ = who;
+  // Check everything before the world changes.
+  auto check = [&](auto&& fn) {
+    try {
+      fn();
+    } catch (const Refused& r) {
+      throw ScenarioError(s.name + ": " + r.reason);
+    }
+  };
+  if (s.boats.size() > kMaxBoats) throw ScenarioError(fmt::format("{}: at most {} boats", s.name, kMaxBoats));
+  check([&] {
+    for (size_t i = 0; i < s.boats.size(); ++i) {
+      wire::Pose2 p;
+      p.set_x_m(s.boats[i].def.spawn.x_m);
+      p.set_y_m(s.boats[i].def.spawn.y_m);
+      p.set_heading_deg(s.boats[i].def.spawn.heading_deg);
+      CheckPose(fmt::format("boats[{}] spawn", i), p);
+      for (size_t j = 0; j < i; ++j) {
+        if (s.boats[j].def.name == s.boats[i].def.name) {
+          throw Refused{wire::ERROR_INVALID, "two boats named '" + s.boats[i].def.name + "'"};
+        }
+      }
+    }
+    if (s.time_scale) Range("time scale", *s.time_scale, kMinTimeScale, kMaxTimeScale, "x");
+    for (const auto& t : s.traffic) CheckTraffic(t);
+  });
+  try {
+    if (s.sea) sea::Sea probe(*s.sea);  // throws for a bad sea, before anything changes
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(s.name + ": environment.sea: " + e.what());
+  }
+  // The environment first: the World's setters throw before changing anything.
+  const size_t old_boats = world_.Boats().size();
+  const size_t old_traffic = world_.Traffic().size();
+  if (s.wind) world_.SetWind(*s.wind);
+  if (s.sea) world_.SetSea(*s.sea);
+  if (s.shadow) world_.SetShadow(*s.shadow);
+  if (s.time_scale) control_.time_scale = *s.time_scale;
+  // Then replace boats and traffic.
+  for (const auto& b : world_.Boats()) world_.RemoveBoat(b.id);
+  for (const auto& t : world_.Traffic()) world_.RemoveTraffic(t.id);
+  Outcome o = Changed("scenario", fmt::format("{} boats, {} traffic", old_boats, old_traffic),
+                      fmt::format("'{}': {} boats, {} traffic; wind {}; sea {}", s.name,
+                                  s.boats.size(), s.traffic.size(), Describe(world_.params().wind),
+                                  DescribeWaves(world_.params().sea)));
+  std::vector<uint32_t> ids;
+  for (const auto& b : s.boats) {
+    ids.push_back(world_.AddBoat(b.def));
+    o.result.add_boat_ids(ids.back());
+  }
+  for (const auto& t : s.traffic) o.result.add_traffic_ids(world_.AddTraffic(t));
+  world_.TakeEvents();
+  claims_.RetainOnly(ids);
+  o.boats_changed = true;
+  return o;
+}
+
+std::vector<wire::Event> CommandProcessor::WorldEvents() {
+  std::vector<wire::Event> out;
+  for (const auto& w : world_.TakeEvents()) {
+    wire::Event e;
+    e.set_seq(++seq_);
+    e.set_who("physics");
+    e.set_what(w.kind == physics::WorldEvent::Kind::kBoatReset     ? "boat reset (bad numbers)"
+               : w.kind == physics::WorldEvent::Kind::kBoatAdded   ? "boat added"
+                                                                   : "boat removed");
+    e.set_sim_time_s(w.time_s);
+    e.set_new_value(w.message);
+    e.set_boat_id(w.boat);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+}  // namespace cox::app

@@ -1,0 +1,76 @@
+#pragma once
+/// Instructor commands applied to the World on the loop thread: every value
+/// is range-checked here before the World is touched (the World's own
+/// std::invalid_argument is caught as a second line), and every change
+/// becomes an Event (who, what, when, old -> new) for all clients.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/scenario.h"
+#include "coxswain.pb.h"
+#include "net/claims.h"
+#include "physics/world.h"
+
+namespace cox::app {
+
+/// What the loop owns and commands may change besides the World.
+struct LoopControl {
+  bool paused{false};
+  double time_scale{1.0};   ///< sim seconds per wall second, kMinTimeScale..kMaxTimeScale
+};
+inline constexpr double kMinTimeScale = 0.01;
+inline constexpr double kMaxTimeScale = 100.0;
+inline constexpr size_t kMaxBoats = 64;
+inline constexpr size_t kMaxTraffic = 64;
+
+/// The result of one command.
+struct Outcome {
+  wire::CommandResult result;        ///< to the sender
+  std::vector<wire::Event> events;   ///< to everyone
+  bool boats_changed{false};         ///< publish a fresh snapshot before replying
+};
+
+class CommandProcessor {
+ public:
+  CommandProcessor(physics::World& world, LoopControl& control, net::ClaimRegistry& claims);
+
+  /// Validates and applies one command. Never throws.
+  Outcome Apply(const std::string& who, const wire::Command& command);
+  /// Applies a scenario (server start or LoadScenario). Throws ScenarioError
+  /// before changing anything if a value is out of range.
+  Outcome ApplyScenario(const std::string& who, const Scenario& scenario);
+  /// Turns the World's own events (resets for bad numbers, ...) into wire events.
+  std::vector<wire::Event> WorldEvents();
+
+ private:
+  Outcome Wind(const wire::SetWind& c);
+  Outcome Swell(const wire::SetSwell& c);
+  Outcome Shadow(const wire::SetShadow& c);
+  Outcome Current(const wire::SetCurrent& c);
+  Outcome Pause(bool pause);
+  Outcome TimeScale(const wire::SetTimeScale& c);
+  Outcome Reset(const wire::ResetBoat& c);
+  Outcome Spawn(const wire::SpawnBoat& c);
+  Outcome Remove(const wire::RemoveBoat& c);
+  Outcome AddTraffic(const wire::AddTraffic& c);
+  Outcome MoveTraffic(const wire::MoveTraffic& c);
+  Outcome RemoveTraffic(const wire::RemoveTraffic& c);
+  Outcome Load(const wire::LoadScenario& c);
+
+  /// A successful outcome with one event.
+  Outcome Changed(const std::string& what, const std::string& old_value,
+                  const std::string& new_value, uint32_t boat = 0);
+
+  physics::World& world_;
+  LoopControl& control_;
+  net::ClaimRegistry& claims_;
+  std::string who_;   ///< sender of the command being applied
+  uint64_t seq_{0};
+};
+
+/// Refusal helpers (also used by the loop for queue overflow).
+Outcome Refusal(wire::ErrorCode code, const std::string& reason);
+
+}  // namespace cox::app

@@ -1,0 +1,113 @@
+#include "app/config.h"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace cox::app {
+
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void Fail(const std::string& src, const std::string& field, const std::string& why) {
+  throw ConfigFileError(src + ": " + field + ": " + why);
+}
+
+template <typename T>
+void Get(const json& j, const std::string& src, const char* key, T* out) {
+  auto it = j.find(key);
+  if (it == j.end()) return;
+  try {
+    *out = it->get<T>();
+  } catch (const json::exception&) {
+    Fail(src, key, std::string("wrong type (got ") + it->type_name() + ")");
+  }
+}
+
+void Range(const std::string& src, const char* field, double v, double lo, double hi) {
+  if (!(std::isfinite(v) && v >= lo && v <= hi)) {
+    Fail(src, field, "out of range: " + json(v).dump() + ", allowed " + json(lo).dump() + ".." +
+                         json(hi).dump());
+  }
+}
+
+}  // namespace
+
+ServerConfig ParseServerConfig(const json& j, const std::string& src) {
+  if (!j.is_object()) Fail(src, "(root)", "must be a JSON object");
+  static const char* kKnown[] = {"listen_address", "port", "physics_rate_hz", "state_rate_hz",
+                                 "max_catchup_steps", "time_scale", "start_paused",
+                                 "instructor_token", "max_frame_bytes", "max_queue_bytes",
+                                 "max_clients", "io_threads", "scenario", "log_level"};
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    bool ok = false;
+    for (const char* k : kKnown) ok = ok || it.key() == k;
+    if (!ok) Fail(src, it.key(), "unknown field");
+  }
+  ServerConfig c;
+  Get(j, src, "listen_address", &c.listen_address);
+  Get(j, src, "port", &c.port);
+  Get(j, src, "physics_rate_hz", &c.physics_rate_hz);
+  Get(j, src, "state_rate_hz", &c.state_rate_hz);
+  Get(j, src, "max_catchup_steps", &c.max_catchup_steps);
+  Get(j, src, "time_scale", &c.time_scale);
+  Get(j, src, "start_paused", &c.start_paused);
+  Get(j, src, "instructor_token", &c.instructor_token);
+  Get(j, src, "max_frame_bytes", &c.max_frame_bytes);
+  Get(j, src, "max_queue_bytes", &c.max_queue_bytes);
+  Get(j, src, "max_clients", &c.max_clients);
+  Get(j, src, "io_threads", &c.io_threads);
+  Get(j, src, "scenario", &c.scenario);
+  Get(j, src, "log_level", &c.log_level);
+  ValidateServerConfig(c, src);
+  return c;
+}
+
+ServerConfig LoadServerConfig(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigFileError(path + ": cannot open the file");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw ConfigFileError(path + ": not valid JSON: " + e.what());
+  }
+  return ParseServerConfig(j, path);
+}
+
+void ValidateServerConfig(const ServerConfig& c, const std::string& src) {
+  Range(src, "physics_rate_hz", c.physics_rate_hz, 30, 5000);
+  Range(src, "state_rate_hz", c.state_rate_hz, 1, 1000);
+  Range(src, "max_catchup_steps", c.max_catchup_steps, 0, 100000);
+  Range(src, "time_scale", c.time_scale, 0.01, 100);
+  Range(src, "max_frame_bytes", static_cast<double>(c.max_frame_bytes), 1024, 64.0 * 1024 * 1024);
+  Range(src, "max_queue_bytes", static_cast<double>(c.max_queue_bytes), 64 * 1024,
+        1024.0 * 1024 * 1024);
+  Range(src, "max_clients", static_cast<double>(c.max_clients), 1, 10000);
+  Range(src, "io_threads", c.io_threads, 1, 16);
+  static const char* kLevels[] = {"trace", "debug", "info", "warn", "error", "critical", "off"};
+  bool ok = false;
+  for (const char* l : kLevels) ok = ok || c.log_level == l;
+  if (!ok) Fail(src, "log_level", "'" + c.log_level + "' is not one of trace, debug, info, warn, error, critical, off");
+  if (c.listen_address.empty()) Fail(src, "listen_address", "must not be empty");
+}
+
+json ServerConfigToJson(const ServerConfig& c) {
+  return json{{"listen_address", c.listen_address},
+              {"port", c.port},
+              {"physics_rate_hz", c.physics_rate_hz},
+              {"state_rate_hz", c.state_rate_hz},
+              {"max_catchup_steps", c.max_catchup_steps},
+              {"time_scale", c.time_scale},
+              {"start_paused", c.start_paused},
+              {"instructor_token", c.instructor_token.empty() ? "" : "<set>"},
+              {"max_frame_bytes", c.max_frame_bytes},
+              {"max_queue_bytes", c.max_queue_bytes},
+              {"max_clients", c.max_clients},
+              {"io_threads", c.io_threads},
+              {"scenario", c.scenario},
+              {"log_level", c.log_level}};
+}
+
+}  // namespace cox::app

@@ -1,0 +1,48 @@
+#pragma once
+/// coxswain-server configuration: a JSON file (deploy/server.json) whose
+/// fields the command-line flags override; the instructor token may also
+/// come from the environment (COXSWAIN_TOKEN, which wins over the file).
+/// Every field and its range: docs/server.md.
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace cox::app {
+
+/// A bad config: "SOURCE: FIELD: REASON".
+class ConfigFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ServerConfig {
+  std::string listen_address{"0.0.0.0"};  ///< IPv4/IPv6 address to bind
+  uint16_t port{7700};                    ///< TCP port of the wire protocol (0 = any free)
+  double physics_rate_hz{240.0};          ///< World step rate, 30..5000
+  double state_rate_hz{60.0};             ///< State frames per second, 1..1000
+  int max_catchup_steps{0};               ///< 0 = a quarter second of steps
+  double time_scale{1.0};                 ///< 0.01..100
+  bool start_paused{false};
+  std::string instructor_token;           ///< "" = instructor role disabled
+  size_t max_frame_bytes{1u << 20};       ///< largest client frame, 1 KiB..64 MiB
+  size_t max_queue_bytes{4u << 20};       ///< per-client reliable queue cap
+  size_t max_clients{256};
+  int io_threads{1};                      ///< threads running the sessions, 1..16
+  std::string scenario;                   ///< scenario file loaded at start ("" = none)
+  std::string log_level{"info"};          ///< trace, debug, info, warn, error, critical, off
+};
+
+/// Parses a config object; missing fields keep their defaults, unknown
+/// fields and out-of-range values throw ConfigFileError.
+ServerConfig ParseServerConfig(const nlohmann::json& j, const std::string& source);
+/// Reads a JSON config file. Throws ConfigFileError.
+ServerConfig LoadServerConfig(const std::string& path);
+/// Checks every range (after flags were applied). Throws ConfigFileError.
+void ValidateServerConfig(const ServerConfig& c, const std::string& source);
+/// Serialises every field (for --print-config).
+nlohmann::json ServerConfigToJson(const ServerConfig& c);
+
+}  // namespace cox::app

@@ -1,0 +1,77 @@
+// coxswain-server: the authoritative simulation server (docs/server.md).
+#include <CLI/CLI.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <cstdlib>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "app/config.h"
+#include "app/scenario.h"
+#include "app/server.h"
+
+int main(int argc, char** argv) {
+  using cox::app::ServerConfig;
+  CLI::App cli{"coxswain-server: authoritative speed-boat training simulator server.\n"
+               "Clients connect over TCP (default port 7700). Flags override the config file;\n"
+               "the instructor token comes from the config or COXSWAIN_TOKEN."};
+  std::string config_path;
+  ServerConfig flags;
+  cli.add_option("-c,--config", config_path, "JSON config file (deploy/server.json)");
+  auto* o_addr = cli.add_option("--listen", flags.listen_address, "address to bind (default 0.0.0.0)");
+  auto* o_port = cli.add_option("-p,--port", flags.port, "TCP port (default 7700, 0 = any free)");
+  auto* o_rate = cli.add_option("--physics-rate", flags.physics_rate_hz, "physics rate [Hz] (240)");
+  auto* o_srate = cli.add_option("--state-rate", flags.state_rate_hz, "state frames per second (60)");
+  auto* o_scale = cli.add_option("--time-scale", flags.time_scale, "sim seconds per wall second (1)");
+  auto* o_paused = cli.add_flag("--paused", flags.start_paused, "start paused");
+  auto* o_scen = cli.add_option("--scenario", flags.scenario, "scenario file loaded at start");
+  auto* o_log = cli.add_option("--log-level", flags.log_level,
+                               "trace, debug, info, warn, error, critical, off (info)");
+  auto* o_io = cli.add_option("--io-threads", flags.io_threads, "session threads (1)");
+  bool print_config = false;
+  cli.add_flag("--print-config", print_config, "print the effective config and exit");
+  CLI11_PARSE(cli, argc, argv);
+
+  ServerConfig cfg;
+  try {
+    // File, then environment, then flags.
+    if (!config_path.empty()) cfg = cox::app::LoadServerConfig(config_path);
+    if (const char* t = std::getenv("COXSWAIN_TOKEN"); t && *t) cfg.instructor_token = t;
+    if (o_addr->count()) cfg.listen_address = flags.listen_address;
+    if (o_port->count()) cfg.port = flags.port;
+    if (o_rate->count()) cfg.physics_rate_hz = flags.physics_rate_hz;
+    if (o_srate->count()) cfg.state_rate_hz = flags.state_rate_hz;
+    if (o_scale->count()) cfg.time_scale = flags.time_scale;
+    if (o_paused->count()) cfg.start_paused = flags.start_paused;
+    if (o_scen->count()) cfg.scenario = flags.scenario;
+    if (o_log->count()) cfg.log_level = flags.log_level;
+    if (o_io->count()) cfg.io_threads = flags.io_threads;
+    cox::app::ValidateServerConfig(cfg, config_path.empty() ? "flags" : config_path);
+  } catch (const std::exception& e) {
+    std::cerr << "coxswain-server: " << e.what() << "\n";
+    return 2;
+  }
+  if (print_config) {
+    std::cout << cox::app::ServerConfigToJson(cfg).dump(2) << "\n";
+    return 0;
+  }
+  spdlog::set_level(spdlog::level::from_str(cfg.log_level));
+
+  try {
+    cox::app::Server server(cfg);
+    server.Start();
+    // Block until SIGINT / SIGTERM, then shut down cleanly.
+    boost::asio::io_context signals_ioc;
+    boost::asio::signal_set signals(signals_ioc, SIGINT, SIGTERM);
+    signals.async_wait([](const boost::system::error_code& ec, int sig) {
+      if (!ec) spdlog::info("signal {}: shutting down", sig);
+    });
+    signals_ioc.run();
+    server.Stop();
+  } catch (const std::exception& e) {
+    spdlog::critical("coxswain-server: {}", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,255 @@
+#include "app/realtime_loop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <spdlog/spdlog.h>
+
+#include "app/state_builder.h"
+#include "wire/framing.h"
+
+namespace cox::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+Clock::duration Dur(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+}  // namespace
+
+RealtimeLoop::RealtimeLoop(physics::World& world, CommandQueue& queue, net::Hub& hub,
+                           LoopOptions options)
+    : world_(world),
+      queue_(queue),
+      hub_(hub),
+      options_(options),
+      processor_(world, control_, hub.claims()) {
+  control_.paused = options.start_paused;
+  control_.time_scale = options.time_scale;
+  // Catch-up cap: a quarter second of physics by default. Why: long enough to
+  // ride out a scheduler hiccup, short enough that a stalled machine drops
+  // the lag instead of fast-forwarding through it.
+  const double rate_hz = 1.0 / world.dt_s();
+  catchup_cap_ = options.max_catchup_steps > 0 ? options.max_catchup_steps
+                                               : std::max(1, static_cast<int>(rate_hz / 4));
+  lateness_us_.reserve(kWindow);
+}
+
+RealtimeLoop::~RealtimeLoop() { Stop(); }
+
+void RealtimeLoop::ApplyScenario(const Scenario& s) {
+  Outcome o = processor_.ApplyScenario("server (startup scenario)", s);
+  for (const auto& e : o.events) spdlog::info("{}: {}", e.what(), e.new_value());
+}
+
+void RealtimeLoop::Start() {
+  Publish();  // a first snapshot, so clients can claim boats at once
+  thread_ = std::thread([this] { Run(); });
+}
+
+void RealtimeLoop::Stop() {
+  {
+    std::lock_guard lock(stop_mu_);
+    stop_ = true;
+  }
+  stop_cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+LoopHealth RealtimeLoop::health() const {
+  std::lock_guard lock(health_mu_);
+  return health_;
+}
+
+void RealtimeLoop::Run() {
+  const double dt = world_.dt_s();
+  const Clock::duration state_period = Dur(1.0 / options_.state_rate_hz);
+  // Sim time is anchored to wall time: sim(t) = sim0 + (t - wall0) * scale.
+  Clock::time_point wall0 = Clock::now();
+  double sim0 = world_.time_s();
+  Clock::time_point next_state = wall0 + state_period;
+  Clock::time_point scheduled = wall0;
+  Clock::time_point last_behind_report{};
+  spdlog::info("real-time loop: physics {:g} Hz, state {:g} Hz, catch-up cap {} steps",
+               1.0 / dt, options_.state_rate_hz, catchup_cap_);
+
+  for (;;) {
+    // Sleep until the next physics step or state frame is due (or Stop()).
+    {
+      std::unique_lock lock(stop_mu_);
+      if (stop_cv_.wait_until(lock, scheduled, [this] { return stop_; })) break;
+    }
+    const Clock::time_point wake = Clock::now();
+    RecordLateness(std::chrono::duration<double, std::micro>(wake - scheduled).count());
+
+    // 1. Commands and controls, applied at this tick.
+    const bool was_paused = control_.paused;
+    const double was_scale = control_.time_scale;
+    ApplyInbound();
+    const Clock::time_point after_commands = Clock::now();
+    // Pause, a new time scale or a slow command (a scenario load) re-anchor
+    // sim time to now, so nothing is fast-forwarded to "catch up".
+    if (control_.paused != was_paused || control_.time_scale != was_scale ||
+        after_commands - wake > Dur(dt)) {
+      wall0 = after_commands;
+      sim0 = world_.time_s();
+    }
+
+    // 2. Physics: whole steps until sim time reaches scaled wall time.
+    if (!control_.paused) {
+      const double target = sim0 + Seconds(after_commands - wall0) * control_.time_scale;
+      int steps = 0;
+      while (world_.time_s() + 0.5 * dt <= target && steps < catchup_cap_) {
+        const Clock::time_point t0 = Clock::now();
+        world_.Step();
+        step_cost_sum_us_ += std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+        ++step_cost_n_;
+        ++steps;
+      }
+      steps_ += static_cast<uint64_t>(steps);
+      // Fell behind: drop the lag rather than run ever further behind.
+      if (steps == catchup_cap_ && world_.time_s() + dt < target) {
+        const double lag_s = target - world_.time_s();
+        ++behind_events_;
+        wall0 = Clock::now();
+        sim0 = world_.time_s();
+        if (wall0 - last_behind_report > std::chrono::seconds(2)) {
+          spdlog::warn("real-time loop fell behind by {:.1f} ms of sim time at {:g}x "
+                       "(mean step {:.0f} us); resynced to wall time ({} times so far)",
+                       lag_s * 1e3, control_.time_scale,
+                       step_cost_n_ ? step_cost_sum_us_ / static_cast<double>(step_cost_n_) : 0.0,
+                       behind_events_);
+          last_behind_report = wall0;
+        }
+      }
+      for (auto& e : processor_.WorldEvents()) {
+        spdlog::warn("physics: {} (boat {})", e.new_value(), e.boat_id());
+        wire::ServerMessage m;
+        *m.mutable_event() = std::move(e);
+        hub_.Broadcast(std::make_shared<const std::string>(wire::EncodeMessage(m)));
+      }
+    }
+
+    // 3. State at the state rate; missed frames are skipped, not bunched.
+    const Clock::time_point now = Clock::now();
+    if (now >= next_state) {
+      Publish();
+      next_state += state_period;
+      if (next_state <= now) next_state = now + state_period;
+    }
+
+    // 4. Next wake-up: the next step (at least 1 ms away, so fast-forward
+    // batches steps instead of spinning) or the next state frame.
+    Clock::time_point next_step = Clock::time_point::max();
+    if (!control_.paused) {
+      next_step = wall0 + Dur((world_.time_s() + dt - sim0) / control_.time_scale);
+      next_step = std::max(next_step, now + std::chrono::milliseconds(1));
+    }
+    scheduled = std::min(next_step, next_state);
+  }
+  spdlog::info("real-time loop stopped at sim time {:.3f} s after {} steps", world_.time_s(), steps_);
+}
+
+void RealtimeLoop::ApplyInbound() {
+  queue_.Drain(&commands_, &controls_, &overflow_);
+  // Controls: newest per boat; a boat that vanished is simply skipped.
+  for (const auto& [boat, c] : controls_) {
+    physics::Controls pc;
+    pc.throttle = c.throttle();
+    pc.gear = FromWire(c.gear());
+    pc.helm_deg = c.helm_deg();
+    world_.SetControls(boat, pc);
+  }
+  for (const auto& in : overflow_) {
+    Send(Refusal(wire::ERROR_OVERLOADED, "too many commands pending; slow down"), in.session);
+  }
+  // Commands in arrival order; boats changing means a fresh snapshot before
+  // the replies, so a client told "spawned" can claim the boat at once.
+  bool boats_changed = false;
+  std::vector<std::pair<Outcome, uint64_t>> done;
+  for (const auto& in : commands_) {
+    Outcome o = processor_.Apply(in.who, in.command);
+    if (o.result.ok()) {
+      for (const auto& e : o.events) {
+        spdlog::info("{}: {}: {} -> {}", e.who(), e.what(), e.old_value(), e.new_value());
+      }
+    } else {
+      spdlog::info("{}: command refused: {}", in.who, o.result.reason());
+    }
+    boats_changed = boats_changed || o.boats_changed;
+    done.emplace_back(std::move(o), in.session);
+  }
+  if (boats_changed) Publish();
+  for (const auto& [o, session] : done) Send(o, session);
+}
+
+void RealtimeLoop::Send(const Outcome& o, uint64_t session) {
+  wire::ServerMessage r;
+  *r.mutable_result() = o.result;
+  hub_.SendTo(session, std::make_shared<const std::string>(wire::EncodeMessage(r)));
+  for (const auto& e : o.events) {
+    wire::ServerMessage m;
+    *m.mutable_event() = e;
+    hub_.Broadcast(std::make_shared<const std::string>(wire::EncodeMessage(m)));
+  }
+}
+
+void RealtimeLoop::RecordLateness(double late_us) {
+  if (lateness_us_.size() < kWindow) {
+    lateness_us_.push_back(late_us);
+  } else {
+    lateness_us_[lateness_next_] = late_us;
+  }
+  lateness_next_ = (lateness_next_ + 1) % kWindow;
+}
+
+void RealtimeLoop::Publish() {
+  // Health over the window, into the state and for health().
+  LoopHealth h;
+  if (!lateness_us_.empty()) {
+    std::vector<double> sorted = lateness_us_;
+    const size_t k = std::min(sorted.size() - 1, static_cast<size_t>(0.99 * static_cast<double>(sorted.size())));
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(k), sorted.end());
+    h.tick_jitter_p99_us = sorted[k];
+    h.tick_jitter_max_us = *std::max_element(lateness_us_.begin(), lateness_us_.end());
+  }
+  h.step_cost_us = step_cost_n_ ? step_cost_sum_us_ / static_cast<double>(step_cost_n_) : 0.0;
+  h.steps = steps_;
+  h.behind_events = behind_events_;
+  {
+    std::lock_guard lock(health_mu_);
+    health_ = h;
+  }
+  // The state message, framed once and shared by every session.
+  wire::State* st = state_msg_.mutable_state();
+  BuildState(world_, control_, hub_.claims(), st);
+  st->set_tick(++tick_);
+  auto* loop = st->mutable_loop();
+  loop->set_tick_jitter_p99_us(h.tick_jitter_p99_us);
+  loop->set_tick_jitter_max_us(h.tick_jitter_max_us);
+  loop->set_steps(h.steps);
+  loop->set_behind_events(h.behind_events);
+  loop->set_step_cost_us(h.step_cost_us);
+  loop->set_clients(static_cast<uint32_t>(hub_.client_count()));
+  auto snap = std::make_shared<net::Snapshot>();
+  snap->tick = tick_;
+  snap->sim_time_s = world_.time_s();
+  for (const auto& b : st->boats()) snap->boats.push_back({b.id(), b.name()});
+  // Stamp last, just before it leaves the loop: latency is measured from here.
+  snap->server_stamp_ns = net::SteadyNowNs();
+  st->set_server_stamp_ns(snap->server_stamp_ns);
+  snap->frame = std::make_shared<const std::string>(wire::EncodeMessage(state_msg_));
+  hub_.PublishSnapshot(std::move(snap));
+  // Step-cost window restarts every ~2 s so the mean stays current.
+  if (step_cost_n_ > 2000) {
+    step_cost_sum_us_ = 0;
+    step_cost_n_ = 0;
+  }
+}
+
+}  // namespace cox::app

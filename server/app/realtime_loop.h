@@ -1,0 +1,90 @@
+#pragma once
+/// The one real-time loop (after MuJoCo simulate's PhysicsLoop), on its own
+/// thread: fixed physics steps of the World's dt, sim time resynced to wall
+/// time (times the time scale), a cap on catch-up steps, pause, a report when
+/// it falls behind; commands from the queue applied at the start of a tick;
+/// an immutable snapshot published at the state rate. It never waits on a
+/// socket: everything outbound is posted to the hub.
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <thread>
+
+#include "app/command_queue.h"
+#include "app/commands.h"
+#include "net/hub.h"
+#include "physics/world.h"
+
+namespace cox::app {
+
+struct LoopOptions {
+  double state_rate_hz{60.0};     ///< snapshots per wall second, 1..1000
+  /// Physics steps one wake-up may run to catch up; beyond it the loop drops
+  /// the lag, resyncs sim time to wall time and reports it. 0 = 0.25 s worth.
+  int max_catchup_steps{0};
+  double time_scale{1.0};
+  bool start_paused{false};
+};
+
+/// Loop health, for logs and the State's LoopStats.
+struct LoopHealth {
+  double tick_jitter_p99_us{0};
+  double tick_jitter_max_us{0};
+  double step_cost_us{0};
+  uint64_t steps{0};
+  uint64_t behind_events{0};
+};
+
+class RealtimeLoop {
+ public:
+  RealtimeLoop(physics::World& world, CommandQueue& queue, net::Hub& hub, LoopOptions options);
+  ~RealtimeLoop();
+
+  /// Applies a scenario before the loop starts. Throws ScenarioError.
+  void ApplyScenario(const Scenario& s);
+  void Start();
+  /// Stops and joins the thread (idempotent).
+  void Stop();
+  LoopHealth health() const;
+
+ private:
+  void Run();
+  /// Drains the queue and applies controls and commands; true if anything changed boats.
+  void ApplyInbound();
+  void Publish();
+  void Send(const Outcome& o, uint64_t session);
+  void RecordLateness(double late_us);
+
+  physics::World& world_;
+  CommandQueue& queue_;
+  net::Hub& hub_;
+  LoopOptions options_;
+  LoopControl control_;
+  CommandProcessor processor_;
+  int catchup_cap_{60};
+
+  std::thread thread_;
+  std::mutex stop_mu_;
+  std::condition_variable stop_cv_;
+  bool stop_{false};
+
+  // Reused buffers (no per-tick allocation for the drain itself).
+  std::vector<Inbound> commands_, overflow_;
+  std::map<uint32_t, wire::Controls> controls_;
+  wire::ServerMessage state_msg_;
+  uint64_t tick_{0};
+
+  // Health: the last kWindow wake-up latenesses and step costs.
+  static constexpr size_t kWindow = 512;
+  std::vector<double> lateness_us_;
+  size_t lateness_next_{0};
+  double step_cost_sum_us_{0};
+  uint64_t step_cost_n_{0};
+  mutable std::mutex health_mu_;
+  LoopHealth health_;
+  uint64_t steps_{0}, behind_events_{0};
+};
+
+}  // namespace cox::app

@@ -1,0 +1,55 @@
+#pragma once
+/// Scenario files: environment + boats + traffic, loaded by the server at
+/// start (config "scenario") or live by the instructor (LoadScenario).
+/// Format (JSON, every section optional; docs/server.md):
+///   { "name": "two boats",
+///     "environment": { "wind": {"speed_mps", "from_deg", "gust_mps", "gust_period_s", "seed"},
+///                      "sea": <SeaParams JSON, shared/sea/sea_params.h>,
+///                      "shadow": {"enabled", "reach_m"}, "time_scale": 1 },
+///     "boats":   [ {"name", "boat_file" (relative to the scenario; "" = default boat),
+///                   "spawn": {"x_m", "y_m", "heading_deg"}} ],
+///     "traffic": [ {"name", "length_m", "beam_m", "height_m", "speed_mps", "loop",
+///                   "waypoints": [{"x_m", "y_m"}]} ] }
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "physics/world_types.h"
+
+namespace cox::app {
+
+/// A bad scenario: "SOURCE: FIELD: REASON".
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ScenarioBoat {
+  physics::BoatDef def{};
+  std::string boat_file;  ///< as written ("" = the default boat)
+};
+
+struct Scenario {
+  std::string name{"scenario"};
+  std::optional<physics::WindParams> wind;
+  std::optional<sea::SeaParams> sea;
+  std::optional<physics::ShadowParams> shadow;
+  std::optional<double> time_scale;
+  std::vector<ScenarioBoat> boats;
+  std::vector<physics::TrafficDef> traffic;
+};
+
+/// Parses a scenario; boat files are loaded (relative to base_dir) and
+/// validated here, so a bad scenario fails before the world is touched.
+/// Throws ScenarioError naming the source, field and reason.
+Scenario ParseScenario(const nlohmann::json& j, const std::string& source,
+                       const std::string& base_dir);
+/// Reads and parses a scenario file. Throws ScenarioError.
+Scenario LoadScenarioFile(const std::string& path);
+/// Parses scenario text (inline from the instructor; paths relative to the cwd).
+Scenario ParseScenarioText(const std::string& text, const std::string& source);
+
+}  // namespace cox::app

@@ -1,0 +1,67 @@
+#include "app/server.h"
+
+#include <spdlog/spdlog.h>
+
+#include "app/scenario.h"
+
+namespace cox::app {
+
+Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_executor()) {
+  ValidateServerConfig(config_, "config");
+  // The world, then the scenario, before anyone can connect.
+  physics::WorldParams wp;
+  wp.rate_hz = config_.physics_rate_hz;
+  world_ = std::make_unique<physics::World>(wp);
+  net::HubOptions ho;
+  ho.instructor_token = config_.instructor_token;
+  ho.max_frame_bytes = config_.max_frame_bytes;
+  ho.max_queue_bytes = config_.max_queue_bytes;
+  ho.max_clients = config_.max_clients;
+  ho.physics_rate_hz = config_.physics_rate_hz;
+  ho.state_rate_hz = config_.state_rate_hz;
+  hub_ = std::make_unique<net::Hub>(ioc_, ho, &queue_);
+  LoopOptions lo;
+  lo.state_rate_hz = config_.state_rate_hz;
+  lo.max_catchup_steps = config_.max_catchup_steps;
+  lo.time_scale = config_.time_scale;
+  lo.start_paused = config_.start_paused;
+  loop_ = std::make_unique<RealtimeLoop>(*world_, queue_, *hub_, lo);
+  if (!config_.scenario.empty()) loop_->ApplyScenario(LoadScenarioFile(config_.scenario));
+  listener_ = std::make_shared<net::Listener>(ioc_, *hub_, config_.listen_address, config_.port);
+  if (config_.instructor_token.empty()) {
+    spdlog::warn("no instructor token configured: the instructor role is disabled "
+                 "(set instructor_token or COXSWAIN_TOKEN)");
+  }
+}
+
+Server::~Server() { Stop(); }
+
+void Server::Start() {
+  listener_->Start();
+  for (int i = 0; i < config_.io_threads; ++i) {
+    io_threads_.emplace_back([this] { ioc_.run(); });
+  }
+  loop_->Start();
+  spdlog::info("coxswain-server listening on {}:{} (TCP, protocol v1)", config_.listen_address,
+               port());
+}
+
+void Server::Stop() {
+  if (stopped_) return;
+  stopped_ = true;
+  // Loop first (nothing new is published), then the sessions, then io.
+  loop_->Stop();
+  listener_->Stop();
+  hub_->CloseAll();
+  work_.reset();
+  // Give the sessions' close handlers a moment to run, then stop hard.
+  for (int i = 0; i < 50 && hub_->client_count() > 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ioc_.stop();
+  for (auto& t : io_threads_) t.join();
+  io_threads_.clear();
+  spdlog::info("coxswain-server stopped");
+}
+
+}  // namespace cox::app

@@ -1,0 +1,52 @@
+#pragma once
+/// The whole coxswain-server in one object: World, real-time loop, command
+/// queue, hub, listener and io threads. main() and the in-process tests
+/// build one of these; nothing here reads flags, files or signals.
+
+#include <boost/asio/executor_work_guard.hpp>
+#include <boost/asio/io_context.hpp>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "app/command_queue.h"
+#include "app/config.h"
+#include "app/realtime_loop.h"
+#include "net/hub.h"
+#include "net/listener.h"
+#include "physics/world.h"
+
+namespace cox::app {
+
+class Server {
+ public:
+  /// Builds the world (and the config's scenario) and binds the port.
+  /// Throws ConfigFileError / ScenarioError / std::invalid_argument for bad
+  /// input, boost::system::system_error if the port cannot be bound.
+  explicit Server(const ServerConfig& config);
+  ~Server();
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  /// Starts the io threads and the loop.
+  void Start();
+  /// Closes every session, stops the loop and the io threads (idempotent).
+  void Stop();
+  /// The bound TCP port.
+  uint16_t port() const { return listener_->port(); }
+  LoopHealth health() const { return loop_->health(); }
+
+ private:
+  ServerConfig config_;
+  boost::asio::io_context ioc_;
+  boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work_;
+  CommandQueue queue_;
+  std::unique_ptr<physics::World> world_;
+  std::unique_ptr<net::Hub> hub_;
+  std::unique_ptr<RealtimeLoop> loop_;
+  std::shared_ptr<net::Listener> listener_;
+  std::vector<std::thread> io_threads_;
+  bool stopped_{false};
+};
+
+}  // namespace cox::app

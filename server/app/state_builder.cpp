@@ -1,0 +1,98 @@
+#include "app/state_builder.h"
+
+#include "wire/sea_convert.h"
+
+namespace cox::app {
+
+namespace {
+
+void Set(wire::Vec3* out, const Eigen::Vector3d& v) {
+  out->set_x(v.x());
+  out->set_y(v.y());
+  out->set_z(v.z());
+}
+
+}  // namespace
+
+wire::Gear ToWire(physics::Gear g) {
+  switch (g) {
+    case physics::Gear::kForward: return wire::GEAR_FORWARD;
+    case physics::Gear::kReverse: return wire::GEAR_REVERSE;
+    default: return wire::GEAR_NEUTRAL;
+  }
+}
+
+physics::Gear FromWire(wire::Gear g) {
+  switch (g) {
+    case wire::GEAR_FORWARD: return physics::Gear::kForward;
+    case wire::GEAR_REVERSE: return physics::Gear::kReverse;
+    default: return physics::Gear::kNeutral;
+  }
+}
+
+void BuildState(const physics::World& world, const LoopControl& control,
+                const net::ClaimRegistry& claims, wire::State* out) {
+  out->Clear();
+  out->set_sim_time_s(world.time_s());
+  // Environment: the full sea parameters, so clients regenerate the surface.
+  const physics::WorldParams& p = world.params();
+  auto* env = out->mutable_environment();
+  auto* wind = env->mutable_wind();
+  wind->set_speed_mps(p.wind.speed_mps);
+  wind->set_from_deg(p.wind.from_deg);
+  wind->set_gust_mps(p.wind.gust_mps);
+  wind->set_gust_period_s(p.wind.gust_period_s);
+  wind->set_seed(p.wind.seed);
+  wire::ToWire(p.sea, env->mutable_sea());
+  env->mutable_shadow()->set_enabled(p.shadow.enabled);
+  env->mutable_shadow()->set_reach_m(p.shadow.reach_m);
+  env->set_paused(control.paused);
+  env->set_time_scale(control.time_scale);
+  // Boats.
+  for (const physics::BoatState& b : world.Boats()) {
+    auto* w = out->add_boats();
+    w->set_id(b.id);
+    w->set_name(b.name);
+    w->set_owner(claims.OwnerOf(b.id));
+    Set(w->mutable_position_m(), b.position_m);
+    auto* q = w->mutable_orientation();
+    q->set_w(b.orientation.w());
+    q->set_x(b.orientation.x());
+    q->set_y(b.orientation.y());
+    q->set_z(b.orientation.z());
+    w->set_roll_deg(b.roll_deg);
+    w->set_pitch_deg(b.pitch_deg);
+    w->set_heading_deg(b.heading_deg);
+    Set(w->mutable_velocity_mps(), b.velocity_mps);
+    Set(w->mutable_angular_velocity_radps(), b.angular_velocity_radps);
+    Set(w->mutable_acceleration_mps2(), b.acceleration_mps2);
+    Set(w->mutable_angular_acceleration_radps2(), b.angular_acceleration_radps2);
+    Set(w->mutable_specific_force_helm_mps2(), b.specific_force_helm_mps2);
+    w->set_speed_kn(b.speed_kn);
+    w->set_engine_rpm(b.engine_rpm);
+    w->set_thrust_n(b.thrust_n);
+    w->set_throttle(b.controls.throttle);
+    w->set_gear(ToWire(b.controls.gear));
+    w->set_helm_deg(b.controls.helm_deg);
+    w->set_draft_m(b.draft_m);
+    Set(w->mutable_air_force_n(), b.air_force_n);
+    Set(w->mutable_water_force_n(), b.water_force_n);
+    w->set_shadowed_faces(b.shadowed_faces);
+    w->set_resets(b.resets);
+  }
+  // Traffic.
+  for (const physics::TrafficState& t : world.Traffic()) {
+    auto* w = out->add_traffic();
+    w->set_id(t.id);
+    w->set_name(t.name);
+    w->set_length_m(t.length_m);
+    w->set_beam_m(t.beam_m);
+    w->set_height_m(t.height_m);
+    w->mutable_pose()->set_x_m(t.pose.x_m);
+    w->mutable_pose()->set_y_m(t.pose.y_m);
+    w->mutable_pose()->set_heading_deg(t.pose.heading_deg);
+    w->set_speed_mps(t.speed_mps);
+  }
+}
+
+}  // namespace cox::app

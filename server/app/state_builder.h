@@ -1,0 +1,21 @@
+#pragma once
+/// World -> wire State: the one place that maps physics values onto the
+/// state message (every BoatState field, the environment, the loop's health).
+
+#include "app/commands.h"
+#include "coxswain.pb.h"
+#include "net/claims.h"
+#include "physics/world.h"
+
+namespace cox::app {
+
+/// Fills *out (cleared first) from the world. Reuses out's allocations, so
+/// the loop keeps one State and rebuilds it each time.
+void BuildState(const physics::World& world, const LoopControl& control,
+                const net::ClaimRegistry& claims, wire::State* out);
+
+/// physics <-> wire gear.
+wire::Gear ToWire(physics::Gear g);
+physics::Gear FromWire(wire::Gear g);
+
+}  // namespace cox::app
