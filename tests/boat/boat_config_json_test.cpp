@@ -205,7 +205,7 @@ TEST(BoatConfigJson, MissingFileIsAConfigError) {
 }
 
 TEST(BoatConfigJson, MeshPathIsCheckedBesideTheBoatFile) {
-  const fs::path dir = fs::temp_directory_path() / "coxswain_boat_test";
+  const fs::path dir = fs::temp_directory_path() / "coxswain_boat_test_mesh_path";
   fs::create_directories(dir / "hulls");
   fs::copy_file(std::string(COXSWAIN_SOURCE_DIR) + "/tests/data/prism_v.stl", dir / "hulls/v.stl",
                 fs::copy_options::overwrite_existing);

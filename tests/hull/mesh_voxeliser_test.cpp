@@ -41,10 +41,16 @@ std::string ErrorOf(const std::string& path, double s = 0.1) {
 
 /// A UV sphere of radius r as OBJ in a temp dir; returns the path and its
 /// exact mesh volume (divergence theorem), slightly less than 4/3 pi r^3.
-std::string WriteSphereObj(double r, int rings, int segments, double* volume) {
-  const fs::path dir = fs::temp_directory_path() / "coxswain_mesh_test";
+/// A scratch folder of this test process (ctest runs tests in parallel).
+fs::path TempDir() {
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const fs::path dir = fs::temp_directory_path() / ("coxswain_mesh_test_" + test);
   fs::create_directories(dir);
-  const std::string path = (dir / "sphere.obj").string();
+  return dir;
+}
+
+std::string WriteSphereObj(double r, int rings, int segments, double* volume) {
+  const std::string path = (TempDir() / "sphere.obj").string();
   std::ofstream out(path);
   std::vector<Eigen::Vector3d> v;
   v.emplace_back(0, 0, -r);
@@ -133,16 +139,14 @@ TEST(MeshVoxeliser, UnreadableFileGivesAssimpsReason) {
   EXPECT_NE(e.find("does_not_exist.obj"), std::string::npos) << e;
   EXPECT_NE(e.find("cannot read"), std::string::npos) << e;
 
-  const fs::path dir = fs::temp_directory_path() / "coxswain_mesh_test";
-  fs::create_directories(dir);
+  const fs::path dir = TempDir();
   const std::string junk = (dir / "junk.stl").string();
   std::ofstream(junk) << "this is not a mesh\n";
   EXPECT_NE(ErrorOf(junk).find("junk.stl"), std::string::npos);
 }
 
 TEST(MeshVoxeliser, MeshWithoutTrianglesIsRefused) {
-  const fs::path dir = fs::temp_directory_path() / "coxswain_mesh_test";
-  fs::create_directories(dir);
+  const fs::path dir = TempDir();
   const std::string path = (dir / "points.obj").string();
   std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n";
   const std::string e = ErrorOf(path);
