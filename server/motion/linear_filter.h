@@ -27,9 +27,9 @@ namespace cox::motion {
 
 /// A continuous filter Y/U = gain * s^num_power / (s^order + den[order-1] s^(order-1) + ...).
 struct FilterSpec {
-  int order{2};                      ///< n, 1..3
+  int order{2};                        ///< n, 1..3
   std::array<double, 3> den{0, 0, 0};  ///< c[0..n-1], lowest power first
-  int num_power{0};                  ///< m, 0 <= m < n
+  int num_power{0};                    ///< m, 0 <= m < n
   double gain{1.0};
 };
 

@@ -16,7 +16,7 @@ using nlohmann::json;
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 const char* const kTrans[3] = {"surge", "sway", "heave"};
 const char* const kRot[3] = {"roll", "pitch", "yaw"};
-const char* const kExcursionKeys[kNumAxes] = {"surge_m", "sway_m",    "heave_m",
+const char* const kExcursionKeys[kNumAxes] = {"surge_m",  "sway_m",    "heave_m",
                                               "roll_deg", "pitch_deg", "yaw_deg"};
 
 // Reads one JSON object, tracking its dotted path for error messages and
@@ -73,9 +73,7 @@ class Reader {
   [[noreturn]] void Fail(const std::string& key, const std::string& reason) const {
     throw ConfigError(file_, key.empty() ? path_ : Join(key), reason);
   }
-  std::string Join(const std::string& key) const {
-    return path_.empty() ? key : path_ + "." + key;
-  }
+  std::string Join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   const std::string& path() const { return path_; }
 
  private:
@@ -257,8 +255,8 @@ std::vector<MotionConfig> LoadMotionConfigs(const std::string& path) {
 MotionConfig LoadMotionConfig(const std::string& path) {
   std::vector<MotionConfig> all = LoadMotionConfigs(path);
   if (all.size() != 1) {
-    throw ConfigError(path, "platforms", "expected exactly one platform, found " +
-                                             std::to_string(all.size()));
+    throw ConfigError(path, "platforms",
+                      "expected exactly one platform, found " + std::to_string(all.size()));
   }
   return all.front();
 }

@@ -7,11 +7,10 @@
 /// degrees (`_deg`, `_degps`, `_degps2`); in the structs radians.
 
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "motion/platform_limits.h"
 #include "motion/stewart.h"
@@ -37,7 +36,7 @@ struct UdpOutputConfig {
   std::string host{"127.0.0.1"};  ///< controller host name or address
   uint16_t port{7600};            ///< controller UDP port, 1..65535
   double rate_hz{100.0};          ///< datagrams per second of sim time, (0, 1000]
-  uint32_t platform_id{0};        ///< sent in every datagram so one controller can tell platforms apart
+  uint32_t platform_id{0};  ///< sent in every datagram so one controller can tell platforms apart
 };
 
 /// One platform.

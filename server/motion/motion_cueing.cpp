@@ -8,10 +8,9 @@
 namespace cox::motion {
 
 std::string FlagNames(uint32_t flags) {
-  static const char* const kNames[] = {"input_invalid", "input_clipped", "tilt_rate",
-                                       "tilt_limit",    "excursion",     "workspace",
-                                       "velocity",      "acceleration",  "washout_reset",
-                                       "stroke_brake",  "stroke_step"};
+  static const char* const kNames[] = {
+      "input_invalid", "input_clipped", "tilt_rate",     "tilt_limit",   "excursion",  "workspace",
+      "velocity",      "acceleration",  "washout_reset", "stroke_brake", "stroke_step"};
   std::string out;
   for (int i = 0; i < 11; ++i) {
     if (flags & (1u << i)) {

@@ -26,14 +26,14 @@ namespace cox::motion {
 
 /// One step's command to a platform. Plain value.
 struct PlatformCommand {
-  PlatformPose pose{};                   ///< commanded pose relative to neutral
-  ActuatorLengths lengths_m{};           ///< joint-to-joint lengths, legs 1..6 (stewart.h layout)
-  uint32_t flags{0};                     ///< SaturationFlag bits
+  PlatformPose pose{};          ///< commanded pose relative to neutral
+  ActuatorLengths lengths_m{};  ///< joint-to-joint lengths, legs 1..6 (stewart.h layout)
+  uint32_t flags{0};            ///< SaturationFlag bits
   /// Specific force the driver feels on the platform [m/s^2], platform frame
   /// (x fwd, y port, z up; (0, 0, g) at rest), from the commanded motion.
   Eigen::Vector3d felt_specific_force_mps2{0.0, 0.0, 9.80665};
-  PlatformPose washout_pose{};           ///< what the washout asked for, before the limits
-  double stroke_fraction{1.0};           ///< FitToStroke's s (1 = not scaled)
+  PlatformPose washout_pose{};  ///< what the washout asked for, before the limits
+  double stroke_fraction{1.0};  ///< FitToStroke's s (1 = not scaled)
 };
 
 /// Every mutable number of one platform's cueing. Zero = at rest in neutral.

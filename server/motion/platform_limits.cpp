@@ -11,7 +11,7 @@ namespace cox::motion {
 
 namespace {
 
-const char* const kExcursionKeys[kNumAxes] = {"surge_m", "sway_m",    "heave_m",
+const char* const kExcursionKeys[kNumAxes] = {"surge_m",  "sway_m",    "heave_m",
                                               "roll_deg", "pitch_deg", "yaw_deg"};
 
 void Require(bool ok, const std::string& field, const char* reason) {
@@ -24,8 +24,7 @@ bool Positive(double v) { return std::isfinite(v) && v > 0.0; }
 
 void ValidatePlatformLimits(const PlatformLimits& l) {
   for (int i = 0; i < kNumAxes; ++i) {
-    Require(Positive(l.excursion[i]), std::string("excursion.") + kExcursionKeys[i],
-            "must be > 0");
+    Require(Positive(l.excursion[i]), std::string("excursion.") + kExcursionKeys[i], "must be > 0");
   }
   // Why 80 deg: the Euler-rate transform and the tilt are only meaningful well below 90.
   for (int i = 3; i < kNumAxes; ++i) {
@@ -102,7 +101,11 @@ bool StopsInsideStroke(const StewartPlatform& platform, const PlatformLimits& l,
   for (int i = 0; i < kNumAxes; ++i) {
     const double a = AxisAccelerationLimit(l, i), v = std::abs(velocity[i]);
     const double d = v * v / (2.0 * a) + v * dt_s;
-    if (i < 3) trans[i] = d; else rot += d;
+    if (i < 3) {
+      trans[i] = d;
+    } else {
+      rot += d;
+    }
     steps = std::max(steps, static_cast<int>(std::ceil(v / (a * dt_s))));
   }
   if (trans.norm() + g.platform_radius_m * rot < margin) return true;

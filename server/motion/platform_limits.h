@@ -19,8 +19,8 @@ namespace cox::motion {
 
 struct PlatformLimits {
   /// Largest |offset| from neutral per axis (surge, sway, heave [m]; roll, pitch, yaw [rad]).
-  std::array<double, kNumAxes> excursion{0.085, 0.085, 0.085, 0.4363323129985824,
-                                         0.4363323129985824, 0.5235987755982988};
+  std::array<double, kNumAxes> excursion{
+      0.085, 0.085, 0.085, 0.4363323129985824, 0.4363323129985824, 0.5235987755982988};
   /// Largest |velocity| of surge, sway, heave [m/s] (not in Table 1: a typical
   /// electric actuator's 0.5 m/s).
   double linear_velocity_mps{0.5};

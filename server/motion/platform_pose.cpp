@@ -5,7 +5,7 @@
 
 namespace cox::motion {
 
-const std::array<const char*, kNumAxes> kAxisNames = {"surge", "sway", "heave",
+const std::array<const char*, kNumAxes> kAxisNames = {"surge", "sway",  "heave",
                                                       "roll",  "pitch", "yaw"};
 
 Vector6d ToVector(const PlatformPose& p) {

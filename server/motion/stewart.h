@@ -24,13 +24,13 @@ namespace cox::motion {
 /// axis alone at its limit, and all six at half their limit together) inside
 /// the stroke; tests/motion/stewart_test.cpp checks that.
 struct StewartGeometry {
-  double base_radius_m{0.80};                 ///< radius of the base joint circle, > 0
-  double platform_radius_m{0.55};             ///< radius of the platform joint circle, > 0
-  double base_half_angle_rad{0.20943951023931953};      ///< 12 deg, half the angle within a base pair
-  double platform_half_angle_rad{0.13962634015954636};  ///< 8 deg, half the angle within a platform pair
-  double neutral_height_m{0.75};              ///< platform joint plane above base joint plane, > 0
-  double min_length_m{0.62};                  ///< shortest actuator (joint to joint) [m]
-  double max_length_m{1.22};                  ///< longest actuator [m]; neutral is 0.912 m, mid-stroke
+  double base_radius_m{0.80};                       ///< radius of the base joint circle, > 0
+  double platform_radius_m{0.55};                   ///< radius of the platform joint circle, > 0
+  double base_half_angle_rad{0.20943951023931953};  ///< 12 deg, half the angle within a base pair
+  double platform_half_angle_rad{0.13962634015954636};  ///< 8 deg, same for a platform pair
+  double neutral_height_m{0.75};  ///< platform joint plane above base joint plane, > 0
+  double min_length_m{0.62};      ///< shortest actuator (joint to joint) [m]
+  double max_length_m{1.22};      ///< longest actuator [m]; neutral is 0.912 m, mid-stroke
 };
 
 /// Throws std::invalid_argument("FIELD: REASON") with the config key of the

@@ -35,8 +35,14 @@ void ValidateHighPass(const HighPassParams& h, const std::string& field, bool ne
 // Rate-limits `current` toward `target` by at most max_step; sets `limited`.
 double RateLimit(double current, double target, double max_step, bool& limited) {
   const double d = target - current;
-  if (d > max_step) { limited = true; return current + max_step; }
-  if (d < -max_step) { limited = true; return current - max_step; }
+  if (d > max_step) {
+    limited = true;
+    return current + max_step;
+  }
+  if (d < -max_step) {
+    limited = true;
+    return current - max_step;
+  }
   return target;
 }
 
@@ -62,18 +68,19 @@ void ValidateWashoutParams(const WashoutParams& p) {
   Require(Positive(p.gravity_mps2), "gravity_mps2", "must be > 0");
 }
 
-Washout::Washout(const WashoutParams& params) : params_(params) {
-  ValidateWashoutParams(params_);
-}
+Washout::Washout(const WashoutParams& params) : params_(params) { ValidateWashoutParams(params_); }
 
 void Washout::Discretise(double dt_s) {
   for (int i = 0; i < 3; ++i) {
     const HighPassParams& t = params_.translational_hp[i];
-    translation_[i] = DiscreteFilter(TranslationalWashoutSpec(t.zeta, t.wn_radps, t.wb_radps), dt_s);
+    translation_[i] =
+        DiscreteFilter(TranslationalWashoutSpec(t.zeta, t.wn_radps, t.wb_radps), dt_s);
     const HighPassParams& r = params_.rotational_hp[i];
     rotation_[i] = DiscreteFilter(RotationalWashoutSpec(r.zeta, r.wn_radps, r.wb_radps), dt_s);
   }
-  for (auto& lp : tilt_) lp = DiscreteFilter(LowPass2Spec(params_.tilt.zeta, params_.tilt.wn_radps), dt_s);
+  for (auto& lp : tilt_) {
+    lp = DiscreteFilter(LowPass2Spec(params_.tilt.zeta, params_.tilt.wn_radps), dt_s);
+  }
   dt_s_ = dt_s;
 }
 
@@ -145,8 +152,9 @@ WashoutOutput Washout::Step(const WashoutInput& in, double dt_s, WashoutState& s
   Eigen::Vector3d ang;
   for (int i = 0; i < 3; ++i) ang[i] = rotation_[i].Step(state.rotation[i], rates[i]);
 
-  out.pose = PlatformPose{pos.x(), pos.y(), pos.z(), state.tilt_roll_rad + ang.x(),
-                          state.tilt_pitch_rad + ang.y(), ang.z()};
+  out.pose = PlatformPose{
+      pos.x(), pos.y(), pos.z(), state.tilt_roll_rad + ang.x(), state.tilt_pitch_rad + ang.y(),
+      ang.z()};
   out.tilt_roll_rad = state.tilt_roll_rad;
   out.tilt_pitch_rad = state.tilt_pitch_rad;
 

@@ -29,18 +29,19 @@ namespace cox::motion {
 
 /// One high-pass channel: 2nd order (zeta, wn) times an optional 1st order wb.
 struct HighPassParams {
-  double zeta{1.0};       ///< damping ratio, > 0
-  double wn_radps{1.0};   ///< 2nd-order break frequency [rad/s], > 0
-  double wb_radps{0.0};   ///< 1st-order break [rad/s], >= 0 (0 = no 1st-order stage)
+  double zeta{1.0};      ///< damping ratio, > 0
+  double wn_radps{1.0};  ///< 2nd-order break frequency [rad/s], > 0
+  double wb_radps{0.0};  ///< 1st-order break [rad/s], >= 0 (0 = no 1st-order stage)
 };
 
 /// Tilt coordination (sustained surge and sway rendered by gravity).
 struct TiltParams {
   bool enabled{true};
-  double zeta{1.0};              ///< low-pass damping ratio, > 0
-  double wn_radps{5.0};          ///< low-pass break frequency [rad/s], > 0
-  double rate_limit_radps{0.05235987755982988};  ///< 3 deg/s: below the canal threshold, so the tilt is not felt as rotation
-  double limit_rad{0.3490658503988659};           ///< 20 deg: leaves 5 deg of the 25 deg range for onsets
+  double zeta{1.0};                              ///< low-pass damping ratio, > 0
+  double wn_radps{5.0};                          ///< low-pass break frequency [rad/s], > 0
+  double rate_limit_radps{0.05235987755982988};  ///< 3 deg/s: below the canal threshold, so the
+                                                 ///< tilt is not felt as rotation
+  double limit_rad{0.3490658503988659};  ///< 20 deg: leaves 5 deg of the 25 deg range for onsets
 };
 
 /// Every washout parameter. Defaults are SPEC §1's reference set.
@@ -80,17 +81,17 @@ struct WashoutState {
   std::array<FilterState, 3> rotation{};     ///< roll, pitch, yaw
   double tilt_roll_rad{0.0};
   double tilt_pitch_rad{0.0};
-  PlatformPose pose{};                        ///< last output
+  PlatformPose pose{};  ///< last output
   uint64_t steps{0};
 };
 
 struct WashoutOutput {
-  PlatformPose pose{};                                   ///< relative to neutral
-  Eigen::Vector3d velocity_mps{0, 0, 0};                 ///< translational, neutral frame
-  Eigen::Vector3d acceleration_mps2{0, 0, 0};            ///< translational, neutral frame
+  PlatformPose pose{};                                      ///< relative to neutral
+  Eigen::Vector3d velocity_mps{0, 0, 0};                    ///< translational, neutral frame
+  Eigen::Vector3d acceleration_mps2{0, 0, 0};               ///< translational, neutral frame
   Eigen::Vector3d felt_specific_force_mps2{0, 0, 9.80665};  ///< on the platform, platform frame
-  double tilt_roll_rad{0.0}, tilt_pitch_rad{0.0};        ///< the tilt-coordination share of the attitude
-  uint32_t flags{0};                                     ///< SaturationFlag bits
+  double tilt_roll_rad{0.0}, tilt_pitch_rad{0.0};  ///< the tilt-coordination share of the attitude
+  uint32_t flags{0};                               ///< SaturationFlag bits
 };
 
 /// The washout model: parameters plus their discretisation for the current dt

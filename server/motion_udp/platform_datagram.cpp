@@ -67,11 +67,16 @@ std::array<uint8_t, kPlatformDatagramSize> EncodePlatformDatagram(const Platform
 
 const char* ToString(DecodeStatus s) {
   switch (s) {
-    case DecodeStatus::kOk: return "ok";
-    case DecodeStatus::kWrongSize: return "wrong datagram size";
-    case DecodeStatus::kBadMagic: return "bad magic";
-    case DecodeStatus::kBadVersion: return "unsupported version";
-    case DecodeStatus::kBadDeclaredSize: return "declared size does not match";
+    case DecodeStatus::kOk:
+      return "ok";
+    case DecodeStatus::kWrongSize:
+      return "wrong datagram size";
+    case DecodeStatus::kBadMagic:
+      return "bad magic";
+    case DecodeStatus::kBadVersion:
+      return "unsupported version";
+    case DecodeStatus::kBadDeclaredSize:
+      return "declared size does not match";
   }
   return "?";
 }

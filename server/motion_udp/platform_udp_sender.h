@@ -18,11 +18,11 @@
 namespace cox::motion {
 
 struct UdpSenderStats {
-  uint64_t offered{0};       ///< Offer calls
-  uint64_t sent{0};          ///< datagrams handed to the socket
-  uint64_t not_due{0};       ///< offers skipped by the rate limit
-  uint64_t dropped{0};       ///< due but the socket would have blocked
-  uint64_t send_errors{0};   ///< due but the send failed (e.g. network unreachable)
+  uint64_t offered{0};      ///< Offer calls
+  uint64_t sent{0};         ///< datagrams handed to the socket
+  uint64_t not_due{0};      ///< offers skipped by the rate limit
+  uint64_t dropped{0};      ///< due but the socket would have blocked
+  uint64_t send_errors{0};  ///< due but the send failed (e.g. network unreachable)
 };
 
 class PlatformUdpSender {

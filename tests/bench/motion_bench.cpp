@@ -94,7 +94,8 @@ void BM_MotionCueingStepSaturated(benchmark::State& st) {
   for (auto _ : st) {
     WashoutInput w;
     const double t = (k++ % 2400) * dt;
-    w.specific_force_mps2 = {4.5 * std::copysign(1.0, std::sin(t)), 4.5, kG + 4.0 * std::sin(6 * t)};
+    w.specific_force_mps2 = {4.5 * std::copysign(1.0, std::sin(t)), 4.5,
+                             kG + 4.0 * std::sin(6 * t)};
     w.angular_velocity_radps = {1.2 * std::sin(3 * t), 1.2 * std::cos(3 * t), 1.0};
     benchmark::DoNotOptimize(mc.Step(w, dt, s));
   }

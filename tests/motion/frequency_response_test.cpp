@@ -20,7 +20,11 @@ cd Fit(const std::vector<double>& t, const std::vector<double>& y, double w) {
   double ss = 0, sc = 0, cc = 0, ys = 0, yc = 0;
   for (size_t i = 0; i < t.size(); ++i) {
     const double s = std::sin(w * t[i]), c = std::cos(w * t[i]);
-    ss += s * s; sc += s * c; cc += c * c; ys += y[i] * s; yc += y[i] * c;
+    ss += s * s;
+    sc += s * c;
+    cc += c * c;
+    ys += y[i] * s;
+    yc += y[i] * c;
   }
   const double det = ss * cc - sc * sc;
   const double a = (ys * cc - yc * sc) / det, b = (yc * ss - ys * sc) / det;
@@ -100,8 +104,9 @@ TEST(FrequencyResponse, GainAndPhasePerAxisMatchTheHighPassFilters) {
   const double freqs[] = {0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0};
   // Why 1 kHz: the measurement then resolves the filters, not the sampling.
   const double rate = 1000.0;
-  std::printf("\n  axis  f[Hz] | platform gain phase[deg] | model gain phase | felt gain phase | "
-              "felt model\n");
+  std::printf(
+      "\n  axis  f[Hz] | platform gain phase[deg] | model gain phase | felt gain phase | "
+      "felt model\n");
   for (int axis = 0; axis < 6; ++axis) {
     // Small amplitudes keep the tilt below its 3 deg/s rate limit (linear range).
     const double amp = 0.05;

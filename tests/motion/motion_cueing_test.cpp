@@ -58,7 +58,9 @@ class LimitChecker {
   uint32_t flags_{0};
 };
 
-MotionCueing DefaultCueing() { return MotionCueing(WashoutParams{}, StewartGeometry{}, PlatformLimits{}); }
+MotionCueing DefaultCueing() {
+  return MotionCueing(WashoutParams{}, StewartGeometry{}, PlatformLimits{});
+}
 
 TEST(MotionCueing, SurgeStepThroughTheLimitsKeepsTheReferenceShape) {
   MotionCueing mc = DefaultCueing();
@@ -101,21 +103,31 @@ TEST(MotionCueing, HostileInputsNeverLeaveTheLimitsNorJump) {
       }
       WashoutInput in{walk_f, walk_w};
       switch (pick(rng)) {
-        case 0: in.specific_force_mps2 = {50 * kG, -50 * kG, 50 * kG}; break;  // collision
-        case 1: in.specific_force_mps2.x() = nan; break;
-        case 2: in.angular_velocity_radps.z() = inf; break;
-        case 3: in.angular_velocity_radps = {40.0, -40.0, 40.0}; break;  // absurd rates
-        default: break;
+        case 0:
+          in.specific_force_mps2 = {50 * kG, -50 * kG, 50 * kG};
+          break;  // collision
+        case 1:
+          in.specific_force_mps2.x() = nan;
+          break;
+        case 2:
+          in.angular_velocity_radps.z() = inf;
+          break;
+        case 3:
+          in.angular_velocity_radps = {40.0, -40.0, 40.0};
+          break;  // absurd rates
+        default:
+          break;
       }
       const PlatformCommand c = mc.Step(in, dt, s);
       check.Check(c);
       if (::testing::Test::HasFatalFailure()) return;
     }
-    std::printf("[%4.0f Hz] flags seen: %s; max |accel| surge..yaw: %.2f %.2f %.2f m/s^2, "
-                "%.0f %.0f %.0f deg/s^2\n", rate, FlagNames(check.flags()).c_str(),
-                check.max_accel()[0], check.max_accel()[1], check.max_accel()[2],
-                check.max_accel()[3] / kDeg, check.max_accel()[4] / kDeg,
-                check.max_accel()[5] / kDeg);
+    std::printf(
+        "[%4.0f Hz] flags seen: %s; max |accel| surge..yaw: %.2f %.2f %.2f m/s^2, "
+        "%.0f %.0f %.0f deg/s^2\n",
+        rate, FlagNames(check.flags()).c_str(), check.max_accel()[0], check.max_accel()[1],
+        check.max_accel()[2], check.max_accel()[3] / kDeg, check.max_accel()[4] / kDeg,
+        check.max_accel()[5] / kDeg);
     EXPECT_TRUE(check.flags() & kFlagInputInvalid);
     EXPECT_TRUE(check.flags() & kFlagInputClipped);
   }

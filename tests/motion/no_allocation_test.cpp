@@ -39,8 +39,10 @@ TEST(NoAllocation, MotionCueingStepsAllocateNothing) {
   for (int k = 0; k < 5000; ++k) {
     // Strong and hostile inputs too, so the stroke fit and braking paths run.
     in.specific_force_mps2.x() = (k % 500 < 250) ? 4.0 : -4.0;
-    if (k % 97 == 0) in.angular_velocity_radps.y() = std::nan("");
-    else in.angular_velocity_radps.y() = 1.2;
+    if (k % 97 == 0)
+      in.angular_velocity_radps.y() = std::nan("");
+    else
+      in.angular_velocity_radps.y() = 1.2;
     mc.Step(in, 1.0 / 240, s);
   }
   g_counting = false;

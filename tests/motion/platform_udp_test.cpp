@@ -33,7 +33,7 @@ TEST(PlatformDatagram, LayoutIsTheDocumentedLittleEndianOne) {
   const auto b = EncodePlatformDatagram(d);
   ASSERT_EQ(b.size(), 80u);
   EXPECT_EQ(std::string(reinterpret_cast<const char*>(b.data()), 4), "COXP");
-  EXPECT_EQ(b[4], 1);   // version, low byte first
+  EXPECT_EQ(b[4], 1);  // version, low byte first
   EXPECT_EQ(b[5], 0);
   EXPECT_EQ(b[6], 80);  // size
   EXPECT_EQ(b[8], 7);   // platform id

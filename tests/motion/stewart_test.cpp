@@ -93,7 +93,8 @@ TEST(Stewart, MirrorSymmetricPosesGivePairedLengths) {
   expect_paired({0, 0.05, 0, 0, 0, 0}, {0, -0.05, 0, 0, 0, 0}, "sway +-0.05 m");
   expect_paired({0, 0, 0, 0, 0, 20 * kDeg}, {0, 0, 0, 0, 0, -20 * kDeg}, "yaw +-20 deg");
   // Poses in the mirror plane map onto themselves.
-  expect_paired({0.05, 0, 0.03, 0, 12 * kDeg, 0}, {0.05, 0, 0.03, 0, 12 * kDeg, 0}, "surge/heave/pitch");
+  expect_paired({0.05, 0, 0.03, 0, 12 * kDeg, 0}, {0.05, 0, 0.03, 0, 12 * kDeg, 0},
+                "surge/heave/pitch");
   // A general pose and its mirror image (y, roll, yaw change sign).
   expect_paired({0.02, 0.03, -0.01, 5 * kDeg, 7 * kDeg, 9 * kDeg},
                 {0.02, -0.03, -0.01, -5 * kDeg, 7 * kDeg, -9 * kDeg}, "general");

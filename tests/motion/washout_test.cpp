@@ -35,8 +35,14 @@ StepFigures RunSurgeStep(double rate_hz) {
   for (int k = 1; k <= n; ++k) {
     const WashoutOutput o = w.Step(in, dt, s);
     const double t = k * dt, x_mm = o.pose.x_m * 1e3, pitch = o.pose.pitch_rad / kDeg;
-    if (x_mm > f.peak_mm) { f.peak_mm = x_mm; f.peak_t = t; }
-    if (x_mm < f.dip_mm) { f.dip_mm = x_mm; f.dip_t = t; }
+    if (x_mm > f.peak_mm) {
+      f.peak_mm = x_mm;
+      f.peak_t = t;
+    }
+    if (x_mm < f.dip_mm) {
+      f.dip_mm = x_mm;
+      f.dip_t = t;
+    }
     f.max_pitch_rate_degps = std::max(f.max_pitch_rate_degps, (pitch - prev_pitch) / dt);
     if (f.ramp_end_t == 0 && std::abs(pitch - final_pitch) < 0.01) f.ramp_end_t = t;
     prev_pitch = pitch;
@@ -55,10 +61,11 @@ class SurgeStepReference : public ::testing::TestWithParam<double> {};
 
 TEST_P(SurgeStepReference, MatchesSpecFiguresWithin5Percent) {
   const StepFigures f = RunSurgeStep(GetParam());
-  std::printf("[%5.0f Hz] peak %+.2f mm at %.3f s, dip %+.2f mm at %.2f s, x(10 s) %+.3f mm, "
-              "pitch %.3f deg (ramp %.3f deg/s, done %.2f s), felt fx %.3f m/s^2\n",
-              GetParam(), f.peak_mm, f.peak_t, f.dip_mm, f.dip_t, f.x_end_mm, f.pitch_end_deg,
-              f.max_pitch_rate_degps, f.ramp_end_t, f.felt_x_end);
+  std::printf(
+      "[%5.0f Hz] peak %+.2f mm at %.3f s, dip %+.2f mm at %.2f s, x(10 s) %+.3f mm, "
+      "pitch %.3f deg (ramp %.3f deg/s, done %.2f s), felt fx %.3f m/s^2\n",
+      GetParam(), f.peak_mm, f.peak_t, f.dip_mm, f.dip_t, f.x_end_mm, f.pitch_end_deg,
+      f.max_pitch_rate_degps, f.ramp_end_t, f.felt_x_end);
   ExpectWithin5Percent(f.peak_mm, 62.0, "surge peak [mm]");
   ExpectWithin5Percent(f.peak_t, 0.7, "surge peak time [s]");
   ExpectWithin5Percent(f.dip_mm, -28.0, "surge dip [mm]");

@@ -1,7 +1,6 @@
 #include "sim/washout_cmd.h"
 
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -80,8 +79,10 @@ Synthetic ParseSynthetic(const std::string& spec) {
   for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
   Synthetic s;
   if (parts.empty() || (parts[0] != "step" && parts[0] != "sine")) {
-    throw std::invalid_argument("--input: expected step:AXIS:AMP:DURATION or "
-                                "sine:AXIS:AMP:FREQ_HZ:DURATION, got '" + spec + "'");
+    throw std::invalid_argument(
+        "--input: expected step:AXIS:AMP:DURATION or "
+        "sine:AXIS:AMP:FREQ_HZ:DURATION, got '" +
+        spec + "'");
   }
   s.sine = parts[0] == "sine";
   if (parts.size() != (s.sine ? 5u : 4u)) {
@@ -184,11 +185,11 @@ void WriteCsv(const std::vector<Row>& rows, const std::string& path) {
     const motion::PlatformPose& p = r.cmd.pose;
     const auto& l = r.cmd.lengths_m;
     const Eigen::Vector3d& ff = r.cmd.felt_specific_force_mps2;
-    std::snprintf(line, sizeof line,
-                  "%.4f,%.6f,%.6f,%.6f,%.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.5f,%.5f,%.5f\n",
-                  r.t_s, p.x_m, p.y_m, p.z_m, p.roll_rad * kRadToDeg, p.pitch_rad * kRadToDeg,
-                  p.yaw_rad * kRadToDeg, l[0], l[1], l[2], l[3], l[4], l[5], ff.x(), ff.y(),
-                  ff.z());
+    std::snprintf(
+        line, sizeof line,
+        "%.4f,%.6f,%.6f,%.6f,%.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.5f,%.5f,%.5f\n", r.t_s,
+        p.x_m, p.y_m, p.z_m, p.roll_rad * kRadToDeg, p.pitch_rad * kRadToDeg, p.yaw_rad * kRadToDeg,
+        l[0], l[1], l[2], l[3], l[4], l[5], ff.x(), ff.y(), ff.z());
     f << line;
   }
   if (!f) throw std::runtime_error("--csv: error writing '" + path + "'");
@@ -227,9 +228,15 @@ void DrawPanel(cv::Mat& img, const cv::Rect& box, const std::vector<double>& t,
   // Value range over all series, padded, never empty.
   double lo = 1e300, hi = -1e300;
   for (const Series& s : series) {
-    for (double v : s.y) { lo = std::min(lo, v); hi = std::max(hi, v); }
+    for (double v : s.y) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
   }
-  if (!(hi > lo)) { lo -= 1; hi += 1; }
+  if (!(hi > lo)) {
+    lo -= 1;
+    hi += 1;
+  }
   const double pad = 0.05 * (hi - lo);
   lo -= pad;
   hi += pad;
@@ -286,8 +293,12 @@ void WritePlot(const std::vector<Row>& rows, const std::string& path, const std:
     return v;
   };
   const cv::Scalar red(40, 40, 220), green(40, 160, 40), blue(200, 80, 30);
-  const std::vector<cv::Scalar> six = {red, green, blue, cv::Scalar(0, 160, 220),
-                                       cv::Scalar(160, 40, 160), cv::Scalar(120, 120, 120)};
+  const std::vector<cv::Scalar> six = {red,
+                                       green,
+                                       blue,
+                                       cv::Scalar(0, 160, 220),
+                                       cv::Scalar(160, 40, 160),
+                                       cv::Scalar(120, 120, 120)};
   int y0 = 30;
   DrawPanel(img, {0, y0, w, ph}, t,
             {{"surge", col([](const Row& r) { return r.cmd.pose.x_m * 1e3; }), red},
@@ -333,22 +344,33 @@ void PrintSummary(const std::vector<Row>& rows, const std::string& what) {
     for (const Row& r : rows) {
       const double v = motion::ToVector(r.cmd.pose)[a] * scale;
       // First time at the extreme: later equal values (a held tilt) do not move it.
-      if (v > mx + 1e-9) { mx = v; tmx = r.t_s; }
-      if (v < mn - 1e-9) { mn = v; tmn = r.t_s; }
+      if (v > mx + 1e-9) {
+        mx = v;
+        tmx = r.t_s;
+      }
+      if (v < mn - 1e-9) {
+        mn = v;
+        tmn = r.t_s;
+      }
     }
     const double fin = motion::ToVector(rows.back().cmd.pose)[a] * scale;
     std::printf("  %-6s %9.2f %-3s %7.2f %9.2f %-3s %7.2f %9.2f %s\n", motion::kAxisNames[a], mx,
-                a < 3 ? "mm" : "deg", tmx, mn, a < 3 ? "mm" : "deg", tmn, fin, a < 3 ? "mm" : "deg");
+                a < 3 ? "mm" : "deg", tmx, mn, a < 3 ? "mm" : "deg", tmn, fin,
+                a < 3 ? "mm" : "deg");
   }
   double lmin = 1e300, lmax = -1e300;
   for (const Row& r : rows) {
-    for (double l : r.cmd.lengths_m) { lmin = std::min(lmin, l); lmax = std::max(lmax, l); }
+    for (double l : r.cmd.lengths_m) {
+      lmin = std::min(lmin, l);
+      lmax = std::max(lmax, l);
+    }
   }
   std::printf("  actuators: %.4f .. %.4f m\n", lmin, lmax);
   const Eigen::Vector3d& ff = rows.back().cmd.felt_specific_force_mps2;
   const Eigen::Vector3d& fi = rows.back().f_in;
-  std::printf("  specific force at the end: felt (%.3f, %.3f, %.3f), input (%.3f, %.3f, %.3f) m/s^2\n",
-              ff.x(), ff.y(), ff.z(), fi.x(), fi.y(), fi.z());
+  std::printf(
+      "  specific force at the end: felt (%.3f, %.3f, %.3f), input (%.3f, %.3f, %.3f) m/s^2\n",
+      ff.x(), ff.y(), ff.z(), fi.x(), fi.y(), fi.z());
   // How many steps each saturation flag was set.
   std::printf("  flags (steps):");
   bool any = false;
@@ -410,7 +432,8 @@ void AddWashoutCommand(CLI::App& app) {
   sub->add_option("--rate", args->rate_hz, "washout step rate [Hz]")->capture_default_str();
   sub->add_option("--tail", args->tail_s, "seconds of rest input after a synthetic input")
       ->capture_default_str();
-  sub->add_option("--csv", args->csv, "write t,x,y,z,roll,pitch,yaw,l1..l6,fx_felt,fy_felt,fz_felt");
+  sub->add_option("--csv", args->csv,
+                  "write t,x,y,z,roll,pitch,yaw,l1..l6,fx_felt,fy_felt,fz_felt");
   sub->add_option("--plot", args->plot, "write a PNG plot");
   sub->callback([args] {
     const int rc = Run(*args);
