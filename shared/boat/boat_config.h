@@ -90,14 +90,18 @@ struct BoatConfig {
   Eigen::Vector3d air_drag_coeff{8, 1, 6};      ///< per body axis (x, y, z), Table 2
   Eigen::Vector3d water_drag_coeff{0.5, 7, 1};  ///< per body axis (x, y, z), Table 2
   /// Hull-frame point inside the helix (engine) cube; must lie inside the hull.
-  Eigen::Vector3d helix_point_m{0.05, 0.0, 0.3};
-  /// Propeller depth below the helix point (outboard lower unit) [m].
-  double propeller_depth_m{0.45};
+  /// Default: 4 cm forward of the transom, centreline, 15 cm above the keel.
+  Eigen::Vector3d helix_point_m{0.04, 0.0, 0.15};
+  /// Propeller depth below the helix point (outboard lower unit) [m];
+  /// default 0.45 m below the keel.
+  double propeller_depth_m{0.5};
   /// Driver's head point (hull frame) for the camera and motion cueing.
-  Eigen::Vector3d helm_point_m{3.0, -0.4, 1.5};
+  /// Default: standing behind the default RIB's console, 1.2 m above the deck.
+  Eigen::Vector3d helm_point_m{2.175, -0.3, 1.75};
 };
 
-/// Seed 000 Table 2 defaults (the embedded default boat).
+/// Seed 000 Table 2 defaults (the embedded default boat): BoatConfig{} plus
+/// the engine, driver and passenger as point masses. deploy/boats/brio620.json.
 BoatConfig DefaultBoatConfig();
 
 /// Parses a boat from JSON; missing fields keep their defaults, present fields

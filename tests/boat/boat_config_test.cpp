@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 namespace cox::boat {
 namespace {
@@ -60,6 +61,15 @@ TEST(DefaultBoat, HelmPointIsTheStandingDriversHead) {
   EXPECT_GT(c.helm_point_m.z(), 1.4);
   EXPECT_LT(c.helm_point_m.z(), 2.1);
   EXPECT_LT(c.helm_point_m.x(), hull::RibConsoleAft(c.hull.rib).x()) << "behind the console";
+}
+
+TEST(DefaultBoat, IsAPlainBoatConfigPlusItsPointMasses) {
+  // Code that starts from BoatConfig{} gets the same boat, minus engine and crew.
+  BoatConfig plain;
+  plain.point_masses = DefaultBoatConfig().point_masses;
+  EXPECT_EQ(BoatConfigToJson(plain), BoatConfigToJson(DefaultBoatConfig()));
+  const BoatConfig bare;
+  EXPECT_GT(BuildHull(bare).cubes.size(), 1000u);
 }
 
 TEST(BuildHull, HelixPointIsInsideAHullCubeForEveryCubeSize) {
