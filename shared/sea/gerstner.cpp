@@ -150,8 +150,8 @@ Eigen::Vector3d Sea::Displace(double x0, double y0, double t) const {
 }
 
 template <bool kVelocity>
-Sea::Solve Sea::Invert(double x, double y, double t, double tol_m, int max_iter,
-                       bool polish) const {
+Sea::Solve Sea::Invert(double x, double y, double t, double tol_m, int max_iter, bool polish,
+                       double gx, double gy) const {
   Solve out{x, y, 0.0, 0.0, 0.0, 0.0};
   if (terms_.empty()) return out;
   // The true rest point lies within |r|/(1-S) of any guess (the map x0 -> x is
@@ -159,7 +159,7 @@ Sea::Solve Sea::Invert(double x, double y, double t, double tol_m, int max_iter,
   const double reach = steepness_ < 1.0 ? 1.0 / (1.0 - steepness_) : kInf;
   const size_t n = terms_.size();
   double sn[kChunk], cs[kChunk];
-  double x0 = x, y0 = y;
+  double x0 = x + gx, y0 = y + gy;
   for (int it = 0;; ++it) {
     // One pass over the waves: displacement, height, Jacobian, height gradient, velocity.
     double dx = 0, dy = 0, z = 0, jxx = 1, jxy = 0, jyy = 1, zx = 0, zy = 0;
@@ -284,6 +284,15 @@ void Sea::SurfaceSample(double x, double y, double t, double* height_m,
   const Solve s = Invert<true>(x, y, t, kHeightTol_m, kMaxIter, true);
   *height_m = s.z;
   *velocity_mps = Eigen::Vector3d(s.vx, s.vy, s.vz) + Current();
+}
+
+void Sea::SurfaceSample(double x, double y, double t, double* height_m,
+                        Eigen::Vector3d* velocity_mps, Eigen::Vector2d* rest_offset_m) const {
+  const Solve s = Invert<true>(x, y, t, kHeightTol_m, kMaxIter, true, rest_offset_m->x(),
+                               rest_offset_m->y());
+  *height_m = s.z;
+  *velocity_mps = Eigen::Vector3d(s.vx, s.vy, s.vz) + Current();
+  *rest_offset_m = Eigen::Vector2d(s.x0 - x, s.y0 - y);
 }
 
 Eigen::Vector3d Sea::Current() const {

@@ -56,6 +56,12 @@ class Sea {
   void SurfaceSample(double x, double y, double t, double* height_m,
                      Eigen::Vector3d* velocity_mps) const;
 
+  /// SurfaceSample warm-started from a guess of the rest-point offset x0 - x
+  /// (m), e.g. a neighbouring point's; writes the solved offset back. Same
+  /// accuracy as SurfaceSample, usually one pass instead of two (SeaPatch).
+  void SurfaceSample(double x, double y, double t, double* height_m,
+                     Eigen::Vector3d* velocity_mps, Eigen::Vector2d* rest_offset_m) const;
+
   /// Uniform current (world, m/s).
   Eigen::Vector3d Current() const;
 
@@ -96,7 +102,9 @@ class Sea {
   };
   // polish: stop when the estimated polished-height error <= tol_m (else |residual| <= tol_m).
   template <bool kVelocity>
-  Solve Invert(double x, double y, double t, double tol_m, int max_iter, bool polish) const;
+  // (gx, gy): initial guess of the rest-point offset x0 - x.
+  Solve Invert(double x, double y, double t, double tol_m, int max_iter, bool polish,
+               double gx = 0.0, double gy = 0.0) const;
   void Build();
   Eigen::Vector3d VelocityAt(double x0, double y0, double t, double depth_m) const;
 

@@ -57,12 +57,17 @@ void SeaPatch::Sample(const Sea& sea, double t, double cx, double cy, double hal
   // resize() keeps capacity: no allocation once the patch has been this big.
   z_.resize(static_cast<size_t>(nx_) * ny_);
   vel_.resize(3 * z_.size());
+  // Each node's inversion starts from its neighbour's rest-point offset: the
+  // displacement changes little over h, so one pass usually suffices.
+  Eigen::Vector2d row_start(0.0, 0.0);
   for (int j = 0; j < ny_; ++j) {
     const double y = y0_ + h_ * j;
+    Eigen::Vector2d offset = row_start;
     for (int i = 0; i < nx_; ++i) {
       double z = 0.0;
       Eigen::Vector3d v;
-      sea.SurfaceSample(x0_ + h_ * i, y, t, &z, &v);
+      sea.SurfaceSample(x0_ + h_ * i, y, t, &z, &v, &offset);
+      if (i == 0) row_start = offset;
       const size_t k = static_cast<size_t>(j) * nx_ + i;
       z_[k] = static_cast<float>(z);
       // Stored without the current (added back on lookup) to keep float precision.

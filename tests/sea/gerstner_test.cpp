@@ -267,6 +267,26 @@ TEST(Gerstner, SurfaceVelocityIsTheParticleTimeDerivative) {
   EXPECT_LT(worst_pv, 2e-3);
 }
 
+TEST(Gerstner, WarmStartedSampleMatchesColdOneFromAnyGuess) {
+  const Sea sea(WmoSea(6, 4, 1.0));
+  for (int i = 0; i < 200; ++i) {
+    const double x = -30.0 + 0.7 * i, y = 11.0 - 0.4 * i, t = 0.1 * i;
+    double z0 = 0, z1 = 0;
+    Eigen::Vector3d v0, v1;
+    sea.SurfaceSample(x, y, t, &z0, &v0);
+    // Good guesses (a neighbour's) and bad ones (metres off) both converge.
+    Eigen::Vector2d offset(i % 2 ? 0.0 : 6.0 * std::sin(i), i % 2 ? 0.0 : -4.0);
+    sea.SurfaceSample(x, y, t, &z1, &v1, &offset);
+    EXPECT_NEAR(z1, sea.HeightReference(x, y, t), 1e-3);
+    EXPECT_NEAR(z1, z0, 2e-3);
+    EXPECT_LT((v1 - v0).norm(), 2e-3);
+    // The offset written back is the rest point: displacing it lands on (x, y).
+    const Eigen::Vector3d q = sea.Displace(x + offset.x(), y + offset.y(), t);
+    EXPECT_NEAR(q.x(), x, 0.05);
+    EXPECT_NEAR(q.y(), y, 0.05);
+  }
+}
+
 TEST(Gerstner, VelocityDecaysExponentiallyWithDepthAndKeepsCurrent) {
   SeaParams p;
   p.swell.push_back(Swell(2.0, 8.0, 45.0, 1.0));
