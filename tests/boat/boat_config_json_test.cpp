@@ -233,7 +233,13 @@ TEST(BoatConfigJson, DeployedBrio620IsTheFullDefaultBoat) {
   std::ifstream in(Deploy("brio620.json"));
   const json file = json::parse(in);
   ExpectJsonNear(file, BoatConfigToJson(DefaultBoatConfig()));
-  EXPECT_NO_THROW(BuildHull(c));
+  if (HasFailure()) {
+    // Defaults changed in code: the file to copy over deploy/boats/brio620.json.
+    const std::string expected = std::string(COXSWAIN_BINARY_DIR) + "/brio620.expected.json";
+    std::ofstream(expected) << BoatConfigToJson(DefaultBoatConfig()).dump(2) << "\n";
+    ADD_FAILURE() << "deploy/boats/brio620.json differs from DefaultBoatConfig(); see " << expected;
+  }
+  EXPECT_GT(BuildHull(c).cubes.size(), 1000u);
 }
 
 TEST(BoatConfigJson, EveryDeployedBoatLoadsAndBuilds) {
