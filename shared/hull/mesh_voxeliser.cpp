@@ -14,7 +14,9 @@
 #include <array>
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hull/voxel_fill.h"
@@ -94,6 +96,29 @@ std::vector<Triangle> ReadTriangles(const MeshVoxelDef& def) {
   }
   if (tris.empty()) throw HullError(Prefix(def) + "has no triangles");
   return tris;
+}
+
+/// Edges used by an odd number of triangles: the rim of a hole. Vertices are
+/// welded by exact position, so seams between the meshes assimp splits a file
+/// into (one per material) are not counted. Catches holes in walls that the
+/// vertical rays run parallel to.
+long OpenEdges(const std::vector<Triangle>& tris) {
+  std::map<std::array<double, 3>, int> ids;
+  const auto id = [&ids](const Eigen::Vector3d& v) {
+    return ids.emplace(std::array<double, 3>{v.x(), v.y(), v.z()}, int(ids.size())).first->second;
+  };
+  std::map<std::pair<int, int>, int> uses;
+  for (const Triangle& t : tris) {
+    const std::array<int, 3> v{id(t.v[0]), id(t.v[1]), id(t.v[2])};
+    if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) continue;  // degenerate
+    for (int k = 0; k < 3; ++k) {
+      const int a = v[size_t(k)], b = v[size_t((k + 1) % 3)];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  long open = 0;
+  for (const auto& [edge, n] : uses) open += n % 2;
+  return open;
 }
 
 /// Heights where the vertical line through (x, y) crosses triangle t, if it does.
@@ -217,6 +242,10 @@ VoxelHull VoxeliseMesh(const MeshVoxelDef& def) {
   RequirePositive(def.density_kgpm3, "mesh.density_kgpm3");
 
   std::vector<Triangle> tris = ReadTriangles(def);
+  if (const long open = OpenEdges(tris); open > 0) {
+    throw HullError(Prefix(def) + "is not closed: " + std::to_string(open) +
+                    " edges belong to an odd number of triangles (holes or open edges)");
+  }
   const GridSpec g = PlaceMesh(tris, def);
   const ColumnBins bins = BinTriangles(tris, g);
   const double s = g.cube_size_m;

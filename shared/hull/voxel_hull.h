@@ -107,7 +107,8 @@ struct MeshVoxelDef {
 /// so the mass is the mesh's at any cube size. The result is placed so x = 0 is
 /// the aftmost point, y = 0 the centre, z = 0 the lowest point.
 /// Throws HullError naming the file and why (unreadable, no triangles,
-/// not closed, nothing inside, more than 2,000,000 cubes).
+/// not closed (open edges or odd ray crossings), nothing inside, more than
+/// 2,000,000 cubes).
 VoxelHull VoxeliseMesh(const MeshVoxelDef& def);
 
 }  // namespace cox::hull

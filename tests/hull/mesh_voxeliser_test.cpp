@@ -134,6 +134,21 @@ TEST(MeshVoxeliser, OpenMeshIsRefusedNamingTheFile) {
   EXPECT_EQ(e.rfind("mesh.path: ", 0), 0u) << e;
 }
 
+TEST(MeshVoxeliser, HoleInAWallTheRaysRunAlongIsFound) {
+  // The closed box without its +x face: every vertical ray still crosses top
+  // and bottom, so only the open edges give it away.
+  std::ifstream in(Data("box_closed.obj"));
+  const std::string path = (TempDir() / "no_bow.obj").string();
+  std::ofstream out(path);
+  for (std::string line; std::getline(in, line);) {
+    if (line != "f 2 3 7" && line != "f 2 7 6") out << line << "\n";
+  }
+  out.close();
+  const std::string e = ErrorOf(path);
+  EXPECT_NE(e.find("no_bow.obj"), std::string::npos) << e;
+  EXPECT_NE(e.find("not closed"), std::string::npos) << e;
+}
+
 TEST(MeshVoxeliser, UnreadableFileGivesAssimpsReason) {
   const std::string e = ErrorOf(Data("does_not_exist.obj"));
   EXPECT_NE(e.find("does_not_exist.obj"), std::string::npos) << e;
