@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -109,6 +110,35 @@ TEST(MeshVoxeliser, MassIsTheMeshsAtAnyCubeSize) {
     const VoxelHull h = Voxelise(Data("prism_v.stl"), s);
     EXPECT_NEAR(h.Mass(), 500.0 * 0.5, 0.01 * 250.0) << "s=" << s;
   }
+}
+
+TEST(MeshVoxeliser, BinaryStlReadsLikeAscii) {
+  // The ASCII prism rewritten as binary STL: 80-byte header, count, facets.
+  const MeshVoxelDef ascii{Data("prism_v.stl"), 0.05, 1.0, 500.0};
+  std::ifstream in(Data("prism_v.stl"));
+  std::vector<float> v;
+  for (std::string word; in >> word;) {
+    if (word != "vertex") continue;
+    float x = 0, y = 0, z = 0;
+    in >> x >> y >> z;
+    v.insert(v.end(), {x, y, z});
+  }
+  ASSERT_EQ(v.size(), 8u * 9u);
+  const std::string path = (TempDir() / "prism_binary.stl").string();
+  std::ofstream out(path, std::ios::binary);
+  const std::string header(80, ' ');
+  out.write(header.data(), 80);
+  const uint32_t count = 8;
+  out.write(reinterpret_cast<const char*>(&count), 4);
+  for (uint32_t f = 0; f < count; ++f) {
+    const float normal[3] = {0, 0, 0};
+    const uint16_t attributes = 0;
+    out.write(reinterpret_cast<const char*>(normal), 12);
+    out.write(reinterpret_cast<const char*>(&v[f * 9]), 36);
+    out.write(reinterpret_cast<const char*>(&attributes), 2);
+  }
+  out.close();
+  EXPECT_EQ(Voxelise(path, 0.05).cubes.size(), VoxeliseMesh(ascii).cubes.size());
 }
 
 TEST(MeshVoxeliser, SphereVolumeWithinAFewPercent) {
