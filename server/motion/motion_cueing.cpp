@@ -83,7 +83,7 @@ PlatformCommand MotionCueing::Step(const WashoutInput& in, double dt_s, MotionCu
   if (!platform_.Fits(lengths)) {
     const Vector6d step = lim.pose - prev_pose;
     double lo = 0.0, hi = 1.0;
-    for (int i = 0; i < 40; ++i) {  // same resolution as FitToStroke
+    for (int i = 0; i < 24; ++i) {  // same resolution as FitToStroke
       const double mid = 0.5 * (lo + hi);
       (platform_.Fits(FromVector(prev_pose + mid * step)) ? lo : hi) = mid;
     }

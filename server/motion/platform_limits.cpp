@@ -62,7 +62,7 @@ double FitToStroke(const StewartPlatform& platform, const Vector6d& pose, Vector
   }
   // Invariant: lo fits, hi does not.
   double lo = 0.0, hi = 1.0;
-  for (int i = 0; i < 40; ++i) {
+  for (int i = 0; i < 24; ++i) {  // see the header for the count
     const double mid = 0.5 * (lo + hi);
     if (platform.Fits(FromVector(mid * pose))) {
       lo = mid;

@@ -44,9 +44,10 @@ double AxisAccelerationLimit(const PlatformLimits& l, int axis);
 bool ClampToExcursion(const PlatformLimits& l, Vector6d& pose);
 
 /// Largest s in [0, 1] such that s * pose fits the stroke (pose itself if it
-/// fits: s = 1). Bisection, 40 halvings: s to 1e-12, far below any actuator's
-/// resolution; the neutral pose always fits (checked when the geometry is
-/// built). Returns s and writes the fitted pose.
+/// fits: s = 1). Bisection, 24 halvings: s to 6e-8, i.e. nanometres and
+/// micro-degrees, far below any actuator's resolution, at 24 inverse
+/// kinematics (~2 us); the neutral pose always fits (checked when the
+/// geometry is built). Returns s and writes the fitted pose.
 double FitToStroke(const StewartPlatform& platform, const Vector6d& pose, Vector6d& fitted);
 
 /// Largest speed from which an axis can stop within `distance` (>= 0) with
