@@ -88,18 +88,13 @@ void Sea::Build() {
   steepness_ = s;
 
   // Hot-loop constants and the summary numbers SeaPatch and physics use.
-  double ak2 = 0.0, k_max = 0.0;
+  double ak2 = 0.0, k_max = 0.0, ak = 0.0, qak2 = 0.0, awk = 0.0, awk2 = 0.0;
   for (const WaveComponent& c : waves_) {
     terms_.push_back({c.wavenumber * c.dir_x, c.wavenumber * c.dir_y, c.omega, c.phase_rad,
                       c.amplitude_m, c.q * c.amplitude_m * c.dir_x, c.q * c.amplitude_m * c.dir_y,
                       c.wavenumber});
-    ak2 += c.amplitude_m * c.wavenumber * c.wavenumber;
     k_max = std::max(k_max, c.wavenumber);
-  }
-  // Polished-height error bound (Taylor remainders of z(x0) and of the Newton
-  // step): 0.5 |step|^2 [sum A k^2 + sum A k * sum Q A k^2 / (1 - S)].
-  double ak = 0.0, qak2 = 0.0, awk = 0.0, awk2 = 0.0;
-  for (const WaveComponent& c : waves_) {
+    ak2 += c.amplitude_m * c.wavenumber * c.wavenumber;
     ak += c.amplitude_m * c.wavenumber;
     awk += c.amplitude_m * c.omega * c.wavenumber;
     awk2 += c.amplitude_m * c.omega * c.wavenumber * c.wavenumber;
@@ -109,11 +104,18 @@ void Sea::Build() {
     om_.push_back(c.omega);
     ph_.push_back(c.phase_rad);
   }
+  // Polished-height error bound (Taylor remainders of z(x0) and of the Newton
+  // step): 0.5 |step|^2 [sum A k^2 + sum A k * sum Q A k^2 / (1 - S)].
   polish_c_ = s < 1.0 ? std::min(1e12, 0.5 * (ak2 + ak * qak2 / (1.0 - s))) : 1e12;
   // Same bound for the orbital velocity (v = sum A omega (...), one more omega per term).
   polish_cv_ = s < 1.0 ? std::min(1e12, 0.5 * (awk2 + awk * qak2 / (1.0 - s))) : 1e12;
-  // Trochoid crest curvature A k^2 / (1 - Qk A)^2, summed pessimistically.
-  curvature_ = waves_.empty() ? 0.0 : (s < 1.0 ? ak2 / ((1.0 - s) * (1.0 - s)) : kInf);
+  // Surface curvature bound for SeaPatch: a trochoid crest has A k^2/(1 - Q k A)^2,
+  // summed as if every crest met. Past S = 0.6 that factor runs to infinity while
+  // the bilinear error does not (cusps are points, and crests rarely coincide:
+  // measured error / (sum A k^2 h^2/8) stays <= 4.5 up to S = 1), so cap it at
+  // 1/(1 - 0.65)^2 = 8.2 (margin over 4.5). SeaPatch tests check < 1 cm at S = 0.9 and 1.
+  const double s_cap = std::min(s, 0.65);
+  curvature_ = ak2 / ((1.0 - s_cap) * (1.0 - s_cap));
   min_lambda_m_ = k_max > 0.0 ? 2.0 * kPi / k_max : kInf;
 
   // Peak: the biggest swell, unless the sea state holds more energy.
@@ -214,8 +216,8 @@ Sea::Solve Sea::Invert(double x, double y, double t, double tol_m, int max_iter,
       }
     }
     const double step2 = sx * sx + sy * sy;
-    bool done = polish ? (newton && polish_c_ * step2 <= tol_m) || r2 <= 1e-18
-                       : r2 <= tol_m * tol_m;
+    bool done =
+        polish ? (newton && polish_c_ * step2 <= tol_m) || r2 <= 1e-18 : r2 <= tol_m * tol_m;
     if constexpr (kVelocity) {
       done = done && (polish_cv_ * step2 <= kVelocityTol_mps || r2 <= 1e-18);
     }
@@ -288,8 +290,8 @@ void Sea::SurfaceSample(double x, double y, double t, double* height_m,
 
 void Sea::SurfaceSample(double x, double y, double t, double* height_m,
                         Eigen::Vector3d* velocity_mps, Eigen::Vector2d* rest_offset_m) const {
-  const Solve s = Invert<true>(x, y, t, kHeightTol_m, kMaxIter, true, rest_offset_m->x(),
-                               rest_offset_m->y());
+  const Solve s =
+      Invert<true>(x, y, t, kHeightTol_m, kMaxIter, true, rest_offset_m->x(), rest_offset_m->y());
   *height_m = s.z;
   *velocity_mps = Eigen::Vector3d(s.vx, s.vy, s.vz) + Current();
   *rest_offset_m = Eigen::Vector2d(s.x0 - x, s.y0 - y);

@@ -76,9 +76,10 @@ class Sea {
   /// Total Gerstner steepness S = sum Q_i k_i A_i (<= 1); the inversion's
   /// fixed-point contraction factor.
   double TotalSteepness() const { return steepness_; }
-  /// Upper bound on the surface curvature |z_xx| + |z_yy| (1/m):
-  /// sum A_i k_i^2 / (1 - S)^2, the trochoid crest curvature summed over
-  /// components as if every crest met. Infinite for S = 1. Used by SeaPatch.
+  /// Curvature scale of the surface for interpolation, |z_xx| + |z_yy| (1/m):
+  /// sum A_i k_i^2 / (1 - min(S, 0.65))^2, the trochoid crest curvature summed
+  /// over components as if every crest met, with the steepness factor capped
+  /// (see gerstner.cpp). 0 for a calm sea. Used by SeaPatch for its spacing.
   double CurvatureBound() const { return curvature_; }
   /// Significant height and peak period the sea state resolved to (0 if none).
   double SeaStateHs() const { return hs_m_; }

@@ -4,11 +4,10 @@
 
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "math/units.h"
 
@@ -25,8 +24,8 @@ namespace {
 
 // WMO sea-state code table (WMO code 3700), metres. The SPEC bands; 9 is open-ended.
 constexpr double kWmoLo[10] = {0.0, 0.0, 0.1, 0.5, 1.25, 2.5, 4.0, 6.0, 9.0, 14.0};
-constexpr double kWmoHi[10] = {0.0, 0.1, 0.5, 1.25, 2.5, 4.0, 6.0, 9.0, 14.0,
-                               std::numeric_limits<double>::infinity()};
+constexpr double kWmoHi[10] = {0.0, 0.1, 0.5, 1.25, 2.5,
+                               4.0, 6.0, 9.0, 14.0, std::numeric_limits<double>::infinity()};
 
 std::string Num(double v) {
   std::ostringstream os;
@@ -148,8 +147,8 @@ void GetInt(const json& j, const std::string& where, const char* key, int* out, 
   if (!it->is_number_integer()) Fail(field, "must be an integer");
   if (it->is_number_unsigned() ? it->get<uint64_t>() > static_cast<uint64_t>(hi)
                                : (it->get<int64_t>() < lo || it->get<int64_t>() > hi)) {
-    Fail(field, "must be " + std::to_string(lo) + ".." + std::to_string(hi) + " (got " +
-                    it->dump() + ")");
+    Fail(field,
+         "must be " + std::to_string(lo) + ".." + std::to_string(hi) + " (got " + it->dump() + ")");
   }
   *out = static_cast<int>(it->get<int64_t>());
 }
@@ -171,11 +170,16 @@ void to_json(nlohmann::json& j, const SeaParams& p) {
   // Spectral sea state.
   if (p.sea_state) {
     const SeaStateDef& d = *p.sea_state;
-    j["sea_state"] = {{"wmo_code", d.wmo_code},   {"hs_m", d.hs_m},
-                      {"tp_s", d.tp_s},           {"spectrum", SpectrumName(d.spectrum)},
-                      {"gamma", d.gamma},         {"from_deg", d.from_deg},
-                      {"spreading_deg", d.spreading_deg}, {"components", d.components},
-                      {"seed", d.seed},           {"steepness", d.steepness}};
+    j["sea_state"] = {{"wmo_code", d.wmo_code},
+                      {"hs_m", d.hs_m},
+                      {"tp_s", d.tp_s},
+                      {"spectrum", SpectrumName(d.spectrum)},
+                      {"gamma", d.gamma},
+                      {"from_deg", d.from_deg},
+                      {"spreading_deg", d.spreading_deg},
+                      {"components", d.components},
+                      {"seed", d.seed},
+                      {"steepness", d.steepness}};
   }
   j["current_east_mps"] = p.current_east_mps;
   j["current_north_mps"] = p.current_north_mps;
@@ -187,7 +191,8 @@ void from_json(const nlohmann::json& j, SeaParams& p) {
   // Explicit swell: height and period are required, the rest defaults.
   if (auto it = j.find("swell"); it != j.end()) {
     if (!it->is_array()) Fail("swell", "must be an array");
-    if (it->size() > 64) Fail("swell", "at most 64 components (got " + std::to_string(it->size()) + ")");
+    if (it->size() > 64)
+      Fail("swell", "at most 64 components (got " + std::to_string(it->size()) + ")");
     for (size_t i = 0; i < it->size(); ++i) {
       const json& c = (*it)[i];
       const std::string w = "swell[" + std::to_string(i) + "]";
@@ -205,8 +210,9 @@ void from_json(const nlohmann::json& j, SeaParams& p) {
   if (auto it = j.find("sea_state"); it != j.end() && !it->is_null()) {
     const json& c = *it;
     const std::string w = "sea_state";
-    OnlyKeys(c, w, {"wmo_code", "hs_m", "tp_s", "spectrum", "gamma", "from_deg", "spreading_deg",
-                    "components", "seed", "steepness"});
+    OnlyKeys(c, w,
+             {"wmo_code", "hs_m", "tp_s", "spectrum", "gamma", "from_deg", "spreading_deg",
+              "components", "seed", "steepness"});
     SeaStateDef d;
     if (!c.contains("wmo_code") && !c.contains("hs_m")) Fail(w, "needs wmo_code or hs_m");
     GetInt(c, w, "wmo_code", &d.wmo_code, -1, 9);
@@ -223,8 +229,8 @@ void from_json(const nlohmann::json& j, SeaParams& p) {
       } else if (name == "jonswap") {
         d.spectrum = Spectrum::kJonswap;
       } else {
-        Fail(w + ".spectrum", "unknown spectrum '" + name +
-                                  "' (expected pierson_moskowitz or jonswap)");
+        Fail(w + ".spectrum",
+             "unknown spectrum '" + name + "' (expected pierson_moskowitz or jonswap)");
       }
     }
     GetNumber(c, w, "gamma", &d.gamma);

@@ -39,7 +39,8 @@ void SeaPatch::Sample(const Sea& sea, double t, double cx, double cy, double hal
   }
 
   // Spacing: bilinear error <= h^2/8 (|z_xx| + |z_yy|) (standard tensor-product
-  // bound), so h = sqrt(8 tol / curvature bound), capped and floored.
+  // bound), so h = sqrt(8 tol / curvature), capped and floored. The curvature
+  // scale comes from Sea::CurvatureBound() (trochoid crests, steepness-capped).
   const double kappa = sea.CurvatureBound();
   double h = kappa > 0.0 ? std::sqrt(8.0 * kTolerance_m / kappa) : max_spacing_m;
   h = std::max(std::min(h, max_spacing_m), kMinSpacing_m);
@@ -120,8 +121,8 @@ void SeaPatch::Lookup(double x, double y, double* height_m, Eigen::Vector3d* vel
   const size_t k10 = k + 1, k01 = k + nx_, k11 = k + nx_ + 1;
   *height_m = w00 * z_[k] + w10 * z_[k10] + w01 * z_[k01] + w11 * z_[k11];
   for (int c = 0; c < 3; ++c) {
-    (*velocity_mps)[c] = w00 * vel_[3 * k + c] + w10 * vel_[3 * k10 + c] +
-                         w01 * vel_[3 * k01 + c] + w11 * vel_[3 * k11 + c] + current_[c];
+    (*velocity_mps)[c] = w00 * vel_[3 * k + c] + w10 * vel_[3 * k10 + c] + w01 * vel_[3 * k01 + c] +
+                         w11 * vel_[3 * k11 + c] + current_[c];
   }
 }
 

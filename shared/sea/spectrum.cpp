@@ -43,12 +43,14 @@ double JonswapNorm(double gamma) {
     sum += (i == 0 || i == kSteps) ? 0.5 * f : f;
   }
   const double band = sum * (hi - lo) / kSteps;
-  const double tails = std::exp(-1.25 / std::pow(lo, 4)) + (1.0 - std::exp(-1.25 / std::pow(hi, 4)));
+  const double tails =
+      std::exp(-1.25 / std::pow(lo, 4)) + (1.0 - std::exp(-1.25 / std::pow(hi, 4)));
   return 1.0 / (band + tails);
 }
 
 double Density(const SeaStateDef& def, double omega, double hs_m, double tp_s, double norm) {
-  if (def.spectrum == Spectrum::kPiersonMoskowitz) return PiersonMoskowitzDensity(omega, hs_m, tp_s);
+  if (def.spectrum == Spectrum::kPiersonMoskowitz)
+    return PiersonMoskowitzDensity(omega, hs_m, tp_s);
   return norm * JonswapShape(omega, hs_m, tp_s, def.gamma);
 }
 

@@ -44,7 +44,8 @@ uint64_t HashHeights(const Sea& sea) {
     for (int j = 0; j < 32; ++j) {
       for (int i = 0; i < 32; ++i) {
         // Binary-exact coordinates: an FMA-contracted test build must ask the same points.
-        const uint64_t b = std::bit_cast<uint64_t>(sea.Height(-80.0 + 5.125 * i, -60.0 + 4.75 * j, t));
+        const uint64_t b =
+            std::bit_cast<uint64_t>(sea.Height(-80.0 + 5.125 * i, -60.0 + 4.75 * j, t));
         for (int k = 0; k < 8; ++k) {
           h ^= (b >> (8 * k)) & 0xff;
           h *= 1099511628211ull;
@@ -61,7 +62,8 @@ TEST(Gerstner, SameParamsSeedAndTimeGiveBitIdenticalHeights) {
   const Sea a(p), b(p);
   for (int i = 0; i < 2000; ++i) {
     const double x = -300.0 + 0.37 * i, y = 150.0 - 0.21 * i, t = 0.011 * i;
-    ASSERT_EQ(std::bit_cast<uint64_t>(a.Height(x, y, t)), std::bit_cast<uint64_t>(b.Height(x, y, t)));
+    ASSERT_EQ(std::bit_cast<uint64_t>(a.Height(x, y, t)),
+              std::bit_cast<uint64_t>(b.Height(x, y, t)));
   }
   EXPECT_EQ(HashHeights(a), HashHeights(b));
 }
@@ -206,7 +208,8 @@ double MaxInversionError(const Sea& sea) {
 TEST(Gerstner, HeightWithinOneCentimetreOfReferenceInSteepSeas) {
   for (int code = 5; code <= 7; ++code) {
     const double err = MaxInversionError(Sea(WmoSea(code, 5, 1.0)));
-    std::printf("[ inversion ] WMO %d, steepness 1: max |Height - reference| = %.3g m\n", code, err);
+    std::printf("[ inversion ] WMO %d, steepness 1: max |Height - reference| = %.3g m\n", code,
+                err);
     EXPECT_LT(err, 0.01) << "wmo " << code;
   }
 }
@@ -261,8 +264,10 @@ TEST(Gerstner, SurfaceVelocityIsTheParticleTimeDerivative) {
     EXPECT_LT((sea.ParticleVelocity({at.x(), at.y(), at.z() + 0.5}, t) - v).norm(), 1e-3);
     worst_pv = std::max(worst_pv, (sea.ParticleVelocity({at.x(), at.y(), at.z()}, t) - fd).norm());
   }
-  std::printf("[ velocity  ] max |v - d/dt particle|: SurfaceSample %.3g m/s, "
-              "ParticleVelocity %.3g m/s\n", worst, worst_pv);
+  std::printf(
+      "[ velocity  ] max |v - d/dt particle|: SurfaceSample %.3g m/s, "
+      "ParticleVelocity %.3g m/s\n",
+      worst, worst_pv);
   EXPECT_LT(worst, 2e-3);
   EXPECT_LT(worst_pv, 2e-3);
 }

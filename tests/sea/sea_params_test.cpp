@@ -6,11 +6,10 @@
 
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <typeinfo>
-
-#include <nlohmann/json.hpp>
 
 #include "sea/gerstner.h"
 #include "sea/spectrum.h"
@@ -86,7 +85,8 @@ TEST(SeaParams, JsonRoundTripKeepsTheSameSea) {
   // Through text too, and the regenerated surface is identical.
   const SeaParams text = json::parse(j.dump()).get<SeaParams>();
   const Sea a(p), b(text);
-  for (int i = 0; i < 100; ++i) EXPECT_EQ(a.Height(1.7 * i, -0.9 * i, 0.3 * i), b.Height(1.7 * i, -0.9 * i, 0.3 * i));
+  for (int i = 0; i < 100; ++i)
+    EXPECT_EQ(a.Height(1.7 * i, -0.9 * i, 0.3 * i), b.Height(1.7 * i, -0.9 * i, 0.3 * i));
 }
 
 TEST(SeaParams, JsonDefaultsAndShortForms) {
@@ -97,7 +97,8 @@ TEST(SeaParams, JsonDefaultsAndShortForms) {
   EXPECT_FALSE(a.sea_state.has_value());
   const SeaParams b = json::parse(R"({"sea_state":{"hs_m":2.0}})").get<SeaParams>();
   EXPECT_NEAR(b.sea_state->tp_s, 4.99 * std::sqrt(2.0), 0.02);  // PM default
-  const SeaParams c = json::parse(R"({"sea_state":{"wmo_code":3,"spectrum":"jonswap"}})").get<SeaParams>();
+  const SeaParams c =
+      json::parse(R"({"sea_state":{"wmo_code":3,"spectrum":"jonswap"}})").get<SeaParams>();
   EXPECT_EQ(c.sea_state->wmo_code, 3);
   EXPECT_TRUE(json::parse("{}").get<SeaParams>().swell.empty());
 }
@@ -189,23 +190,26 @@ TEST(SeaParams, BadValuesThrowNamingTheField) {
 
 // A random JSON value: objects favour the real keys so the fuzz reaches deep.
 json RandomJson(std::mt19937_64& rng, int depth) {
-  static const char* kKeys[] = {"swell",      "sea_state",     "current_east_mps",
-                                "current_north_mps", "height_m", "period_s",
-                                "from_deg",   "steepness",     "phase_rad",
-                                "wmo_code",   "hs_m",          "tp_s",
-                                "spectrum",   "gamma",         "spreading_deg",
-                                "components", "seed",          "junk"};
+  static const char* kKeys[] = {
+      "swell",    "sea_state", "current_east_mps", "current_north_mps", "height_m", "period_s",
+      "from_deg", "steepness", "phase_rad",        "wmo_code",          "hs_m",     "tp_s",
+      "spectrum", "gamma",     "spreading_deg",    "components",        "seed",     "junk"};
   const auto pick = [&](uint64_t n) { return rng() % n; };
   switch (pick(depth > 3 ? 6 : 8)) {
-    case 0: return nullptr;
-    case 1: return pick(2) == 0;
-    case 2: return static_cast<int64_t>(rng()) >> pick(64);
-    case 3: return (Uniform01(rng) - 0.5) * std::pow(10.0, static_cast<double>(pick(12)) - 4.0);
+    case 0:
+      return nullptr;
+    case 1:
+      return pick(2) == 0;
+    case 2:
+      return static_cast<int64_t>(rng()) >> pick(64);
+    case 3:
+      return (Uniform01(rng) - 0.5) * std::pow(10.0, static_cast<double>(pick(12)) - 4.0);
     case 4: {
       static const char* kStr[] = {"jonswap", "pierson_moskowitz", "", "JONSWAP", "\xff\xfe"};
       return std::string(kStr[pick(5)]);
     }
-    case 5: return rng();  // large unsigned
+    case 5:
+      return rng();  // large unsigned
     case 6: {
       json a = json::array();
       for (uint64_t i = pick(4); i > 0; --i) a.push_back(RandomJson(rng, depth + 1));
@@ -238,7 +242,9 @@ TEST(SeaParams, FuzzedJsonThrowsCleanlyOrBuildsAFiniteSea) {
         }
         break;
       }
-      case 1: j = RandomJson(rng, 0); break;
+      case 1:
+        j = RandomJson(rng, 0);
+        break;
       default: {
         std::string bytes = valid.dump();
         for (int k = 0; k < 3; ++k) bytes[rng() % bytes.size()] = static_cast<char>(rng());

@@ -75,9 +75,10 @@ TEST(SeaPatch, BilinearLookupWithinOneCentimetreForWmo4) {
     worst = std::max(worst, e.height_m);
     worst_v = std::max(worst_v, e.velocity_mps);
   }
-  std::printf("[ patch     ] WMO 4, 16 waves: spacing %.3f m, %d points, max height error %.3g m, "
-              "max velocity error %.3g m/s\n",
-              patch.spacing(), patch.points(), worst, worst_v);
+  std::printf(
+      "[ patch     ] WMO 4, 16 waves: spacing %.3f m, %d points, max height error %.3g m, "
+      "max velocity error %.3g m/s\n",
+      patch.spacing(), patch.points(), worst, worst_v);
   EXPECT_LT(worst, 0.01);
   EXPECT_LT(worst_v, 0.1);
 }
@@ -100,6 +101,44 @@ TEST(SeaPatch, SpacingShrinksForShortWavesButStaysAboveFloor) {
   // A tighter cap is honoured.
   patch.Sample(WmoSea(7, 5), 0.0, 0.0, 0.0, 4.0, 0.2);
   EXPECT_LE(patch.spacing(), 0.2 + 1e-12);
+}
+
+// WMO 5 plus two short steep swells scaled until the total steepness S hits `target`.
+Sea SteepSea(double target) {
+  SeaParams p;
+  SeaStateDef d;
+  d.wmo_code = 5;
+  d.seed = 9;
+  d.steepness = 1.0;
+  p.sea_state = d;
+  SwellComponent a, b;
+  a.height_m = 2.0, a.period_s = 4.0, a.from_deg = 10.0, a.steepness = 1.0;
+  b.height_m = 1.5, b.period_s = 3.0, b.from_deg = 60.0, b.steepness = 1.0;
+  p.swell = {a, b};
+  double lo = 0.0, hi = 3.0;
+  for (int it = 0; it < 60; ++it) {
+    const double m = 0.5 * (lo + hi);
+    SeaParams q = p;
+    for (SwellComponent& s : q.swell) s.height_m *= m;
+    (Sea(q).TotalSteepness() < target ? lo : hi) = m;
+  }
+  for (SwellComponent& s : p.swell) s.height_m *= hi;
+  return Sea(p);
+}
+
+TEST(SeaPatch, WithinOneCentimetreUpToTheSteepnessLimit) {
+  for (double target : {0.75, 0.9, 1.0}) {
+    const Sea sea = SteepSea(target);
+    SeaPatch patch;
+    double worst = 0.0;
+    for (double t : {0.0, 1.7, 5.2, 9.9, 13.1}) {
+      worst = std::max(worst, MeasurePatch(sea, t, 0.0, 0.0, 5.0, &patch).height_m);
+    }
+    std::printf(
+        "[ patch     ] steep swell stack S = %.2f: spacing %.3f m, max height error %.3g m\n",
+        sea.TotalSteepness(), patch.spacing(), worst);
+    EXPECT_LT(worst, 0.01) << "S " << target;
+  }
 }
 
 TEST(SeaPatch, LookupClampsOutsideThePatch) {
