@@ -154,8 +154,7 @@ Eigen::Vector3d Sea::Displace(double x0, double y0, double t) const {
 template <bool kVelocity>
 Sea::Solve Sea::Invert(double x, double y, double t, double tol_m, int max_iter, bool polish,
                        double gx, double gy) const {
-  Solve out{x, y, 0.0, 0.0, 0.0, 0.0};
-  if (terms_.empty()) return out;
+  if (terms_.empty()) return {x, y, 0.0, 0.0, 0.0, 0.0};
   // The true rest point lies within |r|/(1-S) of any guess (the map x0 -> x is
   // (1-S)-expanding), so a longer Newton step is an overshoot.
   const double reach = steepness_ < 1.0 ? 1.0 / (1.0 - steepness_) : kInf;
@@ -234,8 +233,7 @@ Sea::Solve Sea::Invert(double x, double y, double t, double tol_m, int max_iter,
           vz += vzx * sx + vzy * sy;
         }
       }
-      out = {x0, y0, z, vx, vy, vz};
-      return out;
+      return {x0, y0, z, vx, vy, vz};
     }
     x0 += sx;
     y0 += sy;

@@ -43,10 +43,11 @@ void SeaPatch::Sample(const Sea& sea, double t, double cx, double cy, double hal
   // scale comes from Sea::CurvatureBound() (trochoid crests, steepness-capped).
   const double kappa = sea.CurvatureBound();
   double h = kappa > 0.0 ? std::sqrt(8.0 * kTolerance_m / kappa) : max_spacing_m;
-  h = std::max(std::min(h, max_spacing_m), kMinSpacing_m);
+  if (max_spacing_m > 0.0) h = std::min(h, max_spacing_m);  // a NaN cap is ignored
+  h = std::max(h, kMinSpacing_m);
 
   // Grid covering [c - half, c + half] exactly with spacing <= h.
-  const double half = std::max(half_extent_m, 0.0);
+  const double half = half_extent_m > 0.0 ? half_extent_m : 0.0;  // also catches NaN
   int n = static_cast<int>(std::ceil(2.0 * half / h)) + 1;
   n = std::clamp(n, 2, kMaxSide);
   h_ = half > 0.0 ? 2.0 * half / (n - 1) : h;

@@ -2,7 +2,8 @@
 /// A per-boat, per-step sample of the sea on a small world-aligned grid around
 /// the boat, so each cube reads height and particle velocity by bilinear
 /// interpolation instead of its own inverted 16-wave query. Grid spacing is
-/// chosen from the shortest wavelength so interpolation error stays <= 1 cm.
+/// chosen from the waves' curvature (Sea::CurvatureBound(), dominated by the
+/// shortest waves) so interpolation error stays <= 1 cm; docs/sea.md.
 
 #include <Eigen/Core>
 #include <vector>
@@ -15,7 +16,9 @@ class SeaPatch {
  public:
   /// Samples `sea` at time t over the square of half-width `half_extent_m`
   /// around (cx, cy). Reuses its buffers: no allocation once warmed up.
-  /// max_spacing_m caps the grid spacing (it is shortened for short waves).
+  /// max_spacing_m caps the grid spacing (it is shortened for short waves,
+  /// never below 0.05 m; at most 1024 nodes a side). Nodes are warm-started
+  /// from their neighbour, so results depend on (sea, t, cx, cy, extent) only.
   void Sample(const Sea& sea, double t, double cx, double cy, double half_extent_m,
               double max_spacing_m = 0.5);
 
@@ -23,7 +26,8 @@ class SeaPatch {
   double Height(double x, double y) const;
   /// Interpolated surface height and surface particle velocity (incl. current).
   void Lookup(double x, double y, double* height_m, Eigen::Vector3d* velocity_mps) const;
-  /// Effective decay wavenumber for the velocity below the surface: v(z) = v_s exp(k d).
+  /// Effective decay wavenumber for the velocity below the surface: v(z) = v_s exp(k d),
+  /// d <= 0 the depth below the surface (rad/m; Sea::PeakWavenumber(), 0 when calm).
   double DecayWavenumber() const { return decay_k_; }
 
   double spacing() const { return h_; }

@@ -155,6 +155,16 @@ TEST(SeaPatch, LookupClampsOutsideThePatch) {
   EXPECT_EQ(z, patch.Height(10.0, 24.0));
 }
 
+TEST(SeaPatch, DegenerateExtentsGiveAFiniteTinyPatch) {
+  const Sea sea = WmoSea(4, 3);
+  SeaPatch patch;
+  for (double half : {0.0, -3.0, std::nan("")}) {
+    patch.Sample(sea, 1.0, 2.0, 3.0, half, std::nan(""));
+    EXPECT_EQ(patch.points(), 4);
+    EXPECT_NEAR(patch.Height(2.0, 3.0), sea.Height(2.0, 3.0, 1.0), 0.01);
+  }
+}
+
 TEST(SeaPatch, CalmSeaIsFlatWithCurrent) {
   SeaParams p;
   p.current_east_mps = -0.4;
