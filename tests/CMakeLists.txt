@@ -41,3 +41,6 @@ if(TARGET bench_physics)
 endif()
 coxswain_tests(protocol coxswain_protocol)
 coxswain_tests(net coxswain_net coxswain_client_common)
+target_link_libraries(test_net PRIVATE coxswain_server coxswain_helm coxswain_instructor)
+# The CLI tests run the real programs.
+add_dependencies(test_net coxswain-instructor coxswain-helm coxswain-server)

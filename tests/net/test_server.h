@@ -1,0 +1,122 @@
+#pragma once
+// A REAL coxswain-server (World, loop, sessions) in-process on a free
+// loopback port, for the integration tests; plus client helpers.
+
+#include <gtest/gtest.h>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "app/server.h"
+#include "common/connection.h"
+
+namespace cox::testing {
+
+inline constexpr const char* kToken = "test-token";
+
+/// Scenario JSON with boats given as {name, x, y, heading}.
+struct TestBoat {
+  std::string name;
+  double x_m{0}, y_m{0}, heading_deg{0};
+};
+
+inline std::string ScenarioJson(const std::vector<TestBoat>& boats, const std::string& env = "{}") {
+  // Built with append: GCC 12 warns falsely (-Wrestrict) on chained operator+.
+  std::string out = "{\"name\": \"test\", \"environment\": ";
+  out.append(env).append(", \"boats\": [");
+  for (size_t i = 0; i < boats.size(); ++i) {
+    const auto& b = boats[i];
+    out.append(i ? "," : "").append("{\"name\":\"").append(b.name);
+    out.append("\",\"spawn\":{\"x_m\":").append(std::to_string(b.x_m));
+    out.append(",\"y_m\":").append(std::to_string(b.y_m));
+    out.append(",\"heading_deg\":").append(std::to_string(b.heading_deg)).append("}}");
+  }
+  return out.append("]}");
+}
+
+class ServerTest : public ::testing::Test {
+ protected:
+  /// Starts the server: 120 Hz physics (the envelopes hold there too) at a
+  /// fast-forward time scale to keep the tests short.
+  void StartServer(double time_scale = 4.0) {
+    app::ServerConfig c;
+    c.listen_address = "127.0.0.1";
+    c.port = 0;
+    c.physics_rate_hz = 120;
+    c.state_rate_hz = 60;
+    c.time_scale = time_scale;
+    c.instructor_token = kToken;
+    c.max_frame_bytes = 64 * 1024;
+    c.log_level = "warn";
+    spdlog::set_level(spdlog::level::warn);
+    server_ = std::make_unique<app::Server>(c);
+    server_->Start();
+    instructor_ = Connect(wire::ROLE_INSTRUCTOR, "ines");
+  }
+  void TearDown() override {
+    instructor_.reset();
+    if (server_) server_->Stop();
+  }
+
+  client::ConnectOptions Options(wire::Role role, const std::string& identity) {
+    client::ConnectOptions o;
+    o.port = server_->port();
+    o.role = role;
+    o.identity = identity;
+    if (role == wire::ROLE_INSTRUCTOR) o.token = kToken;
+    return o;
+  }
+  std::unique_ptr<client::Connection> Connect(wire::Role role, const std::string& identity,
+                                              const std::string& boat = "") {
+    auto o = Options(role, identity);
+    if (!boat.empty()) o.boat_name = boat;
+    return std::make_unique<client::Connection>(o);
+  }
+
+  /// Loads a scenario through the instructor and checks it was applied.
+  void Load(const std::string& json) {
+    wire::Command cmd;
+    cmd.mutable_load_scenario()->set_json(json);
+    const auto r = instructor_->Execute(cmd);
+    ASSERT_TRUE(r.ok()) << r.reason();
+  }
+  wire::CommandResult Run(wire::Command cmd) { return instructor_->Execute(std::move(cmd)); }
+
+  /// The newest state after sim time has advanced by `sim_s` from now.
+  std::shared_ptr<const wire::State> AfterSim(double sim_s, client::Connection* c = nullptr) {
+    c = c ? c : instructor_.get();
+    auto now = c->WaitState(0);
+    if (!now) return nullptr;
+    const double until = now->sim_time_s() + sim_s;
+    return c->WaitFor([&](const wire::State& s) { return s.sim_time_s() >= until; },
+                      30.0 + 4.0 * sim_s);
+  }
+
+  /// Calls fn on every state for `sim_s` seconds of sim time.
+  void ForEachState(double sim_s, const std::function<void(const wire::State&)>& fn) {
+    auto now = instructor_->WaitState(0);
+    ASSERT_TRUE(now);
+    const double until = now->sim_time_s() + sim_s;
+    instructor_->WaitFor(
+        [&](const wire::State& s) {
+          fn(s);
+          return s.sim_time_s() >= until;
+        },
+        30.0 + 4.0 * sim_s);
+  }
+
+  static const wire::BoatState* Boat(const wire::State& s, const std::string& name) {
+    for (const auto& b : s.boats()) {
+      if (b.name() == name) return &b;
+    }
+    return nullptr;
+  }
+
+  std::unique_ptr<app::Server> server_;
+  std::unique_ptr<client::Connection> instructor_;
+};
+
+}  // namespace cox::testing
