@@ -34,6 +34,8 @@ PlatformCommand MotionCueing::Neutral() const {
   return c;
 }
 
+void MotionCueing::ResetWashout(MotionCueingState& state) const { state.washout = WashoutState{}; }
+
 PlatformCommand MotionCueing::Step(const WashoutInput& in, double dt_s, MotionCueingState& state) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw std::invalid_argument("motion dt must be > 0");
   PlatformCommand cmd;
@@ -70,7 +72,11 @@ PlatformCommand MotionCueing::Step(const WashoutInput& in, double dt_s, MotionCu
     for (int i = 0; i < 12; ++i) {
       const double mid = 0.5 * (lo + hi);
       const Vector6d v = v_brake + mid * (v_lim - v_brake);
-      (StopsInsideStroke(platform_, limits_, prev_pose + v * dt_s, v, dt_s) ? lo : hi) = mid;
+      if (StopsInsideStroke(platform_, limits_, prev_pose + v * dt_s, v, dt_s)) {
+        lo = mid;
+      } else {
+        hi = mid;
+      }
     }
     lim.velocity = v_brake + lo * (v_lim - v_brake);
     lim.pose = prev_pose + lim.velocity * dt_s;
@@ -85,7 +91,11 @@ PlatformCommand MotionCueing::Step(const WashoutInput& in, double dt_s, MotionCu
     double lo = 0.0, hi = 1.0;
     for (int i = 0; i < 24; ++i) {  // same resolution as FitToStroke
       const double mid = 0.5 * (lo + hi);
-      (platform_.Fits(FromVector(prev_pose + mid * step)) ? lo : hi) = mid;
+      if (platform_.Fits(FromVector(prev_pose + mid * step))) {
+        lo = mid;
+      } else {
+        hi = mid;
+      }
     }
     lim.pose = prev_pose + lo * step;
     lim.velocity = (lim.pose - prev_pose) / dt_s;

@@ -52,6 +52,11 @@ class MotionCueing {
   /// One step of length dt_s (> 0, otherwise std::invalid_argument). No allocation.
   PlatformCommand Step(const WashoutInput& in, double dt_s, MotionCueingState& state);
 
+  /// Forgets the washout's filters (a boat reset or respawn) but keeps the
+  /// commanded pose and velocity, so the platform glides back to neutral
+  /// under the limits instead of jumping there (as `state = {}` would).
+  void ResetWashout(MotionCueingState& state) const;
+
   /// The command of the neutral pose (what a fresh state stands for).
   PlatformCommand Neutral() const;
 

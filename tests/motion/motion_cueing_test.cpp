@@ -200,6 +200,20 @@ TEST(MotionCueing, BrakingSpeedStopsExactlyWithinTheDistance) {
   }
 }
 
+TEST(MotionCueing, BoatResetGlidesBackToNeutralWithoutAJump) {
+  MotionCueing mc = DefaultCueing();
+  MotionCueingState s;
+  LimitChecker check(mc, 0.01);
+  WashoutInput in;
+  in.specific_force_mps2 = {3.0, -2.0, kG};
+  in.angular_velocity_radps = {0.4, 0.3, -0.5};
+  for (int k = 0; k < 150; ++k) check.Check(mc.Step(in, 0.01, s));
+  ASSERT_GT(s.limiter.pose.cwiseAbs().maxCoeff(), 0.05);
+  mc.ResetWashout(s);  // the boat respawns at rest
+  for (int k = 0; k < 1000; ++k) check.Check(mc.Step(WashoutInput{}, 0.01, s));
+  EXPECT_LT(s.limiter.pose.cwiseAbs().maxCoeff(), 1e-6);
+}
+
 TEST(MotionCueing, NeutralCommandHasNeutralLengths) {
   const MotionCueing mc = DefaultCueing();
   const PlatformCommand c = mc.Neutral();

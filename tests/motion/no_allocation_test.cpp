@@ -8,11 +8,21 @@
 
 #include "motion/motion_cueing.h"
 
+// Sanitizers bring their own allocator; the count is only taken without them.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define COX_COUNT_ALLOCATIONS 0
+#else
+#define COX_COUNT_ALLOCATIONS 1
+#endif
+
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+#if COX_COUNT_ALLOCATIONS
+// GCC cannot see that this new and this delete pair up through malloc/free.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t n) {
   if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
   if (void* p = std::malloc(n ? n : 1)) return p;
@@ -23,11 +33,13 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 namespace cox::motion {
 namespace {
 
 TEST(NoAllocation, MotionCueingStepsAllocateNothing) {
+  if (!COX_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation count needs the default allocator";
   MotionCueing mc(WashoutParams{}, StewartGeometry{}, PlatformLimits{});
   MotionCueingState s;
   WashoutInput in;
