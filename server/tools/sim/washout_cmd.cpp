@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -31,7 +32,8 @@ namespace {
 
 using motion::kNumAxes;
 constexpr double kG = 9.80665;
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
+constexpr double kRadToDeg = 180.0 / kPi;
 
 struct Args {
   std::string input;
@@ -116,7 +118,7 @@ std::vector<InputSample> SyntheticSamples(const Synthetic& s, double rate_hz, do
     double u = 0.0;
     if (t <= s.duration_s + 1e-9) {
       // Sine sampled mid-step: the held value that best represents the step.
-      u = s.sine ? s.amp * std::sin(2 * M_PI * s.freq_hz * (t - 0.5 / rate_hz)) : s.amp;
+      u = s.sine ? s.amp * std::sin(2 * kPi * s.freq_hz * (t - 0.5 / rate_hz)) : s.amp;
     }
     out[k].t_s = t;
     if (s.axis < 3) {
