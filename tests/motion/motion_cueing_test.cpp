@@ -214,6 +214,29 @@ TEST(MotionCueing, BoatResetGlidesBackToNeutralWithoutAJump) {
   EXPECT_LT(s.limiter.pose.cwiseAbs().maxCoeff(), 1e-6);
 }
 
+TEST(MotionCueing, SameInputGivesBitIdenticalCommands) {
+  // Recordings are replayed for the debrief: the platform must replay too.
+  auto run = [] {
+    MotionCueing mc = DefaultCueing();
+    MotionCueingState s;
+    std::mt19937 rng(77);
+    std::normal_distribution<double> n(0.0, 2.0);
+    uint64_t h = 1469598103934665603ull;  // FNV-1a over the command bytes
+    for (int k = 0; k < 3000; ++k) {
+      WashoutInput in{{n(rng), n(rng), kG + n(rng)}, {0.2 * n(rng), 0.2 * n(rng), 0.2 * n(rng)}};
+      const PlatformCommand c = mc.Step(in, 1.0 / 240, s);
+      const Vector6d p = ToVector(c.pose);
+      const unsigned char* b = reinterpret_cast<const unsigned char*>(p.data());
+      for (size_t i = 0; i < sizeof(double) * 6; ++i) h = (h ^ b[i]) * 1099511628211ull;
+      b = reinterpret_cast<const unsigned char*>(c.lengths_m.data());
+      for (size_t i = 0; i < sizeof(double) * 6; ++i) h = (h ^ b[i]) * 1099511628211ull;
+      h = (h ^ c.flags) * 1099511628211ull;
+    }
+    return h;
+  };
+  EXPECT_EQ(run(), run());
+}
+
 TEST(MotionCueing, NeutralCommandHasNeutralLengths) {
   const MotionCueing mc = DefaultCueing();
   const PlatformCommand c = mc.Neutral();
