@@ -17,8 +17,9 @@
 /// map is exact at the samples for any dt, and a stable continuous pole
 /// lambda maps to exp(lambda dt) inside the unit circle for every dt > 0, so
 /// it is stable from 1 kHz to 60 Hz and beyond without frequency warping
-/// (Tustin would also be stable but warps the corner frequencies and needs a
-/// separate integrator for the double integration, which drifts).
+/// (Tustin is stable too but warps the corner frequencies, and a high-pass
+/// followed by separate integrators lets rounding drift the position; here
+/// the integrations sit inside the one filter, so its zero DC gain holds).
 
 #include <Eigen/Core>
 #include <array>
