@@ -44,3 +44,11 @@ coxswain_tests(net coxswain_net coxswain_client_common)
 target_link_libraries(test_net PRIVATE coxswain_server coxswain_helm coxswain_instructor)
 # The CLI tests run the real programs.
 add_dependencies(test_net coxswain-instructor coxswain-helm coxswain-server)
+# bench_net (tests/bench/net_bench.cpp) is a harness with its own main: it
+# runs the real coxswain-server as a child and drives it over loopback.
+if(TARGET bench_net)
+  target_link_libraries(bench_net PRIVATE coxswain_client_common)
+  target_compile_definitions(bench_net PRIVATE
+    COXSWAIN_BENCH_SERVER="$<TARGET_FILE:coxswain-server>")
+  add_dependencies(bench_net coxswain-server)
+endif()

@@ -1,0 +1,294 @@
+// Loopback benchmark of coxswain-server (issue 3): N clients (B boats, B
+// trainees, one stalled client that never reads, the rest observers) at the
+// state rate. Measures tick jitter p99 (the loop's own wake-up lateness, from
+// LoopStats), state latency p99 (server stamp -> client receipt, one host's
+// steady clock), server CPU (getrusage of the server child; /proc for the
+// window) and server RSS over the run while the stalled client stays stalled.
+//
+//   bench_net [--clients 32] [--boats 8] [--stall-seconds 60] [--physics-rate 240]
+//
+// The server runs as a child process (the real coxswain-server binary), so
+// its CPU and memory are its own.
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/write.hpp>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/connection.h"
+#include "wire/framing.h"
+
+namespace {
+
+using namespace cox;
+using Clock = std::chrono::steady_clock;
+
+struct Options {
+  int clients{32};
+  int boats{8};
+  double stall_s{60};
+  double warmup_s{3};
+  double physics_hz{240};
+  double state_hz{60};
+  std::string server{COXSWAIN_BENCH_SERVER};
+};
+
+double Percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
+}
+
+uint16_t FreePort() {
+  boost::asio::io_context ioc;
+  boost::asio::ip::tcp::acceptor a(ioc, {boost::asio::ip::make_address("127.0.0.1"), 0});
+  return a.local_endpoint().port();
+}
+
+/// utime + stime of a process [s] from /proc/PID/stat.
+double ProcCpuSeconds(pid_t pid) {
+  std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
+  std::string s((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const auto close = s.rfind(')');
+  if (close == std::string::npos) return 0;
+  std::istringstream in(s.substr(close + 2));
+  std::string field;
+  double ut = 0, st = 0;
+  for (int i = 3; i <= 15 && in >> field; ++i) {
+    if (i == 14) ut = std::stod(field);
+    if (i == 15) st = std::stod(field);
+  }
+  return (ut + st) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+/// Resident set size [KiB] from /proc/PID/status.
+long RssKiB(pid_t pid) {
+  std::ifstream f("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return 0;
+}
+
+std::string CpuModel() {
+  std::ifstream f("/proc/cpuinfo");
+  std::string line;
+  int n = 0;
+  std::string model;
+  while (std::getline(f, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      ++n;
+      model = line.substr(line.find(':') + 2);
+    }
+  }
+  return model + " x" + std::to_string(n);
+}
+
+std::string Scenario(int boats) {
+  std::string s = "{\"name\": \"bench\", \"boats\": [";
+  for (int i = 0; i < boats; ++i) {
+    s.append(i ? "," : "").append("{\"name\": \"b").append(std::to_string(i));
+    s.append("\", \"spawn\": {\"x_m\": ").append(std::to_string(30 * i)).append(", \"y_m\": 0}}");
+  }
+  return s.append("]}");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i];
+    const double v = std::atof(argv[i + 1]);
+    if (k == "--clients") o.clients = static_cast<int>(v);
+    else if (k == "--boats") o.boats = static_cast<int>(v);
+    else if (k == "--stall-seconds") o.stall_s = v;
+    else if (k == "--physics-rate") o.physics_hz = v;
+    else if (k == "--state-rate") o.state_hz = v;
+    else if (k == "--server") o.server = argv[i + 1];
+    else {
+      std::fprintf(stderr,
+                   "usage: bench_net [--clients N] [--boats B] [--stall-seconds S] "
+                   "[--physics-rate HZ] [--state-rate HZ] [--server PATH]\n");
+      return 2;
+    }
+  }
+  if (o.clients < o.boats + 2) {
+    std::fprintf(stderr, "bench_net: need clients >= boats + 2 (trainees, one stalled, observers)\n");
+    return 2;
+  }
+  // Scenario and server child.
+  const std::string scen = "/tmp/coxswain_bench_" + std::to_string(getpid()) + ".json";
+  std::ofstream(scen) << Scenario(o.boats);
+  const uint16_t port = FreePort();
+  const pid_t child = fork();
+  if (child == 0) {
+    setenv("COXSWAIN_TOKEN", "bench", 1);
+    const std::string p = std::to_string(port), pr = std::to_string(o.physics_hz),
+                      sr = std::to_string(o.state_hz);
+    execl(o.server.c_str(), "coxswain-server", "--listen", "127.0.0.1", "--port", p.c_str(),
+          "--physics-rate", pr.c_str(), "--state-rate", sr.c_str(), "--scenario", scen.c_str(),
+          "--log-level", "warn", static_cast<char*>(nullptr));
+    std::perror("exec coxswain-server");
+    _exit(127);
+  }
+  // Wait until it accepts.
+  client::ConnectOptions base;
+  base.port = port;
+  base.role = wire::ROLE_OBSERVER;
+  base.identity = "probe";
+  for (int i = 0;; ++i) {
+    try {
+      client::Connection probe(base);
+      if (probe.WaitState(0, 5.0)) break;
+    } catch (const std::exception&) {
+    }
+    if (i > 100) {
+      std::fprintf(stderr, "bench_net: server did not come up\n");
+      kill(child, SIGTERM);
+      return 1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+
+  // Clients: trainees, one stalled, observers. Latency from every state received.
+  std::mutex lat_mu;
+  std::vector<double> latency_us;
+  std::atomic<bool> measuring{false};
+  std::atomic<uint64_t> states_received{0};
+  auto on_state = [&](const wire::State& s, uint64_t recv_ns) {
+    if (!measuring) return;
+    states_received.fetch_add(1, std::memory_order_relaxed);
+    std::lock_guard lock(lat_mu);
+    latency_us.push_back(static_cast<double>(recv_ns - s.server_stamp_ns()) * 1e-3);
+  };
+  std::vector<std::unique_ptr<client::Connection>> trainees, observers;
+  for (int i = 0; i < o.boats; ++i) {
+    auto t = base;
+    t.role = wire::ROLE_TRAINEE;
+    t.identity = "trainee" + std::to_string(i);
+    t.boat_name = "b" + std::to_string(i);
+    trainees.push_back(std::make_unique<client::Connection>(t, on_state));
+  }
+  // The stalled client: a Hello, then it never reads again.
+  boost::asio::io_context raw_ioc;
+  boost::asio::ip::tcp::socket stalled(raw_ioc);
+  stalled.connect({boost::asio::ip::make_address("127.0.0.1"), port});
+  {
+    wire::ClientMessage h;
+    h.mutable_hello()->set_protocol_version(wire::kProtocolVersion);
+    h.mutable_hello()->set_role(wire::ROLE_OBSERVER);
+    h.mutable_hello()->set_identity("stalled");
+    boost::asio::write(stalled, boost::asio::buffer(wire::EncodeMessage(h)));
+    // A tiny receive buffer, so the server's writes block almost at once.
+    stalled.set_option(boost::asio::socket_base::receive_buffer_size(4096));
+  }
+  for (int i = 0; i < o.clients - o.boats - 1; ++i) {
+    auto ob = base;
+    ob.identity = "observer" + std::to_string(i);
+    observers.push_back(std::make_unique<client::Connection>(ob, on_state));
+  }
+  // Trainees steer at 50 Hz (a gentle slalom).
+  std::atomic<bool> stop{false};
+  std::thread driver([&] {
+    auto next = Clock::now();
+    int k = 0;
+    while (!stop) {
+      for (size_t i = 0; i < trainees.size(); ++i) {
+        trainees[i]->SendControls(0.5, wire::GEAR_FORWARD, 20.0 * std::sin(0.01 * (k + 10 * static_cast<int>(i))));
+      }
+      ++k;
+      next += std::chrono::milliseconds(20);
+      std::this_thread::sleep_until(next);
+    }
+  });
+
+  // Warm up, then measure over the stall window.
+  std::this_thread::sleep_for(std::chrono::duration<double>(o.warmup_s));
+  measuring = true;
+  const double cpu0 = ProcCpuSeconds(child);
+  const auto t0 = Clock::now();
+  std::vector<long> rss;
+  std::vector<double> jitter_p99;
+  double jitter_max = 0;
+  uint64_t behind0 = 0, behind1 = 0;
+  double step_us = 0;
+  if (auto s = observers.front()->LatestState()) behind0 = s->loop().behind_events();
+  while (Clock::now() - t0 < std::chrono::duration<double>(o.stall_s)) {
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    rss.push_back(RssKiB(child));
+    if (auto s = observers.front()->LatestState()) {
+      jitter_p99.push_back(s->loop().tick_jitter_p99_us());
+      jitter_max = std::max(jitter_max, s->loop().tick_jitter_max_us());
+      behind1 = s->loop().behind_events();
+      step_us = s->loop().step_cost_us();
+    }
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double cpu1 = ProcCpuSeconds(child);
+  measuring = false;
+  stop = true;
+  driver.join();
+  size_t state_bytes = 0;
+  if (auto s = observers.front()->LatestState()) state_bytes = s->ByteSizeLong();
+  const bool others_alive = std::none_of(observers.begin(), observers.end(), [](auto& c) { return c->closed(); });
+  trainees.clear();
+  observers.clear();
+  kill(child, SIGTERM);
+  int status = 0;
+  waitpid(child, &status, 0);
+  rusage ru{};
+  getrusage(RUSAGE_CHILDREN, &ru);
+  std::remove(scen.c_str());
+
+  // Report.
+  std::vector<double> lat;
+  {
+    std::lock_guard lock(lat_mu);
+    lat = latency_us;
+  }
+  const long rss_first = rss.empty() ? 0 : rss.front();
+  const long rss_last = rss.empty() ? 0 : rss.back();
+  const long rss_max = rss.empty() ? 0 : *std::max_element(rss.begin(), rss.end());
+  std::printf("coxswain-server loopback benchmark\n");
+  std::printf("  cpu                 %s\n", CpuModel().c_str());
+  std::printf("  clients             %d (%d trainees on %d boats, 1 stalled, %d observers)\n",
+              o.clients, o.boats, o.boats, o.clients - o.boats - 1);
+  std::printf("  rates               physics %g Hz, state %g Hz; state frame %zu bytes\n",
+              o.physics_hz, o.state_hz, state_bytes);
+  std::printf("  window              %.1f s (stalled client never reads)\n", wall);
+  std::printf("  states received     %llu (%.1f per client per s)\n",
+              static_cast<unsigned long long>(states_received.load()),
+              static_cast<double>(states_received.load()) / (o.clients - 1) / wall);
+  std::printf("  state latency       p50 %.0f us, p99 %.0f us, max %.0f us\n", Percentile(lat, 0.5),
+              Percentile(lat, 0.99), lat.empty() ? 0.0 : *std::max_element(lat.begin(), lat.end()));
+  std::printf("  tick jitter         p99 %.0f us (median of 2 s windows), worst window p99 %.0f us, max %.0f us\n",
+              Percentile(jitter_p99, 0.5),
+              jitter_p99.empty() ? 0.0 : *std::max_element(jitter_p99.begin(), jitter_p99.end()),
+              jitter_max);
+  std::printf("  physics step        %.0f us mean (%d boats); fell behind %llu times in the window\n",
+              step_us, o.boats, static_cast<unsigned long long>(behind1 - behind0));
+  std::printf("  server cpu          %.1f %% of one core in the window; total user %.2f s sys %.2f s\n",
+              100.0 * (cpu1 - cpu0) / wall, static_cast<double>(ru.ru_utime.tv_sec) + ru.ru_utime.tv_usec * 1e-6,
+              static_cast<double>(ru.ru_stime.tv_sec) + ru.ru_stime.tv_usec * 1e-6);
+  std::printf("  server rss          first %ld KiB, last %ld KiB, max %ld KiB (%+ld KiB over the stall)\n",
+              rss_first, rss_last, rss_max, rss_last - rss_first);
+  std::printf("  other clients       %s\n", others_alive ? "all still connected" : "SOME DISCONNECTED");
+  return others_alive ? 0 : 1;
+}
