@@ -103,6 +103,8 @@ void BoatBody::Reset(const Pose2& pose, double t, const sea::Sea& sea) {
     }
     (sub > need ? lo : hi) = z;
   }
+  sampler_.Invalidate();
+  patch_ = &calm_patch_;
   SimTK::State st = system_->getDefaultState();
   st.setTime(t);
   sb_->body.setQToFitTransform(
@@ -145,7 +147,7 @@ Eigen::Matrix3d BoatBody::Rotation() const {
 void BoatBody::EvaluateForces(const SimTK::State& s, Eigen::Vector3d* force,
                               Eigen::Vector3d* torque) const {
   const HullKinematics k = Kinematics(s);
-  ComputeHullForces(model_, k, patch_, env_.wind_mps, env_.shadow, &last_forces_);
+  ComputeHullForces(model_, k, *patch_, env_.wind_mps, env_.shadow, &last_forces_);
   // Propeller thrust at the lower unit (seed 000 eq. 14), body -> world.
   const Eigen::Vector3d ft = k.rotation * thrust_body_;
   const Eigen::Vector3d arm = k.rotation * model_.propeller_m;
@@ -161,7 +163,8 @@ bool BoatBody::Step(const StepEnvironment& env) {
   const HullKinematics k = Kinematics(s0);
 
   // Sea around the boat at the start of the step (the force is evaluated there).
-  patch_.Sample(*env.sea, t0, k.com_m.x(), k.com_m.y(), model_.bounding_radius_m + 0.5);
+  patch_ = &sampler_.At(*env.sea, env.sea_version, t0, k.com_m.x(), k.com_m.y(), k.velocity_mps.x(),
+                        k.velocity_mps.y(), model_.bounding_radius_m);
 
   // Engine: advance speed and immersion at the propeller.
   const Eigen::Vector3d prop_w = k.com_m + k.rotation * model_.propeller_m;
@@ -171,7 +174,7 @@ bool BoatBody::Step(const StepEnvironment& env) {
   const Eigen::Vector3d drive_b(dx, dy, 0.0);
   const Eigen::Vector3d drive_w = k.rotation * drive_b.normalized();
   const bool submerged =
-      prop_w.z() < patch_.Height(prop_w.x(), prop_w.y()) + model_.hydro.propeller_ventilation_m;
+      prop_w.z() < patch_->Height(prop_w.x(), prop_w.y()) + model_.hydro.propeller_ventilation_m;
   StepEngine(model_.config.engine, model_.config.propeller, controls_, v_prop.dot(drive_w),
              submerged, model_.hydro.water_density_kgpm3, dt_, &engine_);
   thrust_body_ = engine_.thrust_n * drive_b;
@@ -226,7 +229,7 @@ BoatState BoatBody::State() const {
   for (int i = 0; i < model_.cube_count; ++i) {
     const Eigen::Vector3d p(model_.px[i], model_.py[i], model_.pz[i]);
     const Eigen::Vector3d w = k.com_m + R * p;
-    const double h = env_.sea ? patch_.Height(w.x(), w.y()) : 0.0;
+    const double h = patch_->Height(w.x(), w.y());
     draft = std::max(draft, h - (w.z() - 0.5 * model_.cube_size_m));
   }
   b.draft_m = draft;

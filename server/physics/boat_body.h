@@ -15,6 +15,7 @@
 #include "physics/hull_forces.h"
 #include "physics/world_types.h"
 #include "sea/gerstner.h"
+#include "physics/sea_sampler.h"
 #include "sea/sea_patch.h"
 
 namespace SimTK {
@@ -28,6 +29,7 @@ namespace cox::physics {
 /// What the World hands a boat for one step.
 struct StepEnvironment {
   const sea::Sea* sea{nullptr};
+  uint64_t sea_version{0};             ///< changes whenever the sea changes
   Eigen::Vector3d wind_mps{0, 0, 0};   ///< at the boat, world
   const uint8_t* shadow{nullptr};      ///< per-cube shadowed-face masks, or nullptr
 };
@@ -81,7 +83,9 @@ class BoatBody {
 
   // Inputs for the force element during a step (set by Step()).
   mutable StepEnvironment env_{};
-  mutable sea::SeaPatch patch_;
+  SeaSampler sampler_;
+  sea::SeaPatch calm_patch_;              ///< flat water, for Simbody's realisations outside a step
+  const sea::SeaPatch* patch_{&calm_patch_};  ///< the sampler's patch for this step
   mutable HullForces last_forces_{};
   Eigen::Vector3d thrust_body_{0, 0, 0};
 

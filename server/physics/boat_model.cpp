@@ -65,6 +65,32 @@ void ComputeFacets(const hull::VoxelHull& hull, BoatModel* m) {
   }
 }
 
+// The per-cube constants of the force laws, computed once.
+void PackHotCubes(BoatModel* m) {
+  const auto& c = m->config.water_drag_coeff;
+  const double q = 0.5 * m->hydro.water_density_kgpm3;
+  m->hot.resize(m->cube_count);
+  for (int i = 0; i < m->cube_count; ++i) {
+    const Eigen::Vector3d n(m->nx[i], m->ny[i], m->nz[i]);
+    const double hz = n.z() * n.z();
+    const double d = 0.5 * m->cube_size_m * n.cwiseAbs().maxCoeff();
+    const double coeff = c.x() * n.x() * n.x() + c.y() * n.y() * n.y() + c.z() * hz;
+    HotCube& h = m->hot[i];
+    h.px = static_cast<float>(m->px[i]);
+    h.py = static_cast<float>(m->py[i]);
+    h.pz = static_cast<float>(m->pz[i]);
+    h.nx = static_cast<float>(n.x());
+    h.ny = static_cast<float>(n.y());
+    h.nz = static_cast<float>(n.z());
+    h.ox = static_cast<float>(d * n.x());
+    h.oy = static_cast<float>(d * n.y());
+    h.oz = static_cast<float>(d * n.z());
+    h.facet_q = static_cast<float>(q * m->facet_area[i] * coeff);
+    h.hz = static_cast<float>(hz);
+    h.exposed = m->exposed[i];
+  }
+}
+
 }  // namespace
 
 BoatModel BuildBoatModel(const boat::BoatConfig& config, const HydroParams& hydro) {
@@ -121,6 +147,7 @@ BoatModel BuildBoatModel(const boat::BoatConfig& config, const HydroParams& hydr
   m.max_corner_m = hull.MaxCorner() - com;
   m.keel_depth_below_com_m = -m.min_corner_m.z();
   ComputeFacets(hull, &m);
+  PackHotCubes(&m);
 
   // Propeller: below the helix point, where the outboard's lower unit is.
   const Eigen::Vector3d prop = config.helix_point_m - Eigen::Vector3d(0, 0, config.propeller_depth_m);

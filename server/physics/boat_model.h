@@ -14,6 +14,17 @@
 
 namespace cox::physics {
 
+/// What the force loop reads per cube, packed in one 64-byte line (floats:
+/// positions relative to the CoM need mm, not nm; the sums stay double).
+struct alignas(64) HotCube {
+  float px, py, pz;      ///< centre relative to the CoM, body axes
+  float nx, ny, nz;      ///< facet normal (0 for an interior cube)
+  float ox, oy, oz;      ///< facet plane offset from the centre: s/2 max|n_a| n
+  float facet_q;         ///< 1/2 rho_w A_facet C(n): the water-law prefactor
+  float hz;              ///< n_z^2: 1 horizontal facet, 0 vertical
+  uint8_t exposed;       ///< hull::Face bits
+};
+
 struct BoatModel {
   boat::BoatConfig config;
   HydroParams hydro;
@@ -29,6 +40,7 @@ struct BoatModel {
   /// exposed face area projected on the normal, which equals the true surface
   /// area of a staircase of any slope.
   std::vector<double> nx, ny, nz, facet_area;
+  std::vector<HotCube> hot;       ///< the same, packed for the force loop
   double mass_kg{0};              ///< cubes + point masses
   Eigen::Matrix3d inertia_com{Eigen::Matrix3d::Identity()};  ///< about CoM, body axes
   Eigen::Vector3d com_hull_m{0, 0, 0};    ///< CoM in the hull frame

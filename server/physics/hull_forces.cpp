@@ -48,35 +48,34 @@ inline uint8_t FaceBit(int axis, bool positive) {
 // weights between the two are n_z^2 and 1 - n_z^2, and so is its coefficient
 // blend of the per-axis C (Table 2). A facet moving into the water takes the
 // full law, a horizontal one moving out a fraction of it (so heave settles).
-inline Eigen::Vector3d WaterDrag(const BoatModel& m, int i, const Eigen::Vector3d& u,
-                                 uint8_t exposed, double f, double wet, double area) {
-  const auto& c = m.config.water_drag_coeff;
-  const double q = 0.5 * m.hydro.water_density_kgpm3;
+inline Eigen::Vector3d WaterDrag(const BoatModel& m, const HotCube& hc, const Eigen::Vector3d& u,
+                                 double f, double wet, double area) {
   const double speed = u.norm();
   if (m.hydro.literal_drag) {
     // Seed 000 eq. 5-6 as printed: every wet exposed face drags along -u.
+    const auto& c = m.config.water_drag_coeff;
     double sum = 0.0;
     for (int a = 0; a < 3; ++a) {
-      const int faces = ((exposed & FaceBit(a, true)) ? 1 : 0) + ((exposed & FaceBit(a, false)) ? 1 : 0);
+      const int faces = ((hc.exposed & FaceBit(a, true)) ? 1 : 0) + ((hc.exposed & FaceBit(a, false)) ? 1 : 0);
       sum += c[a] * faces;
     }
-    return -q * area * f * sum * speed * u;
+    return -0.5 * m.hydro.water_density_kgpm3 * area * f * sum * speed * u;
   }
-  const double a_facet = m.facet_area[i];
-  if (a_facet <= 0.0) return Eigen::Vector3d::Zero();
-  const Eigen::Vector3d n(m.nx[i], m.ny[i], m.nz[i]);
+  if (hc.facet_q <= 0.0f) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d n(hc.nx, hc.ny, hc.nz);
   const double un = u.dot(n);
-  const double hz = n.z() * n.z();  // 1 for a horizontal facet, 0 for a vertical one
-  const double coeff = c.x() * n.x() * n.x() + c.y() * n.y() * n.y() + c.z() * hz;
+  const double hz = hc.hz;  // 1 for a horizontal facet, 0 for a vertical one
   const double law = (hz * speed + (1.0 - hz) * std::fabs(un)) * un;
   // Only near-horizontal facets pull when moving out of the water: a vertical
   // trailing facet (the transom at speed) runs ventilated, with no suction.
   const double lead = un > 0.0 ? 1.0 : m.hydro.trailing_face_factor * hz;
-  Eigen::Vector3d out = -q * a_facet * wet * coeff * lead * law * n;
+  Eigen::Vector3d out = -(hc.facet_q * wet * lead * law) * n;
   if (m.hydro.skin_friction_coeff > 0.0) {
-    // Tangential skin friction on the wetted facet.
+    // Tangential skin friction on the wetted facet (facet_q / C(n) is 1/2 rho A).
     const Eigen::Vector3d ut = u - un * n;
-    out -= q * a_facet * wet * m.hydro.skin_friction_coeff * ut.norm() * ut;
+    const double c_n = m.config.water_drag_coeff.x() * n.x() * n.x() +
+                       m.config.water_drag_coeff.y() * n.y() * n.y() + m.config.water_drag_coeff.z() * hz;
+    out -= (hc.facet_q / std::max(c_n, 1e-9)) * wet * m.hydro.skin_friction_coeff * ut.norm() * ut;
   }
   return out;
 }
@@ -116,7 +115,8 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
   double buoy = 0.0;
   int wet = 0, shadowed = 0;
   for (int i = 0; i < m.cube_count; ++i) {
-    const Eigen::Vector3d p(m.px[i], m.py[i], m.pz[i]);
+    const HotCube& hc = m.hot[i];
+    const Eigen::Vector3d p(hc.px, hc.py, hc.pz);
     // World position of the cube centre and the surface there.
     const double wx = kin.com_m.x() + r0.dot(p);
     const double wy = kin.com_m.y() + r1.dot(p);
@@ -126,19 +126,26 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
     sea(wx, wy, &h, &vs_world, &decay_k);
     // Submerged fraction from the water line through the cube (eq. 2's V).
     const double f = Clamp01((h - wz) / s + 0.5);
+    if (hc.exposed == 0) {
+      // Interior cube: no face meets air or water, buoyancy only.
+      if (f > 0.0) {
+        ++wet;
+        const double fb = rho_g_vol * f;
+        buoy += fb;
+        torque += (p - fr.up_b * (0.5 * s * (1.0 - f))).cross(fr.up_b * fb);
+      }
+      continue;
+    }
     const Eigen::Vector3d vc = fr.v_b + fr.w_b.cross(p);
-    const uint8_t exposed = m.exposed[i];
     // Wetted share of the facet from where the facet itself lies, not the
     // cube centre: the plane of the staircase it stands for sits s/2 * max|n_a|
     // out from the centre, and spans +-e vertically (at least s/8 so a
     // horizontal facet wets smoothly). This keeps the wetted bottom area, and
     // so the planing lift, the same whatever the cube size.
     double wet_facet = 0.0;
-    if (m.facet_area[i] > 0.0) {
-      const Eigen::Vector3d n(m.nx[i], m.ny[i], m.nz[i]);
-      const double d = 0.5 * s * n.cwiseAbs().maxCoeff();
-      const double nzw = fr.up_b.dot(n);
-      const double zf = wz + d * nzw;
+    if (hc.facet_q > 0.0f) {
+      const double nzw = fr.up_b.x() * hc.nx + fr.up_b.y() * hc.ny + fr.up_b.z() * hc.nz;
+      const double zf = wz + fr.up_b.x() * hc.ox + fr.up_b.y() * hc.oy + fr.up_b.z() * hc.oz;
       const double e = std::max(0.125 * s, 0.5 * s * std::sqrt(std::max(0.0, 1.0 - nzw * nzw)));
       wet_facet = Clamp01((h - zf) / (2.0 * e) + 0.5);
     }
@@ -153,7 +160,7 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
       // Water drag against the swell particle velocity (eq. 5), decayed with depth.
       const double depth = std::max(0.0, h - wz);
       const Eigen::Vector3d vs_b = fr.Rt * vs_world * ExpNeg(decay_k * depth);
-      const Eigen::Vector3d fw = WaterDrag(m, i, vc - vs_b, exposed, f, wet_facet, area);
+      const Eigen::Vector3d fw = WaterDrag(m, hc, vc - vs_b, f, wet_facet, area);
       f_water += fw;
       fc += fw;
     }
@@ -166,9 +173,9 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
           // The face the wind blows onto along this axis faces against it.
           if (sm & FaceBit(a, wind_face[a] < 0.0)) wind_face[a] = 0.0;
         }
-        shadowed += __builtin_popcount(sm & exposed);
+        shadowed += __builtin_popcount(sm & hc.exposed);
       }
-      const Eigen::Vector3d fa = AirDrag(m, vc - wind_face, exposed, f, area);
+      const Eigen::Vector3d fa = AirDrag(m, vc - wind_face, hc.exposed, f, area);
       f_air += fa;
       fc += fa;
     }

@@ -84,6 +84,7 @@ bool World::SetControls(BoatId id, const Controls& c) {
 void World::SetSea(const sea::SeaParams& p) {
   auto next = std::make_unique<sea::Sea>(p);  // throws before anything changes
   sea_ = std::move(next);
+  ++sea_version_;
   params_.sea = p;
 }
 
@@ -139,6 +140,7 @@ void World::Step() {
   for (auto& [id, b] : boats_) {
     StepEnvironment env;
     env.sea = sea_.get();
+    env.sea_version = sea_version_;
     env.wind_mps = wind_->At(b->ComWorld(), time_s_);
     env.shadow = shadowing ? shadows_[id].data() : nullptr;
     if (!b->Step(env)) {

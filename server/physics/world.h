@@ -73,6 +73,7 @@ class World {
   double time_s_{0.0};
   uint64_t steps_{0};
   std::unique_ptr<sea::Sea> sea_;
+  uint64_t sea_version_{1};  ///< bumped by SetSea so boats resample
   std::map<BoatId, std::unique_ptr<BoatBody>> boats_;
   std::unique_ptr<TrafficSet> traffic_;
   std::unique_ptr<WindField> wind_;

@@ -2,6 +2,8 @@
 
 #include "sea/sea_patch.h"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 
@@ -78,6 +80,34 @@ void SeaPatch::Sample(const Sea& sea, double t, double cx, double cy, double hal
       vel_[3 * k + 2] = static_cast<float>(v.z());
     }
   }
+}
+
+void SeaPatch::Blend(const SeaPatch& a, const SeaPatch& b, double alpha) {
+  if (a.calm_ != b.calm_ || a.nx_ != b.nx_ || a.ny_ != b.ny_ || a.x0_ != b.x0_ || a.y0_ != b.y0_ ||
+      a.h_ != b.h_) {
+    throw std::invalid_argument("SeaPatch::Blend: patches are not on the same grid");
+  }
+  x0_ = a.x0_;
+  y0_ = a.y0_;
+  h_ = a.h_;
+  inv_h_ = a.inv_h_;
+  decay_k_ = a.decay_k_;
+  nx_ = a.nx_;
+  ny_ = a.ny_;
+  calm_ = a.calm_;
+  calm_height_ = a.calm_height_;
+  current_ = a.current_;
+  z_.resize(a.z_.size());
+  vel_.resize(a.vel_.size());
+  const float w = static_cast<float>(alpha);
+  for (size_t k = 0; k < z_.size(); ++k) z_[k] = a.z_[k] + w * (b.z_[k] - a.z_[k]);
+  for (size_t k = 0; k < vel_.size(); ++k) vel_[k] = a.vel_[k] + w * (b.vel_[k] - a.vel_[k]);
+}
+
+bool SeaPatch::Covers(double x, double y, double r) const {
+  if (calm_) return true;
+  const double x1 = x0_ + h_ * (nx_ - 1), y1 = y0_ + h_ * (ny_ - 1);
+  return x - r >= x0_ && x + r <= x1 && y - r >= y0_ && y + r <= y1;
 }
 
 namespace {

@@ -22,6 +22,14 @@ class SeaPatch {
   void Sample(const Sea& sea, double t, double cx, double cy, double half_extent_m,
               double max_spacing_m = 0.5);
 
+  /// Linear blend in time of two patches sampled on the same grid (same sea,
+  /// centre, extent and spacing cap at two times): this = a + alpha (b - a).
+  /// Throws std::invalid_argument if the grids differ. No allocation once warm.
+  void Blend(const SeaPatch& a, const SeaPatch& b, double alpha);
+  /// True when the square of half-width r around (x, y) lies inside the patch
+  /// (always true for a calm sea, which has no grid).
+  bool Covers(double x, double y, double r) const;
+
   /// Interpolated surface height at world (x, y); clamps to the patch edge.
   double Height(double x, double y) const;
   /// Interpolated surface height and surface particle velocity (incl. current).

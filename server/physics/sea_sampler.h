@@ -1,0 +1,38 @@
+#pragma once
+/// The sea around one boat, sampled at two times T = 0.05 s apart and blended
+/// linearly for each physics step in between: the inverted 16-wave queries of
+/// the patch then run at 20 Hz instead of at the physics rate. Linear
+/// interpolation in time errs by at most A (omega T)^2 / 8: under 0.3 % of a
+/// component's amplitude for omega <= 4 rad/s (periods >= 1.6 s), far inside
+/// the patch's 1 cm budget. The pair is resampled early when the boat leaves
+/// its coverage or the sea changes.
+
+#include <cstdint>
+
+#include "sea/sea_patch.h"
+
+namespace cox::physics {
+
+class SeaSampler {
+ public:
+  static constexpr double kInterval_s = 0.05;
+
+  /// The patch for time t around a boat whose CoM is at (x, y) moving at
+  /// (vx, vy), with cubes within `radius_m` of the CoM. `sea_version` changes
+  /// whenever the sea parameters change.
+  const sea::SeaPatch& At(const sea::Sea& sea, uint64_t sea_version, double t, double x, double y,
+                          double vx, double vy, double radius_m);
+  /// Forgets the samples (after a reset or a teleport).
+  void Invalidate() { valid_ = false; }
+  const sea::SeaPatch& current() const { return now_; }
+  long resamples() const { return resamples_; }
+
+ private:
+  sea::SeaPatch a_, b_, now_;
+  double ta_{0.0};
+  uint64_t version_{0};
+  bool valid_{false};
+  long resamples_{0};
+};
+
+}  // namespace cox::physics
