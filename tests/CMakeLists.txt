@@ -21,7 +21,10 @@ coxswain_tests(hull coxswain_hull)
 coxswain_tests(boat coxswain_boat)
 coxswain_tests(physics coxswain_physics)
 coxswain_tests(motion coxswain_motion coxswain_motion_udp)
-coxswain_tests(tools coxswain_physics)
+coxswain_tests(tools coxswain_physics nlohmann_json::nlohmann_json)
+if(TARGET test_tools)
+  add_dependencies(test_tools coxswain-sim)  # the tests run the program
+endif()
 
 # --- networked server tests (issue 3) below this line ---
 

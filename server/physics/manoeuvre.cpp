@@ -226,6 +226,7 @@ ManoeuvreResult Brake(const ManoeuvreOptions& opt) {
   if (r.Now().speed_kn < 25.0) res.notes.push_back("did not reach 25 kn before the cut");
   // Throttle cut: throttle to zero and the clutch to neutral.
   const double t0 = r.time();
+  res.focus_from_s = t0 - 2.0;
   double t3 = -1;
   r.Run(60.0, kIdle, [&](const BoatState& s) {
     if (s.speed_kn < 3.0 && t3 < 0) t3 = r.time() - t0;
@@ -261,6 +262,7 @@ ManoeuvreResult Turn(const ManoeuvreOptions& opt) {
     }
     return false;
   });
+  res.focus_from_s = t0 - 2.0;
   res.figures["throttle"] = throttle;
   res.figures["time_360_s"] = t360;
   res.figures["diameter_m"] = diameter;

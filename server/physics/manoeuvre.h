@@ -36,6 +36,7 @@ struct ManoeuvreResult {
   std::map<std::string, double> figures;
   std::vector<ManoeuvreSample> samples;
   std::vector<std::string> notes;  ///< e.g. "did not reach 25 kn"
+  double focus_from_s{0.0};        ///< where the manoeuvre proper starts (the track plot shows from here)
 };
 
 /// Names: float, accel, cruise, brake, turn, swell. Throws std::invalid_argument

@@ -61,8 +61,13 @@ int Run(const Args& a) {
     std::cerr << "coxswain-sim: " << e.what() << "\n";
     return 2;
   }
-  if (!a.csv.empty()) WriteCsv(r, a.csv);
-  if (!a.plot.empty()) WriteTrackPlot(r, a.plot);
+  try {
+    if (!a.csv.empty()) WriteCsv(r, a.csv);
+    if (!a.plot.empty()) WriteTrackPlot(r, a.plot);
+  } catch (const std::exception& e) {
+    std::cerr << "coxswain-sim: " << e.what() << "\n";
+    return 2;
+  }
   if (a.json) {
     nlohmann::json j;
     j["manoeuvre"] = r.name;

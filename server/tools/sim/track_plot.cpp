@@ -63,6 +63,7 @@ void WriteTrackPlot(const physics::ManoeuvreResult& r, const std::string& path) 
   // Left: the x,y track, equal scales, a marker every 0.25 s.
   double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
   for (const auto& m : s) {
+    if (m.t_s < r.focus_from_s) continue;
     x0 = std::min(x0, m.x_m); x1 = std::max(x1, m.x_m);
     y0 = std::min(y0, m.y_m); y1 = std::max(y1, m.y_m);
   }
@@ -70,8 +71,9 @@ void WriteTrackPlot(const physics::ManoeuvreResult& r, const std::string& path) 
   const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
   Panel track{{80, 70, 620, 620}, cx - span / 2, cx + span / 2, cy - span / 2, cy + span / 2};
   DrawAxes(img, track, "x east (m)", "y north (m)", "coxswain " + r.name + ": track, marker every 0.25 s");
-  double next_mark = s.front().t_s;
+  double next_mark = std::max(s.front().t_s, r.focus_from_s);
   for (size_t i = 1; i < s.size(); ++i) {
+    if (s[i - 1].t_s < r.focus_from_s) continue;
     cv::line(img, track.Map(s[i - 1].x_m, s[i - 1].y_m), track.Map(s[i].x_m, s[i].y_m), kTrack, 1, cv::LINE_AA);
     if (s[i].t_s >= next_mark) {
       cv::circle(img, track.Map(s[i].x_m, s[i].y_m), 2, kMark, cv::FILLED, cv::LINE_AA);
