@@ -22,3 +22,21 @@ target_compile_options(coxswain_instructor PRIVATE ${COXSWAIN_WARNINGS})
 target_link_libraries(coxswain_instructor PUBLIC coxswain_protocol CLI11::CLI11)
 coxswain_program(coxswain-instructor SOURCES instructor/main.cpp
   LIBS coxswain_instructor coxswain_client_common)
+
+# --- visual channel (issue 5) ---
+# Renderer library (no sockets): OSMesa GL 4.5 core context, sea, boats, cameras,
+# encoders. The OSMesa library exports the GL entry points itself.
+find_library(COXSWAIN_OSMESA_LIBRARY NAMES OSMesa REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+file(GLOB cox_channel_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/channel/*.cpp)
+list(REMOVE_ITEM cox_channel_srcs ${CMAKE_CURRENT_SOURCE_DIR}/channel/main.cpp)
+add_library(coxswain_channel STATIC ${cox_channel_srcs})
+target_include_directories(coxswain_channel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(coxswain_channel PRIVATE ${COXSWAIN_WARNINGS})
+target_link_libraries(coxswain_channel PUBLIC coxswain_sea coxswain_hull coxswain_boat
+  ${OpenCV_LIBS} ${COXSWAIN_OSMESA_LIBRARY} nlohmann_json::nlohmann_json spdlog::spdlog
+  Threads::Threads)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/channel/main.cpp)
+  coxswain_program(coxswain-channel SOURCES channel/main.cpp
+    LIBS coxswain_channel coxswain_client_common coxswain_protocol CLI11::CLI11)
+endif()

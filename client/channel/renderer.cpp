@@ -1,0 +1,407 @@
+#include "channel/renderer.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "channel/hull_mesh.h"
+#include "channel/sea_terms.h"
+#include "channel/shaders.h"
+
+namespace cox::channel {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+GLuint Compile(GLenum type, const std::string& src, const char* name) {
+  const GLuint s = glCreateShader(type);
+  const char* p = src.c_str();
+  glShaderSource(s, 1, &p, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw GlError(std::string(name) + " shader: " + log);
+  }
+  return s;
+}
+
+// Links a program; fragment shaders get the shared sky functions prepended.
+GLuint Link(const char* vert, const char* frag, const char* name) {
+  const GLuint p = glCreateProgram();
+  const GLuint vs = Compile(GL_VERTEX_SHADER, vert, name);
+  const GLuint fs = Compile(GL_FRAGMENT_SHADER,
+                            std::string("#version 450 core\n") + glsl::kSkyFunctions + frag, name);
+  glAttachShader(p, vs);
+  glAttachShader(p, fs);
+  glLinkProgram(p);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetProgramInfoLog(p, sizeof log, nullptr, log);
+    throw GlError(std::string(name) + " program: " + log);
+  }
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  return p;
+}
+
+// A mesh uploaded to GL.
+struct GpuMesh {
+  GLuint vao{0}, vbo{0}, ibo{0};
+  GLsizei count{0};
+};
+
+GpuMesh Upload(const Mesh& m) {
+  GpuMesh g;
+  glGenVertexArrays(1, &g.vao);
+  glGenBuffers(1, &g.vbo);
+  glGenBuffers(1, &g.ibo);
+  glBindVertexArray(g.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(MeshVertex)),
+               m.vertices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * sizeof(uint32_t)),
+               m.indices.data(), GL_STATIC_DRAW);
+  const size_t offsets[3] = {offsetof(MeshVertex, position), offsetof(MeshVertex, normal),
+                             offsetof(MeshVertex, material)};
+  const GLint sizes[3] = {3, 3, 1};
+  for (GLuint a = 0; a < 3; ++a) {
+    glEnableVertexAttribArray(a);
+    glVertexAttribPointer(a, sizes[a], GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                          reinterpret_cast<const void*>(offsets[a]));
+  }
+  glBindVertexArray(0);
+  g.count = static_cast<GLsizei>(m.indices.size());
+  return g;
+}
+
+// Camera-centred rings: radius grows geometrically so cells stay about
+// twice as long radially as wide (grazing views foreshorten them back).
+struct RingGrid {
+  std::vector<float> vertices;  // x, y, spacing
+  std::vector<uint32_t> indices;
+  std::vector<size_t> sector_begin;  // index offset of each angular sector (+ the end)
+};
+
+// Angular sectors of the ring grid: only those inside the camera's horizontal
+// view are drawn, since llvmpipe's vertex stage (not the pixels) dominates.
+constexpr int kSeaSectors = 32;
+
+RingGrid BuildRings(int segments, double inner_m, double outer_m) {
+  RingGrid g;
+  segments = std::max(kSeaSectors, segments / kSeaSectors * kSeaSectors);
+  const double dtheta = 2.0 * std::numbers::pi / segments;
+  const double growth = 1.0 + 2.0 * dtheta;
+  std::vector<double> radii;
+  for (double r = inner_m; r < outer_m; r *= growth) radii.push_back(r);
+  radii.push_back(outer_m);
+  // Far skirt: flat to 400 km, so the sea reaches the horizon (there 1e-5 rad
+  // below it at a 2 m eye height, well under a pixel).
+  radii.push_back(4.0e5);
+  g.vertices.insert(g.vertices.end(), {0.0f, 0.0f, static_cast<float>(inner_m * dtheta)});
+  for (double r : radii) {
+    const auto spacing = static_cast<float>(r * (growth - 1.0));
+    for (int i = 0; i < segments; ++i) {
+      g.vertices.push_back(static_cast<float>(r * std::cos(i * dtheta)));
+      g.vertices.push_back(static_cast<float>(r * std::sin(i * dtheta)));
+      g.vertices.push_back(spacing);
+    }
+  }
+  const auto seg = static_cast<uint32_t>(segments);
+  const uint32_t per_sector = seg / kSeaSectors;
+  for (uint32_t sector = 0; sector < kSeaSectors; ++sector) {
+    g.sector_begin.push_back(g.indices.size());
+    for (uint32_t i = sector * per_sector; i < (sector + 1) * per_sector; ++i) {
+      const uint32_t j = (i + 1) % seg;
+      g.indices.insert(g.indices.end(), {0u, 1 + i, 1 + j});
+      for (uint32_t ring = 0; ring + 1 < radii.size(); ++ring) {
+        const uint32_t a = 1 + ring * seg, b = a + seg;
+        g.indices.insert(g.indices.end(), {a + i, b + i, b + j, a + i, b + j, a + j});
+      }
+    }
+  }
+  g.sector_begin.push_back(g.indices.size());
+  return g;
+}
+
+// Whether sector s can be seen: a level camera sees exactly the azimuths
+// within fov_h/2 of its heading at every distance; 25 deg of margin covers
+// roll and pitch, and steep or strongly rolled views draw everything.
+bool SectorVisible(int s, const CameraPose& pose, double half_fov_h_rad) {
+  if (std::abs(pose.forward.z()) > 0.35 || pose.up.z() < 0.9) return true;
+  const double width = 2.0 * std::numbers::pi / kSeaSectors;
+  const double centre = (s + 0.5) * width;
+  const double heading = std::atan2(pose.forward.y(), pose.forward.x());
+  const double d = std::abs(std::remainder(centre - heading, 2.0 * std::numbers::pi));
+  return d < half_fov_h_rad + 25.0 * kDegToRad + 0.5 * width;
+}
+
+Eigen::Matrix4f ModelMatrix(const Eigen::Matrix3d& r, const Eigen::Vector3d& t_rel,
+                            const Eigen::Vector3d& scale = Eigen::Vector3d::Ones()) {
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.topLeftCorner<3, 3>() = (r * scale.asDiagonal()).cast<float>();
+  m.topRightCorner<3, 1>() = t_rel.cast<float>();
+  return m;
+}
+
+}  // namespace
+
+struct Renderer::Gl {
+  GLuint fbo{0}, colour_rb{0}, depth_rb{0};
+  GLuint sky_prog{0}, sea_prog{0}, obj_prog{0};
+  GLuint empty_vao{0};
+  GLuint sea_vao{0}, sea_vbo{0}, sea_ibo{0};
+  std::vector<size_t> sea_sectors;
+  int sea_vertices{0};
+  GpuMesh hull, buoy, box;
+  int hull_quads{0};
+  cv::Mat bgra;
+};
+
+Renderer::Renderer(int width_px, int height_px, const hull::VoxelHull& boat_hull,
+                   const RenderSettings& settings)
+    : width_(width_px), height_(height_px), settings_(settings), gl_(std::make_unique<Gl>()) {
+  if (width_ <= 0 || height_ <= 0 || width_ > 8192 || height_ > 8192) {
+    throw std::invalid_argument("renderer: size must be 1..8192 pixels each way");
+  }
+  Gl& g = *gl_;
+  // Framebuffer: RGBA8 colour, 32-bit float depth (reversed, see the header).
+  glGenFramebuffers(1, &g.fbo);
+  glGenRenderbuffers(1, &g.colour_rb);
+  glGenRenderbuffers(1, &g.depth_rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, g.colour_rb);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+  glBindRenderbuffer(GL_RENDERBUFFER, g.depth_rb);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width_, height_);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.colour_rb);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.depth_rb);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw GlError("renderer: framebuffer incomplete");
+  }
+  g.sky_prog = Link(glsl::kSkyVert, glsl::kSkyFrag, "sky");
+  g.sea_prog = Link(glsl::kSeaVert, glsl::kSeaFrag, "sea");
+  g.obj_prog = Link(glsl::kObjectVert, glsl::kObjectFrag, "object");
+  glGenVertexArrays(1, &g.empty_vao);
+
+  // Sea ring grid.
+  const RingGrid rings =
+      BuildRings(settings_.ring_segments, settings_.ring_inner_m, settings_.ring_outer_m);
+  glGenVertexArrays(1, &g.sea_vao);
+  glGenBuffers(1, &g.sea_vbo);
+  glGenBuffers(1, &g.sea_ibo);
+  glBindVertexArray(g.sea_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, g.sea_vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(rings.vertices.size() * sizeof(float)),
+               rings.vertices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.sea_ibo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(rings.indices.size() * sizeof(uint32_t)),
+               rings.indices.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+  glBindVertexArray(0);
+  g.sea_sectors = rings.sector_begin;
+  g.sea_vertices = static_cast<int>(rings.vertices.size() / 3);
+
+  // Object meshes.
+  const Mesh hull_mesh = BuildHullMesh(boat_hull);
+  g.hull = Upload(hull_mesh);
+  g.hull_quads = static_cast<int>(hull_mesh.QuadCount());
+  // Spar buoy: 0.4 m radius, 1.5 m tall, 0.5 m of it under the mean surface.
+  g.buoy = Upload(BuildCylinder(0.4f, 1.5f, 16));
+  g.box = Upload(BuildUnitBox());
+
+  // Reversed depth: [0, 1] clip depth, cleared to 0 (infinity), GREATER passes.
+  // glClipControl (GL 4.5) is not among OSMesa's exported symbols: look it up.
+  auto clip_control = reinterpret_cast<PFNGLCLIPCONTROLPROC>(context_.GetProc("glClipControl"));
+  if (!clip_control) throw GlError("renderer: no glClipControl (needs GL 4.5)");
+  clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  g.bgra.create(height_, width_, CV_8UC4);
+}
+
+Renderer::~Renderer() {
+  Gl& g = *gl_;
+  for (GLuint p : {g.sky_prog, g.sea_prog, g.obj_prog}) glDeleteProgram(p);
+  for (GpuMesh* m : {&g.hull, &g.buoy, &g.box}) {
+    glDeleteVertexArrays(1, &m->vao);
+    glDeleteBuffers(1, &m->vbo);
+    glDeleteBuffers(1, &m->ibo);
+  }
+  glDeleteVertexArrays(1, &g.sea_vao);
+  glDeleteBuffers(1, &g.sea_vbo);
+  glDeleteBuffers(1, &g.sea_ibo);
+  glDeleteVertexArrays(1, &g.empty_vao);
+  glDeleteRenderbuffers(1, &g.colour_rb);
+  glDeleteRenderbuffers(1, &g.depth_rb);
+  glDeleteFramebuffers(1, &g.fbo);
+}
+
+std::string Renderer::GlInfo() const { return context_.Version() + ", " + context_.RendererName(); }
+
+void Renderer::Render(const Scene& scene, const CameraDef& cam, cv::Mat* bgr) {
+  if (cam.width_px != width_ || cam.height_px != height_) {
+    throw std::invalid_argument("renderer: camera size " + std::to_string(cam.width_px) + "x" +
+                                std::to_string(cam.height_px) + " is not the renderer's " +
+                                std::to_string(width_) + "x" + std::to_string(height_));
+  }
+  const auto t0 = Clock::now();
+  Gl& g = *gl_;
+  const CameraPose pose = PlaceCamera(cam, scene);
+  const Eigen::Vector3d eye = pose.eye_m;
+  const double t = scene.sim_time_s;
+
+  // View (world axes -> camera; camera-relative, no translation) and an
+  // infinite reversed-depth projection with y flipped (rows read back top first).
+  const double th = std::tan(0.5 * cam.fov_h_deg * kDegToRad);
+  const double tv = std::tan(0.5 * FovVDeg(cam) * kDegToRad);
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+  view.block<1, 3>(0, 0) = pose.right.transpose();
+  view.block<1, 3>(1, 0) = pose.up.transpose();
+  view.block<1, 3>(2, 0) = -pose.forward.transpose();
+  Eigen::Matrix4d proj = Eigen::Matrix4d::Zero();
+  proj(0, 0) = 1.0 / th;
+  proj(1, 1) = -1.0 / tv;
+  proj(2, 3) = cam.near_m;
+  proj(3, 2) = -1.0;
+  const Eigen::Matrix4f view_proj = (proj * view).cast<float>();
+
+  // Lighting shared by all programs.
+  const double az = settings_.sun_azimuth_deg * kDegToRad;
+  const double el = settings_.sun_elevation_deg * kDegToRad;
+  const Eigen::Vector3f sun(static_cast<float>(std::sin(az) * std::cos(el)),
+                            static_cast<float>(std::cos(az) * std::cos(el)),
+                            static_cast<float>(std::sin(el)));
+  const auto set_common = [&](GLuint p) {
+    glUseProgram(p);
+    glUniform3fv(glGetUniformLocation(p, "u_sun_dir"), 1, sun.data());
+    glUniform3f(glGetUniformLocation(p, "u_sun_colour"), 1.0f, 0.95f, 0.85f);
+    glUniform3f(glGetUniformLocation(p, "u_sky_zenith"), 0.16f, 0.36f, 0.68f);
+    glUniform3f(glGetUniformLocation(p, "u_sky_horizon"), 0.72f, 0.80f, 0.88f);
+    glUniform1f(glGetUniformLocation(p, "u_fog_m"), static_cast<float>(settings_.fog_m));
+    glUniformMatrix4fv(glGetUniformLocation(p, "u_view_proj"), 1, GL_FALSE, view_proj.data());
+  };
+
+  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+  glViewport(0, 0, width_, height_);
+  glClearDepth(0.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_GREATER);
+
+  // Objects first so the sea and sky skip the pixels they cover.
+  set_common(g.obj_prog);
+  const GLint u_model = glGetUniformLocation(g.obj_prog, "u_model");
+  const GLint u_tube = glGetUniformLocation(g.obj_prog, "u_tube");
+  const GLint u_paint = glGetUniformLocation(g.obj_prog, "u_paint");
+  glUniform3f(glGetUniformLocation(g.obj_prog, "u_rigid"), 0.90f, 0.90f, 0.88f);
+  const auto draw = [&](const GpuMesh& m, const Eigen::Matrix4f& model) {
+    glUniformMatrix4fv(u_model, 1, GL_FALSE, model.data());
+    glBindVertexArray(m.vao);
+    glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
+  };
+  for (const BoatPose& b : scene.boats) {
+    // The followed boat's tubes are grey, the others' orange (tell them apart).
+    if (b.id == cam.boat_id) {
+      glUniform3f(u_tube, 0.32f, 0.34f, 0.37f);
+    } else {
+      glUniform3f(u_tube, 0.95f, 0.42f, 0.08f);
+    }
+    draw(g.hull, ModelMatrix(b.orientation.toRotationMatrix(), b.position_m - eye));
+  }
+  for (const Buoy& by : scene.buoys) {
+    // Port-hand red, starboard-hand green (IALA A lateral marks).
+    if (by.side == BuoySide::kPort) {
+      glUniform3f(u_paint, 0.85f, 0.10f, 0.08f);
+    } else {
+      glUniform3f(u_paint, 0.05f, 0.60f, 0.15f);
+    }
+    const double z = scene.sea->Height(by.position_m.x(), by.position_m.y(), t) - 0.5;
+    draw(g.buoy, ModelMatrix(Eigen::Matrix3d::Identity(),
+                             Eigen::Vector3d(by.position_m.x(), by.position_m.y(), z) - eye));
+  }
+  glUniform3f(u_paint, 0.22f, 0.24f, 0.30f);
+  for (const TrafficBox& tb : scene.traffic) {
+    // Box from 3 m below the waterline to height_m above it.
+    const double yaw = (90.0 - tb.heading_deg) * kDegToRad;
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    draw(g.box, ModelMatrix(r, Eigen::Vector3d(tb.x_m, tb.y_m, -3.0) - eye,
+                            Eigen::Vector3d(tb.length_m, tb.beam_m, tb.height_m + 3.0)));
+  }
+
+  // Sea: the grid follows the camera's east/north position.
+  set_common(g.sea_prog);
+  const PackedWaves waves = PackWaves(*scene.sea, t, eye.head<2>());
+  const auto n = static_cast<GLsizei>(waves.a.size());
+  glUniform1i(glGetUniformLocation(g.sea_prog, "u_waves"), n);
+  if (n > 0) {
+    glUniform4fv(glGetUniformLocation(g.sea_prog, "u_wave_a"), n, waves.a[0].data());
+    glUniform4fv(glGetUniformLocation(g.sea_prog, "u_wave_b"), n, waves.b[0].data());
+  }
+  glUniform1f(glGetUniformLocation(g.sea_prog, "u_eye_z"), static_cast<float>(eye.z()));
+  glUniform3f(glGetUniformLocation(g.sea_prog, "u_water"), 0.02f, 0.09f, 0.13f);
+  glBindVertexArray(g.sea_vao);
+  const double half_fov = 0.5 * cam.fov_h_deg * kDegToRad;
+  for (int sct = 0; sct < kSeaSectors;) {
+    if (!SectorVisible(sct, pose, half_fov)) {
+      ++sct;
+      continue;
+    }
+    // One draw call per run of visible sectors.
+    int end = sct + 1;
+    while (end < kSeaSectors && SectorVisible(end, pose, half_fov)) ++end;
+    const size_t first = g.sea_sectors[static_cast<size_t>(sct)];
+    const size_t count = g.sea_sectors[static_cast<size_t>(end)] - first;
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(first * sizeof(uint32_t)));
+    sct = end;
+  }
+
+  // Sky last, at depth 0 (infinity): only where nothing was drawn.
+  set_common(g.sky_prog);
+  glUniform3fv(glGetUniformLocation(g.sky_prog, "u_forward"), 1,
+               pose.forward.cast<float>().eval().data());
+  glUniform3fv(glGetUniformLocation(g.sky_prog, "u_right"), 1,
+               pose.right.cast<float>().eval().data());
+  glUniform3fv(glGetUniformLocation(g.sky_prog, "u_up"), 1, pose.up.cast<float>().eval().data());
+  glUniform2f(glGetUniformLocation(g.sky_prog, "u_tan"), static_cast<float>(th),
+              static_cast<float>(tv));
+  glDepthFunc(GL_GEQUAL);
+  glDepthMask(GL_FALSE);
+  glBindVertexArray(g.empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glFinish();
+  stats_.draw_ms = MsSince(t0);
+
+  // Read back (GL row 0 is the image's top row thanks to the flipped projection).
+  const auto t1 = Clock::now();
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, width_, height_, GL_BGRA, GL_UNSIGNED_BYTE, g.bgra.data);
+  cv::cvtColor(g.bgra, *bgr, cv::COLOR_BGRA2BGR);
+  stats_.readback_ms = MsSince(t1);
+  stats_.sea_vertices = g.sea_vertices;
+  stats_.hull_quads = g.hull_quads;
+  stats_.waves = static_cast<int>(waves.a.size());
+  stats_.waves_dropped = waves.dropped;
+}
+
+}  // namespace cox::channel

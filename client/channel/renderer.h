@@ -1,0 +1,72 @@
+#pragma once
+/// The visual channel's renderer: sky and sun, the Gerstner sea on a
+/// camera-centred ring grid, boats from their voxel hulls, buoys and traffic,
+/// drawn offscreen (OSMesa, GL 4.5 core) and read back as a BGR image.
+/// No sockets: the program and the tests feed it Scenes.
+///
+/// Depth is reversed (1 at the near plane, 0 at infinity) in a float buffer
+/// with an infinite far plane, so a hull 2 m away and the sea 30 km away both
+/// resolve without z-fighting.
+
+#include <Eigen/Core>
+#include <memory>
+#include <opencv2/core/mat.hpp>
+
+#include "channel/camera.h"
+#include "channel/gl_context.h"
+#include "channel/scene.h"
+#include "hull/voxel_hull.h"
+
+namespace cox::channel {
+
+struct RenderSettings {
+  double sun_azimuth_deg{150.0};    ///< nautical, where the sun is
+  double sun_elevation_deg{28.0};
+  double fog_m{9000.0};             ///< haze e-folding distance: the horizon fades to the sky
+  /// Ring grid: segments per ring (angular resolution), innermost radius and
+  /// outermost detailed radius. 256 segments give 2.5 cm cells at 1 m and 5 m
+  /// cells at 100 m; beyond, the waves fade out by the LOD rule (sea_terms.h).
+  int ring_segments{256};
+  double ring_inner_m{0.3};
+  double ring_outer_m{30000.0};
+};
+
+struct RenderStats {
+  double draw_ms{0.0};      ///< issue + finish the GL work
+  double readback_ms{0.0};  ///< glReadPixels + conversion to BGR
+  int sea_vertices{0};
+  int hull_quads{0};
+  int waves{0};             ///< components in the shader
+  int waves_dropped{0};     ///< components beyond the shader's limit
+};
+
+class Renderer {
+ public:
+  /// Creates the GL context, the framebuffer (width x height) and the meshes.
+  /// `boat_hull` is the hull every boat is drawn with (the State does not say
+  /// which boat file a boat uses). Throws GlError.
+  Renderer(int width_px, int height_px, const hull::VoxelHull& boat_hull,
+           const RenderSettings& settings = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Renders the scene from the camera into *bgr (CV_8UC3, top row first).
+  /// The camera's size must be the renderer's. Throws std::invalid_argument.
+  void Render(const Scene& scene, const CameraDef& camera, cv::Mat* bgr);
+
+  const RenderStats& stats() const { return stats_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  std::string GlInfo() const;
+
+ private:
+  struct Gl;
+  int width_, height_;
+  RenderSettings settings_;
+  GlContext context_;
+  std::unique_ptr<Gl> gl_;
+  RenderStats stats_;
+};
+
+}  // namespace cox::channel

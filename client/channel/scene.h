@@ -1,0 +1,81 @@
+#pragma once
+/// What a visual channel draws at one instant: sim time, the sea, boat poses,
+/// traffic vessels and buoys. Plain data, filled from the server's State
+/// stream (scene_wire.h) or from a JSON scene file for offline rendering.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+#include "sea/gerstner.h"
+
+namespace cox::channel {
+
+struct BoatPose {
+  uint32_t id{0};
+  Eigen::Vector3d position_m{0, 0, 0};  ///< world, hull-frame origin (transom keel)
+  Eigen::Quaterniond orientation{Eigen::Quaterniond::Identity()};  ///< hull -> world
+};
+
+/// A traffic vessel drawn as a box centred on its pose.
+struct TrafficBox {
+  uint32_t id{0};
+  double x_m{0}, y_m{0};      ///< world centre
+  double heading_deg{0};      ///< nautical
+  double length_m{60}, beam_m{12}, height_m{15};  ///< height above the waterline
+};
+
+enum class BuoySide : uint8_t { kPort = 0, kStarboard = 1 };
+
+struct Buoy {
+  Eigen::Vector2d position_m{0, 0};  ///< world east, north
+  BuoySide side{BuoySide::kPort};    ///< port buoys red, starboard green
+};
+
+/// The seed 000 §4.2 test course: two parallel lines of buoys.
+struct CorridorDef {
+  double x_m{0.0}, y_m{40.0};    ///< centre of the corridor's entrance (world)
+  double heading_deg{0.0};       ///< direction along the corridor (nautical)
+  int buoys_per_line{20};        ///< seed 000: 20
+  double line_spacing_m{20.0};   ///< seed 000: the lines are 20 m apart
+  double buoy_spacing_m{30.0};   ///< seed 000: 30 m between buoys
+};
+
+/// The 2 x buoys_per_line buoys of a corridor, port line first.
+std::vector<Buoy> CorridorBuoys(const CorridorDef& def);
+
+struct Scene {
+  double sim_time_s{0.0};
+  std::shared_ptr<const sea::Sea> sea{std::make_shared<sea::Sea>()};
+  std::vector<BoatPose> boats;
+  std::vector<TrafficBox> traffic;
+  std::vector<Buoy> buoys;
+
+  /// Boat with this id, or nullptr.
+  const BoatPose* FindBoat(uint32_t id) const;
+};
+
+/// Pose of a boat floating level at heading (nautical) with its keel at keel_z_m.
+BoatPose LevelBoat(uint32_t id, double x_m, double y_m, double heading_deg,
+                   double keel_z_m = -0.3);
+/// Hull -> world rotation for nautical heading, roll (> 0 starboard down) and
+/// pitch (> 0 bow up), all degrees.
+Eigen::Quaterniond HullOrientation(double heading_deg, double roll_deg, double pitch_deg);
+
+/// Parses an offline scene:
+///   { "sim_time_s": 12.5, "sea": <SeaParams JSON>,
+///     "boats": [ {"id": 1, "x_m", "y_m", "z_m", "heading_deg", "roll_deg", "pitch_deg"} ],
+///     "traffic": [ {"id", "x_m", "y_m", "heading_deg", "length_m", "beam_m", "height_m"} ],
+///     "corridor": {"x_m", "y_m", "heading_deg", "buoys_per_line", "line_spacing_m",
+///                  "buoy_spacing_m"} }
+/// Every key is optional (z_m defaults to -0.3: the default RIB's float level).
+/// Throws std::invalid_argument naming the source and field.
+Scene ParseScene(const nlohmann::json& j, const std::string& source);
+/// Reads and parses a scene file. Throws std::invalid_argument.
+Scene LoadSceneFile(const std::string& path);
+
+}  // namespace cox::channel

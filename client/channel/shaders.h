@@ -1,0 +1,155 @@
+#pragma once
+/// GLSL 4.50 sources of the channel renderer: sky, sea and objects. The sky
+/// colour function is shared so the sea reflects exactly the sky drawn above
+/// it, and the fog fades to the sky's horizon colour (a clean horizon).
+
+namespace cox::channel::glsl {
+
+/// Sky radiance for a world direction (z up) and the sun; used by all three.
+inline constexpr const char* kSkyFunctions = R"(
+uniform vec3 u_sun_dir;       // unit, towards the sun (world)
+uniform vec3 u_sun_colour;
+uniform vec3 u_sky_zenith;
+uniform vec3 u_sky_horizon;
+uniform float u_fog_m;        // e-folding distance of the haze
+
+vec3 sky(vec3 d) {
+  // Gradient by elevation: sqrt keeps a bright band just above the horizon.
+  float e = clamp(d.z, 0.0, 1.0);
+  vec3 c = mix(u_sky_horizon, u_sky_zenith, sqrt(e));
+  // Sun disc (0.27 deg radius) and a soft halo round it.
+  float cs = dot(d, u_sun_dir);
+  c += u_sun_colour * (smoothstep(0.99997, 0.99999, cs) * 4.0 + pow(max(cs, 0.0), 400.0) * 0.35);
+  return c;
+}
+
+// Haze along a ray of horizontal length dist: towards the horizon colour.
+vec3 fog(vec3 c, float dist) {
+  float f = 1.0 - exp(-dist / u_fog_m);
+  return mix(c, u_sky_horizon, f);
+}
+)";
+
+/// Full-screen triangle; the ray direction is interpolated from the corners.
+inline constexpr const char* kSkyVert = R"(#version 450 core
+uniform vec3 u_forward;
+uniform vec3 u_right;
+uniform vec3 u_up;
+uniform vec2 u_tan;           // tan(fov_h/2), tan(fov_v/2)
+out vec3 v_ray;
+void main() {
+  vec2 p = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
+  // The projection flips y (rows are read back top first): image-up is -ndc y.
+  v_ray = u_forward + u_right * p.x * u_tan.x - u_up * p.y * u_tan.y;
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+
+inline constexpr const char* kSkyFrag = R"(
+in vec3 v_ray;
+out vec4 o_colour;
+void main() {
+  vec3 d = normalize(v_ray);
+  // Below the horizon nothing is drawn but far haze: the horizon colour.
+  o_colour = vec4(d.z >= 0.0 ? sky(d) : u_sky_horizon, 1.0);
+}
+)";
+
+/// Gerstner displacement of the ring grid (seed 001 eq. 5, as gerstner.cpp),
+/// the exact surface normal from the two tangents, camera-relative output.
+inline constexpr const char* kSeaVert = R"(#version 450 core
+layout(location = 0) in vec3 a_rest;   // rest x, y relative to the origin [m]; grid spacing [m]
+uniform mat4 u_view_proj;              // camera-relative world -> clip
+uniform float u_eye_z;                 // camera height above z = 0 [m]
+uniform int u_waves;
+uniform vec4 u_wave_a[64];             // k dx, k dy, phase at origin, A
+uniform vec4 u_wave_b[64];             // Q A dx, Q A dy, k, 0
+out vec3 v_pos;                        // camera-relative world position
+out vec3 v_normal;
+void main() {
+  vec2 x0 = a_rest.xy;
+  vec3 p = vec3(x0, 0.0);
+  // Tangents d p / d x0 and d p / d y0.
+  vec3 tx = vec3(1.0, 0.0, 0.0);
+  vec3 ty = vec3(0.0, 1.0, 0.0);
+  for (int i = 0; i < u_waves; ++i) {
+    vec4 a = u_wave_a[i];
+    vec4 b = u_wave_b[i];
+    // Level of detail: fade waves shorter than 4 grid spacings (sea_terms.h).
+    float f = clamp(2.0 - 4.0 * a_rest.z * b.z / 6.2831853, 0.0, 1.0);
+    if (f == 0.0) continue;
+    float th = a.x * x0.x + a.y * x0.y + a.z;
+    float s = sin(th);
+    float c = cos(th);
+    p += f * vec3(-b.x * s, -b.y * s, a.w * c);
+    tx += f * vec3(-b.x * a.x * c, -b.y * a.x * c, -a.w * a.x * s);
+    ty += f * vec3(-b.x * a.y * c, -b.y * a.y * c, -a.w * a.y * s);
+  }
+  v_normal = cross(tx, ty);
+  v_pos = vec3(p.xy, p.z - u_eye_z);
+  gl_Position = u_view_proj * vec4(v_pos, 1.0);
+}
+)";
+
+/// Fresnel-weighted sky reflection and sun glint (seed 001 §IV, eq. 8).
+inline constexpr const char* kSeaFrag = R"(
+in vec3 v_pos;
+in vec3 v_normal;
+uniform vec3 u_water;                  // deep-water colour (the paper omits refraction)
+out vec4 o_colour;
+void main() {
+  vec3 i = normalize(v_pos);
+  vec3 n = normalize(v_normal);
+  // Grazing views of the far side of a wave: bend the normal towards the eye.
+  if (dot(n, i) > 0.0) n = normalize(n - i * (dot(n, i) + 0.01));
+  vec3 r = reflect(i, n);              // R = I - 2 (N . I) N (eq. 8)
+  r.z = abs(r.z);                      // rays into the water reflect the sky they came near
+  // Schlick's Fresnel for air -> water (n = 1.33, R0 = 0.02).
+  float cosi = clamp(-dot(i, n), 0.0, 1.0);
+  float fres = 0.02 + 0.98 * pow(1.0 - cosi, 5.0);
+  vec3 c = mix(u_water, sky(r), fres);
+  // Sun glint: a sharp lobe of the reflected sun, on top of the sky's sun.
+  c += u_sun_colour * pow(max(dot(r, u_sun_dir), 0.0), 600.0) * 2.0 * fres;
+  o_colour = vec4(fog(c, length(v_pos.xy)), 1.0);
+}
+)";
+
+/// Boats, buoys and traffic: Lambert + ambient, hazed with distance.
+inline constexpr const char* kObjectVert = R"(#version 450 core
+layout(location = 0) in vec3 a_pos;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in float a_material;
+uniform mat4 u_model;                  // object -> camera-relative world
+uniform mat4 u_view_proj;
+out vec3 v_pos;
+out vec3 v_normal;
+flat out int v_material;
+void main() {
+  vec4 w = u_model * vec4(a_pos, 1.0);
+  v_pos = w.xyz;
+  v_normal = mat3(u_model) * a_normal;
+  v_material = int(a_material + 0.5);
+  gl_Position = u_view_proj * w;
+}
+)";
+
+inline constexpr const char* kObjectFrag = R"(
+in vec3 v_pos;
+in vec3 v_normal;
+flat in int v_material;
+uniform vec3 u_rigid;                  // material colours
+uniform vec3 u_tube;
+uniform vec3 u_paint;
+out vec4 o_colour;
+void main() {
+  vec3 base = v_material == 0 ? u_rigid : (v_material == 1 ? u_tube : u_paint);
+  vec3 n = normalize(v_normal);
+  // Sky light from above plus the sun; a little light bounced off the sea.
+  float diffuse = max(dot(n, u_sun_dir), 0.0);
+  float sky_light = 0.45 + 0.25 * n.z;
+  vec3 c = base * (sky_light + 0.75 * diffuse * u_sun_colour);
+  o_colour = vec4(fog(c, length(v_pos.xy)), 1.0);
+}
+)";
+
+}  // namespace cox::channel::glsl
