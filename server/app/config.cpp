@@ -1,6 +1,7 @@
 #include "app/config.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -73,7 +74,13 @@ ServerConfig LoadServerConfig(const std::string& path) {
   } catch (const json::parse_error& e) {
     throw ConfigFileError(path + ": not valid JSON: " + e.what());
   }
-  return ParseServerConfig(j, path);
+  ServerConfig c = ParseServerConfig(j, path);
+  // A relative scenario path is relative to the config file, so a config
+  // and its scenarios can move together (deploy/server.json -> deploy/scenarios/).
+  if (!c.scenario.empty() && std::filesystem::path(c.scenario).is_relative()) {
+    c.scenario = (std::filesystem::path(path).parent_path() / c.scenario).string();
+  }
+  return c;
 }
 
 void ValidateServerConfig(const ServerConfig& c, const std::string& src) {

@@ -31,7 +31,8 @@ struct ServerConfig {
   size_t max_queue_bytes{4u << 20};       ///< per-client reliable queue cap
   size_t max_clients{256};
   int io_threads{1};                      ///< threads running the sessions, 1..16
-  std::string scenario;                   ///< scenario file loaded at start ("" = none)
+  std::string scenario;                   ///< scenario file loaded at start ("" = none);
+                                          ///< in a config file, relative to that file
   std::string log_level{"info"};          ///< trace, debug, info, warn, error, critical, off
 };
 

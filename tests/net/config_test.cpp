@@ -14,6 +14,9 @@ TEST(ServerConfig, TheExampleConfigLoads) {
   EXPECT_EQ(c.port, 7700);
   EXPECT_DOUBLE_EQ(c.physics_rate_hz, 240);
   EXPECT_DOUBLE_EQ(c.state_rate_hz, 60);
+  // Its scenario is found next to it, whatever the working directory.
+  EXPECT_EQ(c.scenario, COXSWAIN_SOURCE_DIR "/deploy/scenarios/two_boats.json");
+  EXPECT_NO_THROW(LoadScenarioFile(c.scenario));
 }
 
 TEST(ServerConfig, BadFieldsAreNamed) {

@@ -63,7 +63,7 @@ class SessionTest : public ::testing::Test {
     io_ = std::thread([this] { ioc_.run(); });
     publisher_ = std::thread([this] {
       while (!stop_) {
-        Publish(std::string(padding_, 'x'));
+        Publish(std::string(padding_.load(), 'x'));
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
       }
     });
@@ -132,7 +132,7 @@ class SessionTest : public ::testing::Test {
   std::thread io_, publisher_;
   std::atomic<bool> stop_{false};
   std::atomic<uint64_t> tick_{0};
-  size_t padding_{0};
+  std::atomic<size_t> padding_{0};  // written by a test while the publisher runs
 };
 
 TEST_F(SessionTest, ObserverReceivesTheStateStream) {
