@@ -1,43 +1,317 @@
-// coxswain-channel: one visual channel. Offline (--scene) or live (--server).
+// coxswain-channel: one visual channel of the simulator (docs/channel.md).
+//
+// Live: connects to coxswain-server in the channel role, renders each newest
+// State from a camera on one boat, JPEG-encodes frames and optionally records
+// an H.264 MP4 tied to sim time; reconnects when the server goes away.
+// Offline: renders a scene file (--scene) to a PNG (--snapshot) and/or an MP4
+// of --duration sim seconds, for tests, benchmarks and pictures.
+
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <spdlog/spdlog.h>
+#include <thread>
+#include <vector>
 
 #include "boat/boat_config.h"
 #include "channel/camera.h"
+#include "channel/encoder.h"
 #include "channel/renderer.h"
 #include "channel/scene.h"
+#include "channel/scene_wire.h"
+#include "common/connection.h"
+
+namespace {
+
+using namespace cox::channel;
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop = true; }
+
+struct Options {
+  std::string server;            // HOST:PORT ("" = offline)
+  std::string scene_file;
+  std::string snapshot;
+  std::string record;
+  std::string jpeg_file;         // newest JPEG, rewritten (atomically) per frame
+  std::string stats_file;
+  std::string camera{"helm"};
+  std::string size{"1280x1024"};
+  int channel{-1};               // 0, 1, 2: the 270 deg screen's left, centre, right
+  double yaw_offset_deg{0.0};
+  double fov_h_deg{90.0};
+  double fov_v_deg{0.0};
+  uint32_t boat{1};
+  double video_fps{30.0};
+  double duration_s{0.0};        // offline MP4 length in sim seconds
+  int jpeg_quality{80};
+  std::vector<double> corridor{0.0, 40.0, 0.0};
+  bool no_corridor{false};
+  long max_frames{0};            // live: stop after this many rendered frames (tests)
+};
+
+bool ParseSize(const std::string& s, int* w, int* h) {
+  return std::sscanf(s.c_str(), "%dx%d", w, h) == 2 && *w > 0 && *h > 0 && *w <= 8192 &&
+         *h <= 8192;
+}
+
+bool ParseHostPort(const std::string& s, std::string* host, uint16_t* port) {
+  const size_t colon = s.rfind(':');
+  if (colon == std::string::npos) {
+    *host = s;
+    *port = cox::client::kDefaultPort;
+    return !s.empty();
+  }
+  *host = s.substr(0, colon);
+  const int p = std::atoi(s.c_str() + colon + 1);
+  if (p <= 0 || p > 65535 || host->empty()) return false;
+  *port = static_cast<uint16_t>(p);
+  return true;
+}
+
+// Writes the counters as JSON (atomically: write then rename).
+void WriteStats(const std::string& path, const nlohmann::json& j) {
+  if (path.empty()) return;
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << j.dump(2) << "\n";
+  }
+  std::rename(tmp.c_str(), path.c_str());
+}
+
+void WriteFileAtomic(const std::string& path, const std::vector<uint8_t>& bytes) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  }
+  std::rename(tmp.c_str(), path.c_str());
+}
+
+nlohmann::json StatsJson(const EncoderStats& e, const RenderStats& r, long rendered, int connects,
+                         bool connected, uint64_t tick) {
+  return {{"frames_rendered", rendered},       {"frames_encoded", e.encoded},
+          {"frames_dropped", e.dropped},       {"video_frames", e.video_frames},
+          {"connects", connects},              {"connected", connected},
+          {"last_tick", tick},                 {"draw_ms", r.draw_ms},
+          {"readback_ms", r.readback_ms},      {"jpeg_ms_mean", e.jpeg_ms_mean},
+          {"latency_ms_mean", e.latency_ms_mean}, {"latency_ms_max", e.latency_ms_max},
+          {"jpeg_bytes", e.last_jpeg_bytes}};
+}
+
+int RunOffline(const Options& o, const CameraDef& cam, Renderer& renderer, Scene scene) {
+  cv::Mat img;
+  if (!o.snapshot.empty()) {
+    renderer.Render(scene, cam, &img);
+    if (!cv::imwrite(o.snapshot, img)) {
+      spdlog::error("{}: cannot write the snapshot", o.snapshot);
+      return 1;
+    }
+    spdlog::info("wrote {} ({}x{}, draw {:.1f} ms)", o.snapshot, cam.width_px, cam.height_px,
+                 renderer.stats().draw_ms);
+  }
+  if (o.duration_s > 0.0) {
+    EncoderOptions eo;
+    eo.record_path = o.record;
+    eo.video_fps = o.video_fps;
+    eo.jpeg = false;
+    // Offline every frame counts: a queue as long as the video, never dropping.
+    const auto frames = static_cast<long>(std::llround(o.duration_s * o.video_fps));
+    eo.queue_capacity = static_cast<size_t>(frames) + 1;
+    Encoder enc(eo, cam.width_px, cam.height_px);
+    const double t0 = scene.sim_time_s;
+    for (long i = 0; i < frames && !g_stop; ++i) {
+      scene.sim_time_s = t0 + static_cast<double>(i) / o.video_fps;
+      renderer.Render(scene, cam, &img);
+      enc.Submit({img.clone(), scene.sim_time_s, 0, 0});
+      // Bound the memory of the queue: wait when many frames are waiting.
+      if (i % 16 == 15) enc.Flush();
+    }
+    enc.Flush();
+    spdlog::info("wrote {} ({} frames at {} fps)", o.record, enc.stats().video_frames, o.video_fps);
+  }
+  return 0;
+}
+
+int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
+            const std::vector<Buoy>& buoys) {
+  cox::client::ConnectOptions co;
+  if (!ParseHostPort(o.server, &co.host, &co.port)) {
+    spdlog::error("--server: '{}' is not HOST:PORT", o.server);
+    return 2;
+  }
+  co.role = cox::wire::ROLE_CHANNEL;
+  co.identity = "channel-" + std::string(CameraModeName(cam.mode)) + "-" + std::to_string(o.boat);
+  co.software = "coxswain-channel 0.1.0";
+  co.timeout_s = 2.0;
+
+  EncoderOptions eo;
+  eo.record_path = o.record;
+  eo.video_fps = o.video_fps;
+  eo.jpeg_quality = o.jpeg_quality;
+  if (!o.jpeg_file.empty()) {
+    eo.on_jpeg = [path = o.jpeg_file](const std::vector<uint8_t>& j, const Frame&) {
+      WriteFileAtomic(path, j);
+    };
+  }
+  Encoder enc(eo, cam.width_px, cam.height_px);
+  SeaCache seas;
+  cv::Mat img;
+  long rendered = 0;
+  int connects = 0;
+  uint64_t tick = 0;
+  auto last_stats = std::chrono::steady_clock::now();
+  double backoff_s = 0.25;
+
+  while (!g_stop) {
+    std::unique_ptr<cox::client::Connection> conn;
+    try {
+      conn = std::make_unique<cox::client::Connection>(co);
+    } catch (const cox::client::ConnectError& e) {
+      if (e.code() == cox::wire::REFUSAL_VERSION) {
+        spdlog::error("server refused: {}", e.what());
+        return 3;
+      }
+      spdlog::warn("connect {}:{}: {} (retrying in {:.2f} s)", co.host, co.port, e.what(),
+                   backoff_s);
+      WriteStats(o.stats_file, StatsJson(enc.stats(), renderer.stats(), rendered, connects, false, tick));
+      std::this_thread::sleep_for(std::chrono::duration<double>(backoff_s));
+      // Back off to 2 s so a server restart is picked up quickly but a dead
+      // server is not hammered.
+      backoff_s = std::min(2.0, backoff_s * 2.0);
+      continue;
+    }
+    ++connects;
+    backoff_s = 0.25;
+    spdlog::info("connected to {} as session {} (state {} Hz)", conn->welcome().server(),
+                 conn->welcome().session_id(), conn->welcome().state_rate_hz());
+    uint64_t last = 0;
+    while (!g_stop && !conn->closed()) {
+      auto st = conn->WaitState(last, 0.5);
+      if (st) {
+        last = st->tick();
+        tick = st->tick();
+        const uint64_t arrived = SteadyNowNs();
+        const Scene scene = SceneFromState(*st, &seas, buoys);
+        renderer.Render(scene, cam, &img);
+        ++rendered;
+        enc.Submit({img.clone(), scene.sim_time_s, st->tick(), arrived});
+        if (o.max_frames > 0 && rendered >= o.max_frames) g_stop = true;
+      }
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_stats > std::chrono::seconds(1)) {
+        last_stats = now;
+        const EncoderStats es = enc.stats();
+        WriteStats(o.stats_file, StatsJson(es, renderer.stats(), rendered, connects, true, tick));
+        spdlog::debug("frames {} dropped {} draw {:.1f} ms", rendered, es.dropped,
+                      renderer.stats().draw_ms);
+      }
+    }
+    if (!g_stop) spdlog::warn("server connection lost; reconnecting");
+  }
+  enc.Flush();
+  const EncoderStats es = enc.stats();
+  WriteStats(o.stats_file, StatsJson(es, renderer.stats(), rendered, connects, false, tick));
+  spdlog::info("stopped: {} frames rendered, {} encoded, {} dropped, {} video frames", rendered,
+               es.encoded, es.dropped, es.video_frames);
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"coxswain-channel: renders one visual channel offscreen"};
-  std::string scene_file, snapshot, camera = "helm", size = "1280x1024";
-  double yaw = 0, fov_h = 90;
-  uint32_t boat = 1;
-  app.add_option("--scene", scene_file);
-  app.add_option("--snapshot", snapshot);
-  app.add_option("--camera", camera);
-  app.add_option("--size", size);
-  app.add_option("--yaw-offset", yaw);
-  app.add_option("--fov-h", fov_h);
-  app.add_option("--boat", boat);
+  Options o;
+  CLI::App app{
+      "coxswain-channel: one visual channel. Renders the sea, boats, buoys and traffic offscreen\n"
+      "(OSMesa) from a camera on a boat; JPEG frames and an H.264 MP4 tied to sim time.\n"
+      "Live: --server HOST:PORT. Offline: --scene FILE.json with --snapshot and/or --duration."};
+  app.add_option("--server", o.server, "coxswain-server HOST:PORT (port 7700 if omitted)");
+  app.add_option("--boat", o.boat, "boat id the camera rides on / follows")->capture_default_str();
+  app.add_option("--camera", o.camera, "helm | chase | top")->capture_default_str();
+  app.add_option("--channel", o.channel,
+                 "0, 1, 2: left, centre, right channel of the 270 deg screen (sets yaw and fov)");
+  app.add_option("--yaw-offset", o.yaw_offset_deg, "view yaw from the bow, deg (> 0 starboard)");
+  app.add_option("--fov-h", o.fov_h_deg, "horizontal field of view, deg")->capture_default_str();
+  app.add_option("--fov-v", o.fov_v_deg, "vertical field of view, deg (default: square pixels)");
+  app.add_option("--size", o.size, "WIDTHxHEIGHT")->capture_default_str();
+  app.add_option("--record", o.record, "record an H.264 (avc1) MP4 to this file");
+  app.add_option("--fps", o.video_fps, "video frame rate of --record, frames per sim second")
+      ->capture_default_str();
+  app.add_option("--jpeg", o.jpeg_file, "keep the newest JPEG frame in this file");
+  app.add_option("--jpeg-quality", o.jpeg_quality, "0..100")->capture_default_str();
+  app.add_option("--stats", o.stats_file, "write counters (frames, drops, connects) as JSON");
+  app.add_option("--corridor", o.corridor,
+                 "buoy corridor entrance X Y (m) and heading (deg); seed 000 course")
+      ->expected(3);
+  app.add_flag("--no-corridor", o.no_corridor, "no buoys");
+  app.add_option("--max-frames", o.max_frames, "live: stop after N rendered frames");
+  app.add_option("--scene", o.scene_file, "offline: scene JSON (docs/channel.md)");
+  app.add_option("--snapshot", o.snapshot, "offline: write one frame as PNG");
+  app.add_option("--duration", o.duration_s, "offline: record this many sim seconds (--record)");
   CLI11_PARSE(app, argc, argv);
-  cox::channel::CameraDef cam;
-  cam.mode = cox::channel::ParseCameraMode(camera);
-  std::sscanf(size.c_str(), "%dx%d", &cam.width_px, &cam.height_px);
-  cam.yaw_offset_deg = yaw;
-  cam.fov_h_deg = fov_h;
-  cam.boat_id = boat;
-  const auto cfg = cox::boat::DefaultBoatConfig();
-  cam.helm_point_m = cfg.helm_point_m;
-  cox::channel::Scene scene = cox::channel::LoadSceneFile(scene_file);
-  cox::channel::Renderer r(cam.width_px, cam.height_px, cox::boat::BuildHull(cfg));
-  spdlog::info("GL {}", r.GlInfo());
-  cv::Mat img;
-  for (int i = 0; i < 3; ++i) {
-    r.Render(scene, cam, &img);
-    spdlog::info("draw {:.1f} ms readback {:.1f} ms, quads {}", r.stats().draw_ms,
-                 r.stats().readback_ms, r.stats().hull_quads);
+
+  CameraDef cam;
+  try {
+    cam.mode = ParseCameraMode(o.camera);
+  } catch (const std::exception& e) {
+    spdlog::error("--{}", e.what());
+    return 2;
   }
-  cv::imwrite(snapshot, img);
-  return 0;
+  if (!ParseSize(o.size, &cam.width_px, &cam.height_px)) {
+    spdlog::error("--size: '{}' is not WIDTHxHEIGHT (1..8192)", o.size);
+    return 2;
+  }
+  if (!(o.fov_h_deg > 1.0 && o.fov_h_deg < 179.0) || o.fov_v_deg < 0.0 || o.fov_v_deg >= 179.0) {
+    spdlog::error("--fov-h / --fov-v: must be in (1, 179) deg");
+    return 2;
+  }
+  cam.boat_id = o.boat;
+  cam.yaw_offset_deg = o.yaw_offset_deg;
+  cam.fov_h_deg = o.fov_h_deg;
+  cam.fov_v_deg = o.fov_v_deg;
+  if (o.channel >= 0) {
+    if (o.channel > 2) {
+      spdlog::error("--channel: must be 0, 1 or 2");
+      return 2;
+    }
+    const CameraDef d = DefaultScreenChannel(o.channel, o.boat);
+    cam.yaw_offset_deg = d.yaw_offset_deg;
+    cam.fov_h_deg = d.fov_h_deg;
+  }
+  const cox::boat::BoatConfig boat = cox::boat::DefaultBoatConfig();
+  cam.helm_point_m = boat.helm_point_m;
+  if (o.server.empty() == o.scene_file.empty()) {
+    spdlog::error("give exactly one of --server (live) or --scene (offline); see --help");
+    return 2;
+  }
+  if (!o.scene_file.empty() && o.snapshot.empty() && o.duration_s <= 0.0) {
+    spdlog::error("--scene needs --snapshot FILE.png and/or --duration S with --record");
+    return 2;
+  }
+  if (o.duration_s > 0.0 && o.record.empty()) {
+    spdlog::error("--duration needs --record FILE.mp4");
+    return 2;
+  }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+
+  try {
+    Renderer renderer(cam.width_px, cam.height_px, cox::boat::BuildHull(boat));
+    spdlog::info("{} camera, boat {}, yaw {:+.0f} deg, fov {:.0f}x{:.1f} deg, {}x{}; {}",
+                 CameraModeName(cam.mode), cam.boat_id, cam.yaw_offset_deg, cam.fov_h_deg,
+                 FovVDeg(cam), cam.width_px, cam.height_px, renderer.GlInfo());
+    if (!o.scene_file.empty()) return RunOffline(o, cam, renderer, LoadSceneFile(o.scene_file));
+    CorridorDef cd;
+    cd.x_m = o.corridor[0];
+    cd.y_m = o.corridor[1];
+    cd.heading_deg = o.corridor[2];
+    return RunLive(o, cam, renderer, o.no_corridor ? std::vector<Buoy>{} : CorridorBuoys(cd));
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
 }

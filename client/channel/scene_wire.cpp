@@ -1,0 +1,58 @@
+#include "channel/scene_wire.h"
+
+#include "wire/sea_convert.h"
+
+namespace cox::channel {
+
+std::shared_ptr<const sea::Sea> SeaCache::Get(const wire::SeaParams& params, std::string* error) {
+  // Protobuf serialisation is deterministic within one process: a cheap key.
+  std::string key;
+  params.SerializeToString(&key);
+  if (key != key_ || rebuilds_ == 0) {
+    try {
+      sea_ = std::make_shared<sea::Sea>(wire::FromWire(params));
+      key_ = key;
+      ++rebuilds_;
+    } catch (const std::exception& e) {
+      if (error) *error = e.what();
+      key_ = key;  // do not retry every frame
+    }
+  }
+  return sea_;
+}
+
+Scene SceneFromState(const wire::State& state, SeaCache* seas, const std::vector<Buoy>& buoys) {
+  Scene s;
+  s.sim_time_s = state.sim_time_s();
+  s.sea = seas->Get(state.environment().sea());
+  s.boats.reserve(static_cast<size_t>(state.boats_size()));
+  for (const wire::BoatState& b : state.boats()) {
+    BoatPose p;
+    p.id = b.id();
+    p.position_m = {b.position_m().x(), b.position_m().y(), b.position_m().z()};
+    const auto& q = b.orientation();
+    p.orientation = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
+    // An unset quaternion (all zero) would collapse the hull: use the heading.
+    if (p.orientation.norm() < 1e-6) {
+      p.orientation = HullOrientation(b.heading_deg(), b.roll_deg(), b.pitch_deg());
+    } else {
+      p.orientation.normalize();
+    }
+    s.boats.push_back(p);
+  }
+  for (const wire::TrafficState& t : state.traffic()) {
+    TrafficBox tb;
+    tb.id = t.id();
+    tb.x_m = t.pose().x_m();
+    tb.y_m = t.pose().y_m();
+    tb.heading_deg = t.pose().heading_deg();
+    if (t.length_m() > 0) tb.length_m = t.length_m();
+    if (t.beam_m() > 0) tb.beam_m = t.beam_m();
+    if (t.height_m() > 0) tb.height_m = t.height_m();
+    s.traffic.push_back(tb);
+  }
+  s.buoys = buoys;
+  return s;
+}
+
+}  // namespace cox::channel

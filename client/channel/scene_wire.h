@@ -1,0 +1,34 @@
+#pragma once
+/// Scenes from the server's State stream. The sea is regenerated from the
+/// State's sea parameters with the same shared/ code the server floats the
+/// boats on, and rebuilt only when those parameters change.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "channel/scene.h"
+#include "coxswain.pb.h"
+
+namespace cox::channel {
+
+/// Keeps the Sea of the last parameters seen.
+class SeaCache {
+ public:
+  /// The Sea for these wire parameters (rebuilt if they changed). Bad
+  /// parameters (which the server should never send) keep the previous sea
+  /// and set *error.
+  std::shared_ptr<const sea::Sea> Get(const wire::SeaParams& params, std::string* error = nullptr);
+  int rebuilds() const { return rebuilds_; }
+
+ private:
+  std::string key_;
+  std::shared_ptr<const sea::Sea> sea_{std::make_shared<sea::Sea>()};
+  int rebuilds_{0};
+};
+
+/// Sim time, sea, boats and traffic of a State, plus the course's buoys
+/// (the protocol does not carry buoys; the channel is given them).
+Scene SceneFromState(const wire::State& state, SeaCache* seas, const std::vector<Buoy>& buoys);
+
+}  // namespace cox::channel
