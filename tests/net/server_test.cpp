@@ -403,5 +403,46 @@ TEST_F(Server, AReconnectingTraineeGetsItsBoatBack) {
   EXPECT_EQ(again->welcome().boat_id(), boat);
 }
 
+TEST_F(Server, AStalledClientNeverStallsTheOthers) {
+  StartServer(1.0);
+  Load(ScenarioJson({{"red", 0, 0, 0}, {"blue", 40, 0, 0}}));
+  // A client that says Hello and then never reads.
+  asio::io_context ioc;
+  asio::ip::tcp::socket stalled(ioc);
+  stalled.open(asio::ip::tcp::v4());
+  stalled.set_option(asio::socket_base::receive_buffer_size(4096));
+  stalled.connect({asio::ip::make_address("127.0.0.1"), server_->port()});
+  wire::ClientMessage h;
+  h.mutable_hello()->set_protocol_version(wire::kProtocolVersion);
+  h.mutable_hello()->set_role(wire::ROLE_OBSERVER);
+  asio::write(stalled, asio::buffer(wire::EncodeMessage(h)));
+  auto observer = Connect(wire::ROLE_OBSERVER, "olga");
+  const auto first = observer->WaitState(0);
+  ASSERT_TRUE(first);
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  const auto last = observer->LatestState();
+  // ~60 states a second kept coming (allow a loaded machine half of that).
+  EXPECT_GT(last->tick() - first->tick(), 60u);
+  EXPECT_NEAR(last->sim_time_s() - first->sim_time_s(), 2.0, 0.5);
+  EXPECT_EQ(last->loop().clients(), 3u);  // instructor, observer, the stalled one
+}
+
+TEST_F(Server, AnOverloadedLoopDropsTheLagAndSaysSo) {
+  StartServer(1.0);
+  Load(ScenarioJson({{"red", 0, 0, 0}, {"blue", 40, 0, 0}}));
+  // 100x with two boats at 120 Hz is more than this machine can step.
+  wire::Command ts;
+  ts.mutable_time_scale()->set_scale(100);
+  ASSERT_TRUE(Run(ts).ok());
+  const auto s = instructor_->WaitFor(
+      [](const wire::State& st) { return st.loop().behind_events() > 0; }, 10.0);
+  ASSERT_TRUE(s) << "the loop never reported falling behind";
+  // It kept publishing and stepping.
+  const auto later = instructor_->WaitState(s->tick() + 10);
+  ASSERT_TRUE(later);
+  EXPECT_GT(later->sim_time_s(), s->sim_time_s());
+  EXPECT_GT(later->loop().step_cost_us(), 0.0);
+}
+
 }  // namespace
 }  // namespace cox::testing
