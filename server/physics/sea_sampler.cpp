@@ -2,24 +2,41 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace cox::physics {
+namespace {
+
+// The patch's own curvature bound keeps its bilinear error <= 1 cm at any
+// spacing it picks; the 1 m cap only binds for long, smooth seas, where a
+// finer grid would buy nothing but inversions.
+constexpr double kMaxSpacing_m = 1.0;
+
+}  // namespace
 
 const sea::SeaPatch& SeaSampler::At(const sea::Sea& sea, uint64_t sea_version, double t, double x,
                                     double y, double vx, double vy, double radius_m) {
-  const bool in_time = valid_ && t >= ta_ && t <= ta_ + kInterval_s;
-  if (!in_time || version_ != sea_version || !a_.Covers(x, y, radius_m)) {
-    // Centre the pair where the boat will be halfway through the interval and
-    // widen it by the distance it covers, plus half a metre of margin.
+  const bool same_sea = valid_ && version_ == sea_version;
+  if (same_sea && t > ta_ + kInterval_s && t <= ta_ + 2.0 * kInterval_s && b_.Covers(x, y, radius_m)) {
+    // The next interval on the same grid: yesterday's later sample is today's
+    // earlier one, so only one new sample is taken.
+    std::swap(a_, b_);
+    ta_ += kInterval_s;
+    b_.Sample(sea, ta_ + kInterval_s, cx_, cy_, half_, kMaxSpacing_m);
+    ++samples_;
+  } else if (!same_sea || t < ta_ || t > ta_ + kInterval_s || !a_.Covers(x, y, radius_m)) {
+    // Centre a fresh pair where the boat will be halfway through the interval
+    // and widen it by the distance it covers, plus half a metre of margin.
     const double speed = std::hypot(vx, vy);
-    const double cx = x + 0.5 * vx * kInterval_s, cy = y + 0.5 * vy * kInterval_s;
-    const double half = radius_m + 0.5 + speed * kInterval_s;
-    a_.Sample(sea, t, cx, cy, half);
-    b_.Sample(sea, t + kInterval_s, cx, cy, half);
+    cx_ = x + 0.5 * vx * kInterval_s;
+    cy_ = y + 0.5 * vy * kInterval_s;
+    half_ = radius_m + 0.5 + speed * kInterval_s;
+    a_.Sample(sea, t, cx_, cy_, half_, kMaxSpacing_m);
+    b_.Sample(sea, t + kInterval_s, cx_, cy_, half_, kMaxSpacing_m);
     ta_ = t;
     version_ = sea_version;
     valid_ = true;
-    ++resamples_;
+    samples_ += 2;
   }
   now_.Blend(a_, b_, std::clamp((t - ta_) / kInterval_s, 0.0, 1.0));
   return now_;

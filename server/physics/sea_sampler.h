@@ -4,8 +4,9 @@
 /// the patch then run at 20 Hz instead of at the physics rate. Linear
 /// interpolation in time errs by at most A (omega T)^2 / 8: under 0.3 % of a
 /// component's amplitude for omega <= 4 rad/s (periods >= 1.6 s), far inside
-/// the patch's 1 cm budget. The pair is resampled early when the boat leaves
-/// its coverage or the sea changes.
+/// the patch's 1 cm budget. While the boat stays inside the grid, each new
+/// interval reuses the previous later sample and takes one new one; the pair
+/// is resampled whole when the boat leaves its coverage or the sea changes.
 
 #include <cstdint>
 
@@ -25,14 +26,16 @@ class SeaSampler {
   /// Forgets the samples (after a reset or a teleport).
   void Invalidate() { valid_ = false; }
   const sea::SeaPatch& current() const { return now_; }
-  long resamples() const { return resamples_; }
+  /// Patch samples taken so far (each one inverts the sea at every grid node).
+  long samples() const { return samples_; }
 
  private:
   sea::SeaPatch a_, b_, now_;
-  double ta_{0.0};
+  double ta_{0.0};                   // time of a_; b_ is at ta_ + kInterval_s
+  double cx_{0.0}, cy_{0.0}, half_{0.0};  // the pair's grid
   uint64_t version_{0};
   bool valid_{false};
-  long resamples_{0};
+  long samples_{0};
 };
 
 }  // namespace cox::physics

@@ -12,6 +12,7 @@
 
 #include "physics/boat_model.h"
 #include "physics/hull_forces.h"
+#include "physics/sea_sampler.h"
 #include "physics/world.h"
 
 namespace cox::physics {
@@ -40,7 +41,8 @@ HullKinematics Cruising(double z) {
   return k;
 }
 
-// Ours: one patch of the sea per boat per step, then the cube loop.
+// One fresh patch of the sea per evaluation (the cost at the first step after
+// a resample), then the cube loop.
 void BM_VoxelForces_Patch(benchmark::State& st) {
   const BoatModel m = DefaultModel(0.1);
   const sea::Sea sea(SixteenWaveSea());
@@ -59,6 +61,28 @@ void BM_VoxelForces_Patch(benchmark::State& st) {
   st.counters["patch_points"] = patch.points();
 }
 BENCHMARK(BM_VoxelForces_Patch)->Unit(benchmark::kMicrosecond);
+
+// As the world runs it at 240 Hz: the patch pair resampled at 20 Hz and
+// blended each step (docs/physics.md), then the cube loop.
+void BM_VoxelForces_Sampled240Hz(benchmark::State& st) {
+  const BoatModel m = DefaultModel(0.1);
+  const sea::Sea sea(SixteenWaveSea());
+  SeaSampler sampler;
+  HullKinematics k = Cruising(0.3);
+  HullForces f;
+  double t = 0.0;
+  for (auto _ : st) {
+    const auto& patch = sampler.At(sea, 1, t, k.com_m.x(), k.com_m.y(), k.velocity_mps.x(),
+                                   k.velocity_mps.y(), m.bounding_radius_m);
+    ComputeHullForces(m, k, patch, {5, 0, 0}, nullptr, &f);
+    benchmark::DoNotOptimize(f.force_n);
+    t += 1.0 / 240.0;
+    k.com_m += k.velocity_mps / 240.0;
+  }
+  st.SetItemsProcessed(st.iterations() * m.cube_count);
+  st.counters["cubes"] = m.cube_count;
+}
+BENCHMARK(BM_VoxelForces_Sampled240Hz)->Unit(benchmark::kMicrosecond);
 
 // Same laws, every cube its own inverted 16-wave query.
 void BM_VoxelForces_DirectSea(benchmark::State& st) {

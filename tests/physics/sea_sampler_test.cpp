@@ -37,10 +37,10 @@ TEST(SeaSampler, BlendedPatchWithinOneCentimetreOfTheExactSurfaceAsTheBoatMoves)
       worst = std::max(worst, std::fabs(patch.Height(px, py) - sea.Height(px, py, t)));
     }
   }
-  std::printf("  worst blended-patch height error: %.2f mm, resamples %ld in 2 s\n", worst * 1e3,
-              sampler.resamples());
+  std::printf("  worst blended-patch height error: %.2f mm, %ld patch samples in 2 s\n", worst * 1e3,
+              sampler.samples());
   EXPECT_LT(worst, 0.01);
-  EXPECT_LE(sampler.resamples(), 45);  // ~20 Hz plus early ones, not every step
+  EXPECT_LE(sampler.samples(), 80);  // ~20-35 Hz with the re-centrings at 29 kn, not 480
 }
 
 TEST(SeaSampler, ChangingTheSeaResamplesAtOnce) {
