@@ -64,6 +64,20 @@ void TrafficSet::Advance(double dt) {
   }
 }
 
+Pose2 TrafficSet::PoseOf(const Vessel& v) {
+  const auto& w = v.def.waypoints;
+  const Pose2& a = w[v.leg];
+  const Pose2& b = w.size() > 1 ? w[(v.leg + 1) % w.size()] : a;
+  const double len = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+  const double u = len > 1e-9 ? v.along_m / len : 0.0;
+  Pose2 p;
+  p.x_m = a.x_m + u * (b.x_m - a.x_m);
+  p.y_m = a.y_m + u * (b.y_m - a.y_m);
+  p.heading_deg = len > 1e-9 ? std::fmod(RadToDeg(std::atan2(b.x_m - a.x_m, b.y_m - a.y_m)) + 360.0, 360.0)
+                             : a.heading_deg;
+  return p;
+}
+
 TrafficState TrafficSet::StateOf(TrafficId id, const Vessel& v) {
   TrafficState s;
   s.id = id;
@@ -71,17 +85,23 @@ TrafficState TrafficSet::StateOf(TrafficId id, const Vessel& v) {
   s.length_m = v.def.length_m;
   s.beam_m = v.def.beam_m;
   s.height_m = v.def.height_m;
-  const auto& w = v.def.waypoints;
-  const Pose2& a = w[v.leg];
-  const Pose2& b = w.size() > 1 ? w[(v.leg + 1) % w.size()] : a;
-  const double len = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
-  const double u = len > 1e-9 ? v.along_m / len : 0.0;
-  s.pose.x_m = a.x_m + u * (b.x_m - a.x_m);
-  s.pose.y_m = a.y_m + u * (b.y_m - a.y_m);
-  s.pose.heading_deg = len > 1e-9 ? std::fmod(RadToDeg(std::atan2(b.x_m - a.x_m, b.y_m - a.y_m)) + 360.0, 360.0)
-                                  : a.heading_deg;
-  s.speed_mps = v.stopped || w.size() < 2 ? 0.0 : v.def.speed_mps;
+  s.pose = PoseOf(v);
+  s.speed_mps = v.stopped || v.def.waypoints.size() < 2 ? 0.0 : v.def.speed_mps;
   return s;
+}
+
+void TrafficSet::AppendOccluders(std::vector<Occluder>* out) const {
+  for (const auto& [id, v] : vessels_) {
+    (void)id;
+    const Pose2 p = PoseOf(v);
+    Occluder o;
+    o.center_m = Eigen::Vector3d(p.x_m, p.y_m, 0.5 * v.def.height_m);
+    o.rotation = Eigen::AngleAxisd(DegToRad(90.0 - p.heading_deg), Eigen::Vector3d::UnitZ())
+                     .toRotationMatrix();
+    o.half_m = Eigen::Vector3d(0.5 * v.def.length_m, 0.5 * v.def.beam_m, 0.5 * v.def.height_m);
+    o.radius_m = o.half_m.norm();
+    out->push_back(o);
+  }
 }
 
 std::vector<TrafficState> TrafficSet::States() const {

@@ -5,6 +5,7 @@
 #include <map>
 #include <vector>
 
+#include "physics/wind_shadow.h"
 #include "physics/world_types.h"
 
 namespace cox::physics {
@@ -18,6 +19,9 @@ class TrafficSet {
   /// Moves every vessel along its legs by dt.
   void Advance(double dt);
   std::vector<TrafficState> States() const;
+  /// Appends each vessel's hull box (waterline up) for wind shadowing; no allocation
+  /// beyond the vector's growth.
+  void AppendOccluders(std::vector<Occluder>* out) const;
   bool empty() const { return vessels_.empty(); }
 
  private:
@@ -28,6 +32,7 @@ class TrafficSet {
     bool stopped{false};
   };
   static void Validate(const TrafficDef& def);
+  static Pose2 PoseOf(const Vessel& v);
   static TrafficState StateOf(TrafficId id, const Vessel& v);
   std::map<TrafficId, Vessel> vessels_;
   TrafficId next_{1};

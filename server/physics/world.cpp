@@ -109,27 +109,18 @@ bool World::MoveTraffic(TrafficId id, const TrafficDef& def) { return traffic_->
 Eigen::Vector3d World::WindAt(const Eigen::Vector3d& p) const { return wind_->At(p, time_s_); }
 
 void World::ComputeShadows() {
-  // Every ship as a box: boats from their hulls, traffic from its def.
-  std::vector<Occluder> occ;
-  occ.reserve(boats_.size() + 8);
+  // Every ship as a box: boats from their hulls, traffic from its def. The
+  // buffer is a member so a warmed-up world does not allocate here.
+  occluders_.clear();
   int index = 0;
-  std::map<BoatId, int> owner;
   for (const auto& [id, b] : boats_) {
-    owner[id] = index;
-    occ.push_back(BoatOccluder(b->model(), b->ComWorld(), b->Rotation(), index++));
+    occluders_.push_back(BoatOccluder(b->model(), b->ComWorld(), b->Rotation(), index++));
   }
-  for (const auto& t : traffic_->States()) {
-    Occluder o;
-    o.center_m = Eigen::Vector3d(t.pose.x_m, t.pose.y_m, 0.5 * t.height_m);
-    o.rotation = Eigen::AngleAxisd((90.0 - t.pose.heading_deg) * M_PI / 180.0,
-                                   Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    o.half_m = Eigen::Vector3d(0.5 * t.length_m, 0.5 * t.beam_m, 0.5 * t.height_m);
-    o.radius_m = o.half_m.norm();
-    occ.push_back(o);
-  }
+  traffic_->AppendOccluders(&occluders_);
   const Eigen::Vector3d dir = wind_->Direction();
+  index = 0;
   for (auto& [id, b] : boats_) {
-    ComputeShadowMask(b->model(), b->ComWorld(), b->Rotation(), owner[id], occ, dir,
+    ComputeShadowMask(b->model(), b->ComWorld(), b->Rotation(), index++, occluders_, dir,
                       params_.shadow.reach_m, 0.0, &shadows_[id]);
   }
 }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "physics/wind_shadow.h"
 #include "physics/world_types.h"
 #include "sea/gerstner.h"
 
@@ -79,6 +80,7 @@ class World {
   std::unique_ptr<WindField> wind_;
   std::map<BoatId, std::vector<uint8_t>> shadows_;  ///< per-cube shadowed-face masks
   int shadow_interval_{8};                          ///< steps between shadow updates
+  std::vector<Occluder> occluders_;                 ///< reused by ComputeShadows
   BoatId next_boat_{1};
   std::vector<WorldEvent> events_;
 };
