@@ -55,3 +55,14 @@ if(TARGET bench_net)
     COXSWAIN_BENCH_SERVER="$<TARGET_FILE:coxswain-server>")
   add_dependencies(bench_net coxswain-server)
 endif()
+
+# --- visual channel (issue 5) ---
+coxswain_tests(channel coxswain_channel)
+if(TARGET test_channel)
+  # The program tests run coxswain-channel; the live test also coxswain-server
+  # (built by the full build; the test skips, saying so, where it is missing).
+  add_dependencies(test_channel coxswain-channel)
+endif()
+if(TARGET bench_channel)
+  target_link_libraries(bench_channel PRIVATE coxswain_channel coxswain_boat)
+endif()

@@ -303,9 +303,10 @@ void Renderer::Render(const Scene& scene, const CameraDef& cam, cv::Mat* bgr) {
 
   glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
   glViewport(0, 0, width_, height_);
+  // Depth writes on before the clear (the sky pass leaves them off).
+  glDepthMask(GL_TRUE);
   glClearDepth(0.0);
   glClear(GL_DEPTH_BUFFER_BIT);
-  glDepthMask(GL_TRUE);
   glDepthFunc(GL_GREATER);
 
   // Objects first so the sea and sky skip the pixels they cover.
@@ -361,7 +362,7 @@ void Renderer::Render(const Scene& scene, const CameraDef& cam, cv::Mat* bgr) {
   glUniform3f(glGetUniformLocation(g.sea_prog, "u_water"), 0.02f, 0.09f, 0.13f);
   glBindVertexArray(g.sea_vao);
   const double half_fov = 0.5 * cam.fov_h_deg * kDegToRad;
-  for (int sct = 0; sct < kSeaSectors;) {
+  for (int sct = 0; draw_sea_ && sct < kSeaSectors;) {
     if (!SectorVisible(sct, pose, half_fov)) {
       ++sct;
       continue;

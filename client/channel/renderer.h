@@ -56,6 +56,9 @@ class Renderer {
   void Render(const Scene& scene, const CameraDef& camera, cv::Mat* bgr);
 
   const RenderStats& stats() const { return stats_; }
+  /// Leaves the sea out (sky and objects only): tests compare against it to
+  /// find where the sea is, benchmarks to split the cost.
+  void set_draw_sea(bool on) { draw_sea_ = on; }
   int width() const { return width_; }
   int height() const { return height_; }
   std::string GlInfo() const;
@@ -67,6 +70,7 @@ class Renderer {
   GlContext context_;
   std::unique_ptr<Gl> gl_;
   RenderStats stats_;
+  bool draw_sea_{true};
 };
 
 }  // namespace cox::channel

@@ -1,0 +1,161 @@
+// The renderer end to end (headless, OSMesa): a reference image, the horizon
+// of a level helm camera, and a boat where the camera model projects it.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <opencv2/imgcodecs.hpp>
+
+#include "channel_test_util.h"
+
+namespace cox::channel {
+namespace {
+
+using testing::DiffMask;
+using testing::MeanAbsDiff;
+using testing::TempDir;
+
+const std::string kReference =
+    std::string(COXSWAIN_SOURCE_DIR) + "/tests/data/channel/reference_helm_320x256.png";
+
+CameraDef SmallCamera(uint32_t boat = 1) {
+  CameraDef c;
+  c.boat_id = boat;
+  c.width_px = 320;
+  c.height_px = 256;
+  return c;
+}
+
+// A committed reference frame of a fixed scene. llvmpipe is deterministic on
+// one machine; the tolerance (1 level mean, any channel) leaves room for
+// another LLVM's rounding but fails on a moved horizon, a wrong wave, a lost
+// boat or a colour change. Regenerate with COXSWAIN_UPDATE_REFERENCE=1.
+TEST(Renderer, ReferenceSceneMatchesCommittedImage) {
+  const CameraDef cam = SmallCamera();
+  Renderer r(cam.width_px, cam.height_px, testing::DefaultHull());
+  cv::Mat img;
+  r.Render(testing::ReferenceScene(), cam, &img);
+  if (std::getenv("COXSWAIN_UPDATE_REFERENCE")) {
+    ASSERT_TRUE(cv::imwrite(kReference, img));
+    GTEST_SKIP() << "wrote " << kReference;
+  }
+  const cv::Mat ref = cv::imread(kReference, cv::IMREAD_COLOR);
+  ASSERT_FALSE(ref.empty()) << kReference << " missing (COXSWAIN_UPDATE_REFERENCE=1 writes it)";
+  ASSERT_EQ(ref.size(), img.size());
+  const cv::Scalar d = MeanAbsDiff(img, ref);
+  const std::string actual = (TempDir() / "actual.png").string();
+  cv::imwrite(actual, img);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_LT(d[c], 1.0) << "channel " << c << " differs; actual frame: " << actual;
+  }
+}
+
+// Same scene, same time: the same pixels (no clock, no state kept).
+TEST(Renderer, RenderingTwiceGivesTheSameImage) {
+  const CameraDef cam = SmallCamera();
+  Renderer r(cam.width_px, cam.height_px, testing::DefaultHull());
+  cv::Mat a, b;
+  r.Render(testing::ReferenceScene(), cam, &a);
+  r.Render(testing::ReferenceScene(), cam, &b);
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+}
+
+// First row (from the top) in column x where the sea changes the image.
+int FirstSeaRow(const cv::Mat& with_sea, const cv::Mat& sky_only, int x) {
+  const cv::Mat m = DiffMask(with_sea, sky_only, 2);
+  for (int y = 0; y < m.rows; ++y) {
+    if (m.at<uint8_t>(y, x)) return y;
+  }
+  return -1;
+}
+
+// A level camera 1.75 m above calm water sees the horizon on the centre row:
+// sky above, sea below (the sea reaches 400 km, 0.0003 deg below the horizon).
+TEST(Renderer, LevelHelmCameraPutsTheHorizonOnTheCentreRow) {
+  Scene s;  // calm, no boats: the camera stands at the origin, 1.75 m up, looking north
+  CameraDef cam = SmallCamera(99);
+  Renderer r(cam.width_px, cam.height_px, testing::DefaultHull());
+  cv::Mat sea, sky;
+  r.Render(s, cam, &sea);
+  r.set_draw_sea(false);
+  r.Render(s, cam, &sky);
+  for (int x : {10, 160, 310}) {
+    const int row = FirstSeaRow(sea, sky, x);
+    EXPECT_GE(row, cam.height_px / 2 - 1) << "column " << x;
+    EXPECT_LE(row, cam.height_px / 2 + 2) << "column " << x;
+    // Sea below: darker than the sky just above the horizon.
+    const cv::Vec3b above = sea.at<cv::Vec3b>(cam.height_px / 2 - 4, x);
+    const cv::Vec3b below = sea.at<cv::Vec3b>(cam.height_px / 2 + 20, x);
+    EXPECT_GT(above[0] + above[1] + above[2], below[0] + below[1] + below[2] + 60);
+    // Sky above: blue dominates.
+    EXPECT_GT(sea.at<cv::Vec3b>(10, x)[0], sea.at<cv::Vec3b>(10, x)[2]);
+  }
+}
+
+// Pitching the boat bow up by 5 deg moves the helm camera's horizon down by
+// tan(5 deg) / tan(fov_v / 2) half-heights.
+TEST(Renderer, BowUpPitchLowersTheHorizon) {
+  Scene s;
+  BoatPose b;
+  b.id = 1;
+  b.position_m = {0, 0, -0.3};
+  b.orientation = HullOrientation(0.0, 0.0, 5.0);
+  s.boats.push_back(b);
+  CameraDef cam = SmallCamera(1);
+  Renderer r(cam.width_px, cam.height_px, testing::DefaultHull());
+  cv::Mat sea, sky;
+  r.Render(s, cam, &sea);
+  r.set_draw_sea(false);
+  r.Render(s, cam, &sky);
+  const double tv = std::tan(0.5 * FovVDeg(cam) * std::numbers::pi / 180.0);
+  const double expected = 0.5 * cam.height_px * (1.0 + std::tan(5.0 * std::numbers::pi / 180) / tv);
+  // Column near the edge: the own hull stays below the horizon there.
+  const int row = FirstSeaRow(sea, sky, 8);
+  EXPECT_NEAR(row, expected, 2.5);
+}
+
+// A boat 40 m ahead, broadside, covers the pixels its hull projects to.
+TEST(Renderer, BoatAheadAppearsWhereProjected) {
+  Scene s;
+  s.boats.push_back(LevelBoat(2, -3.1, 40.0, 90.0));  // hull x runs east, centred on x = 0
+  const CameraDef cam = SmallCamera(99);               // no boat 99: camera at the origin
+  Renderer r(cam.width_px, cam.height_px, testing::DefaultHull());
+  cv::Mat with_boat, without;
+  r.Render(s, cam, &with_boat);
+  Scene empty;
+  r.Render(empty, cam, &without);
+  const cv::Mat mask = DiffMask(with_boat, without, 8);
+  ASSERT_GT(cv::countNonZero(mask), 20);
+  const cv::Rect drawn = cv::boundingRect(mask);
+
+  // Projected extent of the hull's bounding box (only the part above water shows).
+  const hull::VoxelHull h = testing::DefaultHull();
+  const CameraPose pose = PlaceCamera(cam, s);
+  const Eigen::Matrix3d rot = s.boats[0].orientation.toRotationMatrix();
+  double x0 = 1e9, x1 = -1e9, ytop = 1e9;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d lo = h.MinCorner(), hi = h.MaxCorner();
+    const Eigen::Vector3d c(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+    const auto px = Project(cam, pose, s.boats[0].position_m + rot * c);
+    ASSERT_TRUE(px.has_value());
+    x0 = std::min(x0, px->x());
+    x1 = std::max(x1, px->x());
+    ytop = std::min(ytop, px->y());
+  }
+  // Within 2 px: pixel coverage rounding plus the bbox corners the voxels do not fill.
+  EXPECT_NEAR(drawn.x, x0, 2.0);
+  EXPECT_NEAR(drawn.x + drawn.width, x1, 2.0);
+  EXPECT_NEAR(drawn.y, ytop, 2.0);
+  // Lower than the 1.75 m eye, so below the horizon (the centre row).
+  EXPECT_GT(drawn.y, cam.height_px / 2);
+}
+
+TEST(Renderer, RefusesACameraOfAnotherSize) {
+  Renderer r(64, 48, testing::DefaultHull());
+  CameraDef cam;  // 1280x1024
+  cv::Mat img;
+  EXPECT_THROW(r.Render(Scene{}, cam, &img), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace cox::channel
