@@ -1,0 +1,150 @@
+// Visual channel throughput and latency (issue 5): render + JPEG encode at
+// 640x480, 1280x1024 and 1920x1080 with a 16-wave sea, 4 boats, the 40-buoy
+// corridor and a ship; and the latency from a State arriving to its frame
+// being encoded. Target: >= 25 fps at 1280x1024 (docs/channel.md has figures).
+//
+//   bench_channel --benchmark_min_time=3
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+
+#include "channel/encoder.h"
+#include "channel/renderer.h"
+#include "channel/scene_wire.h"
+#include "wire/sea_convert.h"
+
+namespace cox::channel {
+namespace {
+
+// The benchmark world as the server would send it.
+wire::State BenchState(double t) {
+  sea::SeaParams p;
+  sea::SeaStateDef d;
+  d.wmo_code = 4;
+  d.components = 16;
+  d.seed = 3;
+  p.sea_state = d;
+  wire::State st;
+  st.set_tick(1);
+  st.set_sim_time_s(t);
+  wire::ToWire(p, st.mutable_environment()->mutable_sea());
+  const double xs[4][3] = {{0, 0, 0}, {6, 30, 10}, {-8, 90, 180}, {25, 12, 300}};
+  for (int i = 0; i < 4; ++i) {
+    wire::BoatState* b = st.add_boats();
+    b->set_id(static_cast<uint32_t>(i + 1));
+    const BoatPose pose = LevelBoat(b->id(), xs[i][0], xs[i][1], xs[i][2]);
+    b->mutable_position_m()->set_x(pose.position_m.x());
+    b->mutable_position_m()->set_y(pose.position_m.y());
+    b->mutable_position_m()->set_z(pose.position_m.z());
+    b->mutable_orientation()->set_w(pose.orientation.w());
+    b->mutable_orientation()->set_x(pose.orientation.x());
+    b->mutable_orientation()->set_y(pose.orientation.y());
+    b->mutable_orientation()->set_z(pose.orientation.z());
+  }
+  wire::TrafficState* ship = st.add_traffic();
+  ship->set_id(1);
+  ship->set_length_m(60);
+  ship->set_beam_m(12);
+  ship->set_height_m(15);
+  ship->mutable_pose()->set_x_m(300);
+  ship->mutable_pose()->set_y_m(700);
+  ship->mutable_pose()->set_heading_deg(270);
+  return st;
+}
+
+Renderer& RendererFor(int w, int h) {
+  static std::map<std::pair<int, int>, std::unique_ptr<Renderer>> cache;
+  auto& r = cache[{w, h}];
+  // The default boat's hull. Built from RibDef, not BoatConfig: this program
+  // also links coxswain_physics (C++17), and BoatConfig's inline constructor
+  // from there does not match this C++20 unit's destructor (see docs/channel.md).
+  if (!r) r = std::make_unique<Renderer>(w, h, hull::MakeRib(hull::RibDef{}));
+  return *r;
+}
+
+CameraDef Camera(int w, int h) {
+  CameraDef c;
+  c.width_px = w;
+  c.height_px = h;
+  c.boat_id = 1;
+  return c;
+}
+
+// State -> scene -> render -> JPEG, one after the other, per frame; the
+// sim time advances so every frame is new work.
+void BM_RenderAndJpeg(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  Renderer& r = RendererFor(w, h);
+  const CameraDef cam = Camera(w, h);
+  const std::vector<Buoy> buoys = CorridorBuoys({});
+  SeaCache seas;
+  cv::Mat img;
+  std::vector<uint8_t> jpeg;
+  const std::vector<int> params = {cv::IMWRITE_JPEG_QUALITY, 80};
+  double t = 100.0, draw = 0, read = 0, enc = 0, latency = 0;
+  for (auto _ : state) {
+    const wire::State st = BenchState(t);
+    const uint64_t t0 = SteadyNowNs();  // "the State arrived"
+    const Scene scene = SceneFromState(st, &seas, buoys);
+    r.Render(scene, cam, &img);
+    const uint64_t t1 = SteadyNowNs();
+    cv::imencode(".jpg", img, jpeg, params);
+    const uint64_t t2 = SteadyNowNs();
+    draw += r.stats().draw_ms;
+    read += r.stats().readback_ms;
+    enc += 1e-6 * static_cast<double>(t2 - t1);
+    latency += 1e-6 * static_cast<double>(t2 - t0);
+    t += 1.0 / 30.0;
+  }
+  const auto n = static_cast<double>(state.iterations());
+  state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+  state.counters["draw_ms"] = draw / n;
+  state.counters["readback_ms"] = read / n;
+  state.counters["jpeg_ms"] = enc / n;
+  state.counters["state_to_jpeg_ms"] = latency / n;
+  state.counters["jpeg_kib"] = static_cast<double>(jpeg.size()) / 1024.0;
+  state.counters["waves"] = r.stats().waves;
+}
+BENCHMARK(BM_RenderAndJpeg)
+    ->Args({640, 480})
+    ->Args({1280, 1024})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The program's pipeline: render on this thread, JPEG on the encoder thread
+// behind the bounded queue; frames dropped when encoding falls behind.
+void BM_Pipeline(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  Renderer& r = RendererFor(w, h);
+  const CameraDef cam = Camera(w, h);
+  const std::vector<Buoy> buoys = CorridorBuoys({});
+  SeaCache seas;
+  cv::Mat img;
+  EncoderOptions eo;
+  auto enc = std::make_unique<Encoder>(eo, w, h);
+  double t = 100.0;
+  for (auto _ : state) {
+    const wire::State st = BenchState(t);
+    const uint64_t arrived = SteadyNowNs();
+    r.Render(SceneFromState(st, &seas, buoys), cam, &img);
+    enc->Submit({img.clone(), t, 1, arrived});
+    t += 1.0 / 30.0;
+  }
+  enc->Flush();
+  const EncoderStats s = enc->stats();
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["dropped"] = static_cast<double>(s.dropped);
+  state.counters["state_to_jpeg_ms"] = s.latency_ms_mean;
+  state.counters["state_to_jpeg_max_ms"] = s.latency_ms_max;
+}
+BENCHMARK(BM_Pipeline)->Args({1280, 1024})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace cox::channel
+
+BENCHMARK_MAIN();
