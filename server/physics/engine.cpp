@@ -45,7 +45,8 @@ void StepEngine(const boat::EngineConfig& e, const boat::PropellerConfig& p, con
   const double rpm = s->rpm();
   // Eq. 7: torque curve times throttle, with the idle governor and a rev limiter.
   const double throttle = std::max(std::clamp(c.throttle, 0.0, 1.0), GovernorThrottle(e, rpm));
-  double tau_e = throttle * e.torque_curve(rpm);
+  // Part-throttle pumping loss: torque falls with speed at a fixed opening.
+  double tau_e = throttle * e.torque_curve(rpm) - (1.0 - throttle) * e.pumping_loss * s->omega_revps;
   if (rpm > e.max_rpm) tau_e = 0.0;
 
   // Propeller load and thrust, through the clutch.

@@ -170,45 +170,51 @@ ManoeuvreResult Accel(const ManoeuvreOptions& opt) {
   return res;
 }
 
-// 20 kn sits in this model's hump transition: a fixed throttle settles at
-// 17.5 kn (0.573) or 22.4 kn (0.60), never between (docs/physics.md). So the
-// cruise is held the way a driver holds it, with a slow throttle governor
-// (PI, gains a tenth of the boat's speed response), and the throttle it needs
-// is reported with its spread.
+// A fixed throttle holds 20 kn. Which one is found the way a driver finds
+// it: a slow throttle governor (PI, gains a tenth of the boat's speed
+// response) settles the boat at 20 kn; then its mean throttle is held fixed,
+// and only the fixed-throttle minute is measured.
 ManoeuvreResult Cruise(const ManoeuvreOptions& opt) {
   constexpr double kTarget_kn = 20.0, kKp = 0.04, kKi = 0.01;
   Runner r(opt);
   r.Run(3.0, kIdle);
   r.Run(60.0, kFull, [](const BoatState& s) { return s.speed_kn >= kTarget_kn; });
-  double integral = 0.0, last_t = r.time();
-  const double base = 0.58;
+  double integral = 0.0, last_t = r.time(), sum_thr = 0.0;
+  int n_thr = 0;
+  const double base = 0.6;
   auto governor = [&](const BoatState& s) {
     const double now = r.time();
     const double err = kTarget_kn - s.speed_kn;
-    integral = std::clamp(integral + err * (now - last_t), -20.0, 20.0);
+    integral = std::clamp(integral + err * (now - last_t), -40.0, 40.0);
     last_t = now;
-    return Controls{std::clamp(base + kKp * err + kKi * integral, 0.0, 1.0), Gear::kForward, 0.0};
+    const double thr = std::clamp(base + kKp * err + kKi * integral, 0.0, 1.0);
+    return Controls{thr, Gear::kForward, 0.0};
   };
-  r.RunWith(30.0, governor);
+  r.RunWith(40.0, governor);
+  r.RunWith(10.0, [&](const BoatState& s) {
+    const Controls c = governor(s);
+    sum_thr += c.throttle;
+    ++n_thr;
+    return c;
+  });
+  const Controls fixed{sum_thr / n_thr, Gear::kForward, 0.0};
+  r.Run(20.0, fixed);
   const double t0 = r.time();
   const double h0 = r.Now().heading_deg;
-  r.RunWith(60.0, governor);
+  r.Run(60.0, fixed);
   ManoeuvreResult res;
-  double sum = 0, lo = 1e9, hi = -1e9, drift = 0, tsum = 0, tlo = 1e9, thi = -1e9;
+  double sum = 0, lo = 1e9, hi = -1e9, drift = 0;
   int n = 0;
   for (const auto& m : r.samples()) {
     if (m.t_s < t0) continue;
     sum += m.speed_kn;
-    tsum += m.throttle;
     ++n;
     lo = std::min(lo, m.speed_kn);
     hi = std::max(hi, m.speed_kn);
-    tlo = std::min(tlo, m.throttle);
-    thi = std::max(thi, m.throttle);
     drift = std::max(drift, std::fabs(Unwrap(h0, m.heading_deg)));
   }
-  res.figures["throttle"] = n ? tsum / n : 0.0;
-  res.figures["throttle_spread"] = thi - tlo;
+  res.focus_from_s = t0;
+  res.figures["throttle"] = fixed.throttle;
   res.figures["mean_speed_kn"] = n ? sum / n : 0.0;
   res.figures["speed_spread_kn"] = hi - lo;
   res.figures["min_speed_kn"] = lo;

@@ -57,6 +57,11 @@ struct EngineConfig {
   double k2{2.0};               ///< eq. 8 speed friction, multiplies omega in rev/s
   double k3{0.1};               ///< eq. 8 acceleration friction (adds to inertia)
   double inertia{18.5};         ///< eq. 10 engine inertia (state omega in rev/s)
+  /// Part-throttle pumping loss: (1 - throttle) * pumping_loss * omega [N·m, omega in rev/s].
+  /// A throttled engine's torque falls as it revs (the throttle plate limits the air),
+  /// which "throttle x full-throttle curve" misses; without it a fixed throttle cannot
+  /// hold a speed between 18 and 26 kn (docs/physics.md). 0 = eq. 7 as printed.
+  double pumping_loss{4.0};
   double idle_rpm{750.0};       ///< idle governor target
   double max_rpm{7000.0};       ///< rev limiter
   /// Eq. 13: helix efficiency against |omega_h| [rpm] (literal mode).

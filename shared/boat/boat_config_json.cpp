@@ -100,7 +100,7 @@ std::vector<PointMass> ParsePointMasses(const json& v, const std::string& field,
 }
 
 void ParseEngine(const JsonObject& o, EngineConfig& e) {
-  o.AllowOnly({"torque_curve", "k1_nm", "k2", "k3", "inertia", "idle_rpm", "max_rpm",
+  o.AllowOnly({"torque_curve", "k1_nm", "k2", "k3", "inertia", "pumping_loss", "idle_rpm", "max_rpm",
                "helix_efficiency", "differential_ratio", "advance_ratio_coeff", "steering_x",
                "steering_y"});
   o.Curve("torque_curve", e.torque_curve, Rule::kNonNegative);
@@ -108,6 +108,7 @@ void ParseEngine(const JsonObject& o, EngineConfig& e) {
   o.Number("k2", e.k2, Rule::kNonNegative);
   o.Number("k3", e.k3, Rule::kNonNegative);
   o.Number("inertia", e.inertia, Rule::kPositive);
+  o.Number("pumping_loss", e.pumping_loss, Rule::kNonNegative);
   o.Number("idle_rpm", e.idle_rpm, Rule::kPositive);
   o.Number("max_rpm", e.max_rpm, Rule::kPositive);
   if (!(e.max_rpm > e.idle_rpm)) {
@@ -226,7 +227,8 @@ json BoatConfigToJson(const BoatConfig& c) {
       {"point_masses", masses},
       {"engine",
        {{"torque_curve", CurveJson(e.torque_curve)}, {"k1_nm", e.k1_nm}, {"k2", e.k2},
-        {"k3", e.k3}, {"inertia", e.inertia}, {"idle_rpm", e.idle_rpm}, {"max_rpm", e.max_rpm},
+        {"k3", e.k3}, {"inertia", e.inertia}, {"pumping_loss", e.pumping_loss},
+        {"idle_rpm", e.idle_rpm}, {"max_rpm", e.max_rpm},
         {"helix_efficiency", CurveJson(e.helix_efficiency)},
         {"differential_ratio", e.differential_ratio},
         {"advance_ratio_coeff", e.advance_ratio_coeff}, {"steering_x", CurveJson(e.steering_x)},
