@@ -104,20 +104,35 @@ struct RingGrid {
 // view are drawn, since llvmpipe's vertex stage (not the pixels) dominates.
 constexpr int kSeaSectors = 32;
 
-RingGrid BuildRings(int segments, double inner_m, double outer_m) {
+// eye_height_m > 0: beyond ~30 m a grazing view squeezes a radial step dr at
+// distance r into h dr / r^2 radians, so steps grow to keep that near 3 mrad
+// (about 2 rows at 1280x1024): half the rings, and no sub-pixel triangles in
+// the rows next to the horizon (llvmpipe pays ~1 us per triangle there).
+// eye_height_m = 0: purely geometric rings, for views from high above.
+RingGrid BuildRings(int segments, double inner_m, double outer_m, double eye_height_m) {
   RingGrid g;
   segments = std::max(kSeaSectors, segments / kSeaSectors * kSeaSectors);
   const double dtheta = 2.0 * std::numbers::pi / segments;
   const double growth = 1.0 + 2.0 * dtheta;
+  constexpr double kRowRad = 0.003;
   std::vector<double> radii;
-  for (double r = inner_m; r < outer_m; r *= growth) radii.push_back(r);
+  for (double r = inner_m; r < outer_m;) {
+    radii.push_back(r);
+    const double grazing = eye_height_m > 0.0 ? kRowRad * r * r / eye_height_m : 0.0;
+    // At least 0.2 m: the rings under the camera are hidden by the hull or
+    // below the view, and 2 cm steps there cost triangles for nothing.
+    r += std::max({(growth - 1.0) * r, grazing, 0.2});
+  }
   radii.push_back(outer_m);
   // Far skirt: flat to 400 km, so the sea reaches the horizon (there 1e-5 rad
   // below it at a 2 m eye height, well under a pixel).
   radii.push_back(4.0e5);
   g.vertices.insert(g.vertices.end(), {0.0f, 0.0f, static_cast<float>(inner_m * dtheta)});
-  for (double r : radii) {
-    const auto spacing = static_cast<float>(r * (growth - 1.0));
+  for (size_t k = 0; k < radii.size(); ++k) {
+    const double r = radii[k];
+    // Cell size for the LOD fade: the larger of the radial and angular steps.
+    const double dr = k + 1 < radii.size() ? radii[k + 1] - r : r * (growth - 1.0);
+    const auto spacing = static_cast<float>(std::max(dr, r * (growth - 1.0)));
     for (int i = 0; i < segments; ++i) {
       g.vertices.push_back(static_cast<float>(r * std::cos(i * dtheta)));
       g.vertices.push_back(static_cast<float>(r * std::sin(i * dtheta)));
@@ -126,14 +141,24 @@ RingGrid BuildRings(int segments, double inner_m, double outer_m) {
   }
   const auto seg = static_cast<uint32_t>(segments);
   const uint32_t per_sector = seg / kSeaSectors;
+  // Within a sector, quads go in blocks of kRingBlock rings, segment by
+  // segment: a vertex is reused while it is still in llvmpipe's small vertex
+  // cache (~128 entries), so each is shaded about once, not up to six times.
+  constexpr uint32_t kRingBlock = 8;
+  const auto quads = static_cast<uint32_t>(radii.size() - 1);
   for (uint32_t sector = 0; sector < kSeaSectors; ++sector) {
     g.sector_begin.push_back(g.indices.size());
-    for (uint32_t i = sector * per_sector; i < (sector + 1) * per_sector; ++i) {
-      const uint32_t j = (i + 1) % seg;
-      g.indices.insert(g.indices.end(), {0u, 1 + i, 1 + j});
-      for (uint32_t ring = 0; ring + 1 < radii.size(); ++ring) {
-        const uint32_t a = 1 + ring * seg, b = a + seg;
-        g.indices.insert(g.indices.end(), {a + i, b + i, b + j, a + i, b + j, a + j});
+    const uint32_t i0 = sector * per_sector, i1 = i0 + per_sector;
+    for (uint32_t i = i0; i < i1; ++i) {
+      g.indices.insert(g.indices.end(), {0u, 1 + i, 1 + (i + 1) % seg});
+    }
+    for (uint32_t r0 = 0; r0 < quads; r0 += kRingBlock) {
+      for (uint32_t i = i0; i < i1; ++i) {
+        const uint32_t j = (i + 1) % seg;
+        for (uint32_t ring = r0; ring < std::min(quads, r0 + kRingBlock); ++ring) {
+          const uint32_t a = 1 + ring * seg, b = a + seg;
+          g.indices.insert(g.indices.end(), {a + i, b + i, b + j, a + i, b + j, a + j});
+        }
       }
     }
   }
@@ -167,9 +192,12 @@ struct Renderer::Gl {
   GLuint fbo{0}, colour_rb{0}, depth_rb{0};
   GLuint sky_prog{0}, sea_prog{0}, obj_prog{0};
   GLuint empty_vao{0};
-  GLuint sea_vao{0}, sea_vbo{0}, sea_ibo{0};
-  std::vector<size_t> sea_sectors;
-  int sea_vertices{0};
+  // Sea grids: [0] for eyes near the water (helm, chase), [1] geometric (top).
+  struct SeaGrid {
+    GLuint vao{0}, vbo{0}, ibo{0};
+    std::vector<size_t> sectors;
+    int vertices{0};
+  } sea[2];
   GpuMesh hull, buoy, box;
   int hull_quads{0};
   cv::Mat bgra;
@@ -201,25 +229,29 @@ Renderer::Renderer(int width_px, int height_px, const hull::VoxelHull& boat_hull
   g.obj_prog = Link(glsl::kObjectVert, glsl::kObjectFrag, "object");
   glGenVertexArrays(1, &g.empty_vao);
 
-  // Sea ring grid.
-  const RingGrid rings =
-      BuildRings(settings_.ring_segments, settings_.ring_inner_m, settings_.ring_outer_m);
-  glGenVertexArrays(1, &g.sea_vao);
-  glGenBuffers(1, &g.sea_vbo);
-  glGenBuffers(1, &g.sea_ibo);
-  glBindVertexArray(g.sea_vao);
-  glBindBuffer(GL_ARRAY_BUFFER, g.sea_vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(rings.vertices.size() * sizeof(float)),
-               rings.vertices.data(), GL_STATIC_DRAW);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.sea_ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(rings.indices.size() * sizeof(uint32_t)),
-               rings.indices.data(), GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
-  glBindVertexArray(0);
-  g.sea_sectors = rings.sector_begin;
-  g.sea_vertices = static_cast<int>(rings.vertices.size() / 3);
+  // Sea ring grids. 1.5 m: a seated or standing eye on a RIB; higher eyes
+  // (chase) just get finer far rings than they need.
+  for (int k = 0; k < 2; ++k) {
+    const RingGrid rings = BuildRings(settings_.ring_segments, settings_.ring_inner_m,
+                                      settings_.ring_outer_m, k == 0 ? 1.5 : 0.0);
+    Gl::SeaGrid& sg = g.sea[k];
+    glGenVertexArrays(1, &sg.vao);
+    glGenBuffers(1, &sg.vbo);
+    glGenBuffers(1, &sg.ibo);
+    glBindVertexArray(sg.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, sg.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(rings.vertices.size() * sizeof(float)),
+                 rings.vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, sg.ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(rings.indices.size() * sizeof(uint32_t)),
+                 rings.indices.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+    glBindVertexArray(0);
+    sg.sectors = rings.sector_begin;
+    sg.vertices = static_cast<int>(rings.vertices.size() / 3);
+  }
 
   // Object meshes.
   const Mesh hull_mesh = BuildHullMesh(boat_hull);
@@ -247,9 +279,11 @@ Renderer::~Renderer() {
     glDeleteBuffers(1, &m->vbo);
     glDeleteBuffers(1, &m->ibo);
   }
-  glDeleteVertexArrays(1, &g.sea_vao);
-  glDeleteBuffers(1, &g.sea_vbo);
-  glDeleteBuffers(1, &g.sea_ibo);
+  for (Gl::SeaGrid& sg : g.sea) {
+    glDeleteVertexArrays(1, &sg.vao);
+    glDeleteBuffers(1, &sg.vbo);
+    glDeleteBuffers(1, &sg.ibo);
+  }
   glDeleteVertexArrays(1, &g.empty_vao);
   glDeleteRenderbuffers(1, &g.colour_rb);
   glDeleteRenderbuffers(1, &g.depth_rb);
@@ -360,7 +394,8 @@ void Renderer::Render(const Scene& scene, const CameraDef& cam, cv::Mat* bgr) {
   }
   glUniform1f(glGetUniformLocation(g.sea_prog, "u_eye_z"), static_cast<float>(eye.z()));
   glUniform3f(glGetUniformLocation(g.sea_prog, "u_water"), 0.02f, 0.09f, 0.13f);
-  glBindVertexArray(g.sea_vao);
+  const Gl::SeaGrid& grid = g.sea[cam.mode == CameraMode::kTop ? 1 : 0];
+  glBindVertexArray(grid.vao);
   const double half_fov = 0.5 * cam.fov_h_deg * kDegToRad;
   for (int sct = 0; draw_sea_ && sct < kSeaSectors;) {
     if (!SectorVisible(sct, pose, half_fov)) {
@@ -370,8 +405,8 @@ void Renderer::Render(const Scene& scene, const CameraDef& cam, cv::Mat* bgr) {
     // One draw call per run of visible sectors.
     int end = sct + 1;
     while (end < kSeaSectors && SectorVisible(end, pose, half_fov)) ++end;
-    const size_t first = g.sea_sectors[static_cast<size_t>(sct)];
-    const size_t count = g.sea_sectors[static_cast<size_t>(end)] - first;
+    const size_t first = grid.sectors[static_cast<size_t>(sct)];
+    const size_t count = grid.sectors[static_cast<size_t>(end)] - first;
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(first * sizeof(uint32_t)));
     sct = end;
@@ -399,7 +434,7 @@ void Renderer::Render(const Scene& scene, const CameraDef& cam, cv::Mat* bgr) {
   glReadPixels(0, 0, width_, height_, GL_BGRA, GL_UNSIGNED_BYTE, g.bgra.data);
   cv::cvtColor(g.bgra, *bgr, cv::COLOR_BGRA2BGR);
   stats_.readback_ms = MsSince(t1);
-  stats_.sea_vertices = g.sea_vertices;
+  stats_.sea_vertices = grid.vertices;
   stats_.hull_quads = g.hull_quads;
   stats_.waves = static_cast<int>(waves.a.size());
   stats_.waves_dropped = waves.dropped;

@@ -24,9 +24,11 @@ struct RenderSettings {
   double sun_elevation_deg{28.0};
   double fog_m{9000.0};             ///< haze e-folding distance: the horizon fades to the sky
   /// Ring grid: segments per ring (angular resolution), innermost radius and
-  /// outermost detailed radius. 256 segments give 2.5 cm cells at 1 m and 5 m
-  /// cells at 100 m; beyond, the waves fade out by the LOD rule (sea_terms.h).
-  int ring_segments{256};
+  /// outermost detailed radius. 192 segments give 3 cm cells at 1 m and 3 m
+  /// cells at 100 m (wider radially far out, renderer.cpp); beyond, the waves
+  /// fade out by the LOD rule (sea_terms.h). Triangle count, not pixels or
+  /// waves, is what llvmpipe pays most for.
+  int ring_segments{192};
   double ring_inner_m{0.3};
   double ring_outer_m{30000.0};
 };

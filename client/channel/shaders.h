@@ -19,7 +19,8 @@ vec3 sky(vec3 d) {
   vec3 c = mix(u_sky_horizon, u_sky_zenith, sqrt(e));
   // Sun disc (0.27 deg radius) and a soft halo round it.
   float cs = dot(d, u_sun_dir);
-  c += u_sun_colour * (smoothstep(0.99997, 0.99999, cs) * 4.0 + pow(max(cs, 0.0), 400.0) * 0.35);
+  // cs^n ~ exp(n (cs - 1)) near the sun: one exp2 instead of log2 + exp2 (llvmpipe).
+  c += u_sun_colour * (smoothstep(0.99997, 0.99999, cs) * 4.0 + exp2(577.1 * (cs - 1.0)) * 0.35);
   return c;
 }
 
@@ -106,10 +107,12 @@ void main() {
   r.z = abs(r.z);                      // rays into the water reflect the sky they came near
   // Schlick's Fresnel for air -> water (n = 1.33, R0 = 0.02).
   float cosi = clamp(-dot(i, n), 0.0, 1.0);
-  float fres = 0.02 + 0.98 * pow(1.0 - cosi, 5.0);
+  float m = 1.0 - cosi;
+  float m2 = m * m;
+  float fres = 0.02 + 0.98 * m2 * m2 * m;
   vec3 c = mix(u_water, sky(r), fres);
   // Sun glint: a sharp lobe of the reflected sun, on top of the sky's sun.
-  c += u_sun_colour * pow(max(dot(r, u_sun_dir), 0.0), 600.0) * 2.0 * fres;
+  c += u_sun_colour * exp2(865.6 * (dot(r, u_sun_dir) - 1.0)) * 2.0 * fres;  // ~ (r.s)^600
   o_colour = vec4(fog(c, length(v_pos.xy)), 1.0);
 }
 )";
