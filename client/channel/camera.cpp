@@ -75,10 +75,12 @@ CameraPose PlaceCamera(const CameraDef& def, const Scene& scene) {
       fwd.z() = 0.0;
       if (fwd.norm() < 1e-6) fwd = Eigen::Vector3d::UnitY();
       fwd.normalize();
-      const Eigen::Vector3d target = b.position_m + r * Eigen::Vector3d(2.5, 0, 1.0);
+      const Eigen::Vector3d follow = b.position_m + r * Eigen::Vector3d(2.5, 0, 1.0);
       const Eigen::Vector3d eye =
-          target - fwd * def.chase_distance_m + Eigen::Vector3d(0, 0, def.chase_height_m);
-      return LookAlong(eye, target - eye, Eigen::Vector3d::UnitZ());
+          follow - fwd * def.chase_distance_m + Eigen::Vector3d(0, 0, def.chase_height_m);
+      // Look 10 m past the boat: the boat sits low in the frame and the
+      // horizon (what a driver steers by) stays in view.
+      return LookAlong(eye, follow + 10.0 * fwd - eye, Eigen::Vector3d::UnitZ());
     }
     case CameraMode::kTop: {
       const Eigen::Vector3d eye = b.position_m + Eigen::Vector3d(0, 0, def.top_height_m);
