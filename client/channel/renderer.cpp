@@ -354,7 +354,20 @@ void Renderer::Render(const Scene& scene, const CameraDef& cam, cv::Mat* bgr) {
     glBindVertexArray(m.vao);
     glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT, nullptr);
   };
-  for (const BoatPose& b : scene.boats) {
+  // Closed meshes, faces counter-clockwise from outside; the y-flipped
+  // projection turns that clockwise on screen. Culling the back faces halves
+  // the helm view's overdraw of its own hull.
+  glEnable(GL_CULL_FACE);
+  glFrontFace(GL_CW);
+  glCullFace(GL_BACK);
+  // Nearest boats first, so the own hull hides the others from early depth tests.
+  std::vector<const BoatPose*> boats;
+  for (const BoatPose& b : scene.boats) boats.push_back(&b);
+  std::sort(boats.begin(), boats.end(), [&](const BoatPose* x, const BoatPose* y) {
+    return (x->position_m - eye).squaredNorm() < (y->position_m - eye).squaredNorm();
+  });
+  for (const BoatPose* bp : boats) {
+    const BoatPose& b = *bp;
     // The followed boat's tubes are grey, the others' orange (tell them apart).
     if (b.id == cam.boat_id) {
       glUniform3f(u_tube, 0.32f, 0.34f, 0.37f);
@@ -382,6 +395,8 @@ void Renderer::Render(const Scene& scene, const CameraDef& cam, cv::Mat* bgr) {
     draw(g.box, ModelMatrix(r, Eigen::Vector3d(tb.x_m, tb.y_m, -3.0) - eye,
                             Eigen::Vector3d(tb.length_m, tb.beam_m, tb.height_m + 3.0)));
   }
+
+  glDisable(GL_CULL_FACE);
 
   // Sea: the grid follows the camera's east/north position.
   set_common(g.sea_prog);
