@@ -214,6 +214,10 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
     if (!g_stop) spdlog::warn("server connection lost; reconnecting");
   }
   enc.Flush();
+  // Live --snapshot: the last frame, for checking a channel's view.
+  if (!o.snapshot.empty() && !img.empty() && !cv::imwrite(o.snapshot, img)) {
+    spdlog::error("{}: cannot write the snapshot", o.snapshot);
+  }
   const EncoderStats es = enc.stats();
   WriteStats(o.stats_file, StatsJson(es, renderer.stats(), rendered, connects, false, tick));
   spdlog::info("stopped: {} frames rendered, {} encoded, {} dropped, {} video frames", rendered,
@@ -250,7 +254,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-corridor", o.no_corridor, "no buoys");
   app.add_option("--max-frames", o.max_frames, "live: stop after N rendered frames");
   app.add_option("--scene", o.scene_file, "offline: scene JSON (docs/channel.md)");
-  app.add_option("--snapshot", o.snapshot, "offline: write one frame as PNG");
+  app.add_option("--snapshot", o.snapshot, "write one frame as PNG (live: the last one)");
   app.add_option("--duration", o.duration_s, "offline: record this many sim seconds (--record)");
   CLI11_PARSE(app, argc, argv);
 
