@@ -47,6 +47,17 @@ void PrintState(const wire::State& s, bool json) {
                 b.position_m().y(), b.heading_deg(), b.speed_kn(), b.engine_rpm(), b.throttle(),
                 b.gear() == wire::GEAR_FORWARD ? "F" : b.gear() == wire::GEAR_REVERSE ? "R" : "N",
                 b.helm_deg());
+    // Its motion platform, if it has one: pose [mm, deg], six lengths [m], flags.
+    if (b.has_platform()) {
+      const auto& p = b.platform();
+      std::printf("     platform %-10s x %+6.1f y %+6.1f z %+6.1f mm  roll %+5.1f pitch %+5.1f "
+                  "yaw %+5.1f deg  flags 0x%03x\n",
+                  p.name().c_str(), p.x_m() * 1e3, p.y_m() * 1e3, p.z_m() * 1e3, p.roll_deg(),
+                  p.pitch_deg(), p.yaw_deg(), p.flags());
+      std::printf("     lengths");
+      for (double l : p.lengths_m()) std::printf(" %.4f", l);
+      std::printf(" m (stroke %.3f..%.3f)\n", p.min_length_m(), p.max_length_m());
+    }
   }
   for (const auto& t : s.traffic()) {
     std::printf("traffic %u '%s' %gx%g m at (%.1f, %.1f) hdg %.0f, %.1f m/s\n", t.id(),

@@ -33,6 +33,15 @@ void Range(const std::string& src, const char* field, double v, double lo, doubl
   }
 }
 
+// The effective platforms: the file they came from, or every key inline.
+json MotionToJson(const ServerConfig& c) {
+  if (!c.motion_file.empty()) return c.motion_file;
+  if (c.motion.empty()) return nullptr;  // null = no platforms
+  json list = json::array();
+  for (const auto& m : c.motion) list.push_back(motion::ToJson(m));
+  return json{{"platforms", list}};
+}
+
 }  // namespace
 
 ServerConfig ParseServerConfig(const json& j, const std::string& src) {
@@ -40,7 +49,8 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
   static const char* kKnown[] = {"listen_address", "port", "physics_rate_hz", "state_rate_hz",
                                  "max_catchup_steps", "time_scale", "start_paused",
                                  "instructor_token", "max_frame_bytes", "max_queue_bytes",
-                                 "max_clients", "io_threads", "scenario", "log_level"};
+                                 "max_clients", "io_threads", "scenario", "log_level",
+                                 "motion"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = false;
     for (const char* k : kKnown) ok = ok || it.key() == k;
@@ -61,6 +71,25 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
   Get(j, src, "io_threads", &c.io_threads);
   Get(j, src, "scenario", &c.scenario);
   Get(j, src, "log_level", &c.log_level);
+  // Motion platforms: a file name (resolved and loaded by LoadServerConfig)
+  // or the motion config inline; its errors read "SOURCE: motion: FIELD: REASON".
+  if (auto it = j.find("motion"); it != j.end()) {
+    if (it->is_null()) {
+      // no platforms
+    } else if (it->is_string()) {
+      c.motion_file = it->get<std::string>();
+      if (c.motion_file.empty()) Fail(src, "motion", "must name a file (or be an object)");
+    } else if (it->is_object()) {
+      try {
+        c.motion = motion::ParseMotionConfigs(it->dump(), src + ": motion");
+      } catch (const motion::ConfigError& e) {
+        throw ConfigFileError(e.what());
+      }
+    } else {
+      Fail(src, "motion", std::string("must be a file name or an object (got ") +
+                              it->type_name() + ")");
+    }
+  }
   ValidateServerConfig(c, src);
   return c;
 }
@@ -80,7 +109,22 @@ ServerConfig LoadServerConfig(const std::string& path) {
   if (!c.scenario.empty() && std::filesystem::path(c.scenario).is_relative()) {
     c.scenario = (std::filesystem::path(path).parent_path() / c.scenario).string();
   }
+  // The motion file likewise (deploy/server-with-platform.json -> deploy/motion/).
+  if (!c.motion_file.empty()) {
+    std::filesystem::path m(c.motion_file);
+    if (m.is_relative()) m = std::filesystem::path(path).parent_path() / m;
+    LoadMotionInto(c, m.string());
+  }
   return c;
+}
+
+void LoadMotionInto(ServerConfig& c, const std::string& path) {
+  try {
+    c.motion = motion::LoadMotionConfigs(path);
+  } catch (const motion::ConfigError& e) {
+    throw ConfigFileError(e.what());
+  }
+  c.motion_file = path;
 }
 
 void ValidateServerConfig(const ServerConfig& c, const std::string& src) {
@@ -114,7 +158,8 @@ json ServerConfigToJson(const ServerConfig& c) {
               {"max_clients", c.max_clients},
               {"io_threads", c.io_threads},
               {"scenario", c.scenario},
-              {"log_level", c.log_level}};
+              {"log_level", c.log_level},
+              {"motion", MotionToJson(c)}};
 }
 
 }  // namespace cox::app

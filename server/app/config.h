@@ -7,8 +7,11 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
+
+#include "motion/motion_config.h"
 
 namespace cox::app {
 
@@ -34,7 +37,16 @@ struct ServerConfig {
   std::string scenario;                   ///< scenario file loaded at start ("" = none);
                                           ///< in a config file, relative to that file
   std::string log_level{"info"};          ///< trace, debug, info, warn, error, critical, off
+  /// Motion platforms, each assigned to a boat by name (docs/motion.md). From
+  /// the `motion` key (a file, relative to the config file, or an inline
+  /// object) or --motion FILE; empty = no platforms.
+  std::vector<motion::MotionConfig> motion;
+  std::string motion_file;                ///< where `motion` came from ("" = inline or none)
 };
+
+/// Loads a motion config file into c (c.motion, c.motion_file). Throws
+/// ConfigFileError "FILE: FIELD: REASON" (e.g. "bay.json: udp.port: must be in 1..65535").
+void LoadMotionInto(ServerConfig& c, const std::string& path);
 
 /// Parses a config object; missing fields keep their defaults, unknown
 /// fields and out-of-range values throw ConfigFileError.

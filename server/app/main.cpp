@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
   auto* o_log = cli.add_option("--log-level", flags.log_level,
                                "trace, debug, info, warn, error, critical, off (info)");
   auto* o_io = cli.add_option("--io-threads", flags.io_threads, "session threads (1)");
+  std::string motion_path;
+  auto* o_motion = cli.add_option("--motion", motion_path,
+                                  "motion-platform config (docs/motion.md); replaces the config's");
   bool print_config = false;
   cli.add_flag("--print-config", print_config, "print the effective config and exit");
   CLI11_PARSE(cli, argc, argv);
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
     if (o_scen->count()) cfg.scenario = flags.scenario;
     if (o_log->count()) cfg.log_level = flags.log_level;
     if (o_io->count()) cfg.io_threads = flags.io_threads;
+    if (o_motion->count()) cox::app::LoadMotionInto(cfg, motion_path);
     cox::app::ValidateServerConfig(cfg, config_path.empty() ? "flags" : config_path);
   } catch (const std::exception& e) {
     std::cerr << "coxswain-server: " << e.what() << "\n";

@@ -23,11 +23,12 @@ Clock::duration Dur(double s) {
 }  // namespace
 
 RealtimeLoop::RealtimeLoop(physics::World& world, CommandQueue& queue, net::Hub& hub,
-                           LoopOptions options)
+                           LoopOptions options, MotionOutput* motion)
     : world_(world),
       queue_(queue),
       hub_(hub),
       options_(options),
+      motion_(motion),
       processor_(world, control_, hub.claims()) {
   control_.paused = options.start_paused;
   control_.time_scale = options.time_scale;
@@ -45,9 +46,11 @@ RealtimeLoop::~RealtimeLoop() { Stop(); }
 void RealtimeLoop::ApplyScenario(const Scenario& s) {
   Outcome o = processor_.ApplyScenario("server (startup scenario)", s);
   for (const auto& e : o.events) spdlog::info("{}: {}", e.what(), e.new_value());
+  if (motion_) motion_->SyncBoats(world_);
 }
 
 void RealtimeLoop::Start() {
+  if (motion_) motion_->SyncBoats(world_);
   Publish();  // a first snapshot, so clients can claim boats at once
   thread_ = std::thread([this] { Run(); });
 }
@@ -107,7 +110,14 @@ void RealtimeLoop::Run() {
       while (world_.time_s() + 0.5 * dt <= target && steps < catchup_cap_) {
         const Clock::time_point t0 = Clock::now();
         world_.Step();
-        step_cost_sum_us_ += std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+        const Clock::time_point t1 = Clock::now();
+        step_cost_sum_us_ += std::chrono::duration<double, std::micro>(t1 - t0).count();
+        // Motion cueing right after the step, from that step's accelerations.
+        if (motion_ && !motion_->empty()) {
+          motion_->Step(world_);
+          motion_cost_sum_us_ +=
+              std::chrono::duration<double, std::micro>(Clock::now() - t1).count();
+        }
         ++step_cost_n_;
         ++steps;
       }
@@ -181,9 +191,14 @@ void RealtimeLoop::ApplyInbound() {
     } else {
       spdlog::info("{}: command refused: {}", in.who, o.result.reason());
     }
+    // A reset boat's platform forgets its washout and glides back to neutral.
+    if (motion_ && o.result.ok() && in.command.has_reset_boat()) {
+      motion_->BoatReset(in.command.reset_boat().boat_id());
+    }
     boats_changed = boats_changed || o.boats_changed;
     done.emplace_back(std::move(o), in.session);
   }
+  if (boats_changed && motion_) motion_->SyncBoats(world_);
   if (boats_changed) Publish();
   for (const auto& [o, session] : done) Send(o, session);
 }
@@ -219,6 +234,8 @@ void RealtimeLoop::Publish() {
     h.tick_jitter_max_us = *std::max_element(lateness_us_.begin(), lateness_us_.end());
   }
   h.step_cost_us = step_cost_n_ ? step_cost_sum_us_ / static_cast<double>(step_cost_n_) : 0.0;
+  h.motion_cost_us =
+      step_cost_n_ ? motion_cost_sum_us_ / static_cast<double>(step_cost_n_) : 0.0;
   h.steps = steps_;
   h.behind_events = behind_events_;
   {
@@ -227,7 +244,7 @@ void RealtimeLoop::Publish() {
   }
   // The state message, framed once and shared by every session.
   wire::State* st = state_msg_.mutable_state();
-  BuildState(world_, control_, hub_.claims(), st);
+  BuildState(world_, control_, hub_.claims(), st, motion_);
   st->set_tick(++tick_);
   auto* loop = st->mutable_loop();
   loop->set_tick_jitter_p99_us(h.tick_jitter_p99_us);
@@ -235,6 +252,7 @@ void RealtimeLoop::Publish() {
   loop->set_steps(h.steps);
   loop->set_behind_events(h.behind_events);
   loop->set_step_cost_us(h.step_cost_us);
+  loop->set_motion_cost_us(h.motion_cost_us);
   loop->set_clients(static_cast<uint32_t>(hub_.client_count()));
   auto snap = std::make_shared<net::Snapshot>();
   snap->tick = tick_;
@@ -248,6 +266,7 @@ void RealtimeLoop::Publish() {
   // Step-cost window restarts every ~2 s so the mean stays current.
   if (step_cost_n_ > 2000) {
     step_cost_sum_us_ = 0;
+    motion_cost_sum_us_ = 0;
     step_cost_n_ = 0;
   }
 }

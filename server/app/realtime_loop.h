@@ -14,6 +14,7 @@
 
 #include "app/command_queue.h"
 #include "app/commands.h"
+#include "app/motion_output.h"
 #include "net/hub.h"
 #include "physics/world.h"
 
@@ -33,13 +34,17 @@ struct LoopHealth {
   double tick_jitter_p99_us{0};
   double tick_jitter_max_us{0};
   double step_cost_us{0};
+  double motion_cost_us{0};  ///< mean wall time of MotionOutput::Step (all platforms), last ~2 s
   uint64_t steps{0};
   uint64_t behind_events{0};
 };
 
 class RealtimeLoop {
  public:
-  RealtimeLoop(physics::World& world, CommandQueue& queue, net::Hub& hub, LoopOptions options);
+  /// `motion` (may be null = no platforms) is stepped after every physics
+  /// step and read by the state builder; the loop thread owns it once started.
+  RealtimeLoop(physics::World& world, CommandQueue& queue, net::Hub& hub, LoopOptions options,
+               MotionOutput* motion = nullptr);
   ~RealtimeLoop();
 
   /// Applies a scenario before the loop starts. Throws ScenarioError.
@@ -61,6 +66,7 @@ class RealtimeLoop {
   CommandQueue& queue_;
   net::Hub& hub_;
   LoopOptions options_;
+  MotionOutput* motion_{nullptr};
   LoopControl control_;
   CommandProcessor processor_;
   int catchup_cap_{60};
@@ -81,6 +87,7 @@ class RealtimeLoop {
   std::vector<double> lateness_us_;
   size_t lateness_next_{0};
   double step_cost_sum_us_{0};
+  double motion_cost_sum_us_{0};
   uint64_t step_cost_n_{0};
   mutable std::mutex health_mu_;
   LoopHealth health_;

@@ -25,9 +25,20 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
   lo.max_catchup_steps = config_.max_catchup_steps;
   lo.time_scale = config_.time_scale;
   lo.start_paused = config_.start_paused;
-  loop_ = std::make_unique<RealtimeLoop>(*world_, queue_, *hub_, lo);
+  // Motion platforms (a config that named only the file loads it here).
+  if (config_.motion.empty() && !config_.motion_file.empty()) {
+    LoadMotionInto(config_, config_.motion_file);
+  }
+  motion_ = std::make_unique<MotionOutput>(ioc_, config_.motion);
+  loop_ = std::make_unique<RealtimeLoop>(*world_, queue_, *hub_, lo, motion_.get());
   if (!config_.scenario.empty()) loop_->ApplyScenario(LoadScenarioFile(config_.scenario));
   listener_ = std::make_shared<net::Listener>(ioc_, *hub_, config_.listen_address, config_.port);
+  for (const auto& p : motion_->platforms()) {
+    if (!p.config.boat.empty() && p.boat == physics::kNoBoat) {
+      spdlog::warn("platform '{}': no boat named '{}' yet; it follows that boat once it is spawned",
+                   p.config.name, p.config.boat);
+    }
+  }
   if (config_.instructor_token.empty()) {
     spdlog::warn("no instructor token configured: the instructor role is disabled "
                  "(set instructor_token or COXSWAIN_TOKEN)");

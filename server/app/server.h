@@ -11,6 +11,7 @@
 
 #include "app/command_queue.h"
 #include "app/config.h"
+#include "app/motion_output.h"
 #include "app/realtime_loop.h"
 #include "net/hub.h"
 #include "net/listener.h"
@@ -42,6 +43,7 @@ class Server {
   boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work_;
   CommandQueue queue_;
   std::unique_ptr<physics::World> world_;
+  std::unique_ptr<MotionOutput> motion_;  ///< used by the loop thread only once started
   std::unique_ptr<net::Hub> hub_;
   std::unique_ptr<RealtimeLoop> loop_;
   std::shared_ptr<net::Listener> listener_;

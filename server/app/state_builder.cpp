@@ -30,8 +30,28 @@ physics::Gear FromWire(wire::Gear g) {
   }
 }
 
+void ToWire(const PlatformSlot& p, wire::Platform* out) {
+  constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+  const motion::PlatformCommand& c = p.command;
+  out->set_name(p.config.name);
+  out->set_platform_id(p.config.udp.platform_id);
+  out->set_x_m(c.pose.x_m);
+  out->set_y_m(c.pose.y_m);
+  out->set_z_m(c.pose.z_m);
+  out->set_roll_deg(c.pose.roll_rad * kRadToDeg);
+  out->set_pitch_deg(c.pose.pitch_rad * kRadToDeg);
+  out->set_yaw_deg(c.pose.yaw_rad * kRadToDeg);
+  out->clear_lengths_m();
+  for (double l : c.lengths_m) out->add_lengths_m(l);
+  out->set_flags(c.flags);
+  Set(out->mutable_felt_specific_force_mps2(), c.felt_specific_force_mps2);
+  out->set_stroke_fraction(c.stroke_fraction);
+  out->set_min_length_m(p.config.geometry.min_length_m);
+  out->set_max_length_m(p.config.geometry.max_length_m);
+}
+
 void BuildState(const physics::World& world, const LoopControl& control,
-                const net::ClaimRegistry& claims, wire::State* out) {
+                const net::ClaimRegistry& claims, wire::State* out, const MotionOutput* motion) {
   out->Clear();
   out->set_sim_time_s(world.time_s());
   // Environment: the full sea parameters, so clients regenerate the surface.
@@ -79,6 +99,9 @@ void BuildState(const physics::World& world, const LoopControl& control,
     Set(w->mutable_water_force_n(), b.water_force_n);
     w->set_shadowed_faces(b.shadowed_faces);
     w->set_resets(b.resets);
+    if (motion) {
+      if (const PlatformSlot* slot = motion->ForBoat(b.id)) ToWire(*slot, w->mutable_platform());
+    }
   }
   // Traffic.
   for (const physics::TrafficState& t : world.Traffic()) {

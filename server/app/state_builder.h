@@ -3,6 +3,7 @@
 /// state message (every BoatState field, the environment, the loop's health).
 
 #include "app/commands.h"
+#include "app/motion_output.h"
 #include "coxswain.pb.h"
 #include "net/claims.h"
 #include "physics/world.h"
@@ -11,8 +12,13 @@ namespace cox::app {
 
 /// Fills *out (cleared first) from the world. Reuses out's allocations, so
 /// the loop keeps one State and rebuilds it each time.
+/// `motion` (may be null) adds BoatState.platform for boats with a platform.
 void BuildState(const physics::World& world, const LoopControl& control,
-                const net::ClaimRegistry& claims, wire::State* out);
+                const net::ClaimRegistry& claims, wire::State* out,
+                const MotionOutput* motion = nullptr);
+
+/// One platform's newest command onto the wire (degrees for the angles).
+void ToWire(const PlatformSlot& p, wire::Platform* out);
 
 /// physics <-> wire gear.
 wire::Gear ToWire(physics::Gear g);
