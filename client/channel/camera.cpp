@@ -31,9 +31,12 @@ CameraMode ParseCameraMode(const std::string& name) {
 
 const char* CameraModeName(CameraMode mode) {
   switch (mode) {
-    case CameraMode::kHelm: return "helm";
-    case CameraMode::kChase: return "chase";
-    case CameraMode::kTop: return "top";
+    case CameraMode::kHelm:
+      return "helm";
+    case CameraMode::kChase:
+      return "chase";
+    case CameraMode::kTop:
+      return "top";
   }
   return "?";
 }

@@ -19,10 +19,10 @@ const char* CameraModeName(CameraMode mode);
 
 struct CameraDef {
   CameraMode mode{CameraMode::kHelm};
-  uint32_t boat_id{1};            ///< boat the camera rides on / follows
-  double yaw_offset_deg{0.0};     ///< > 0 looks to starboard (clockwise seen from above)
-  double fov_h_deg{90.0};         ///< horizontal field of view
-  double fov_v_deg{0.0};          ///< vertical field of view; 0 = square pixels
+  uint32_t boat_id{1};         ///< boat the camera rides on / follows
+  double yaw_offset_deg{0.0};  ///< > 0 looks to starboard (clockwise seen from above)
+  double fov_h_deg{90.0};      ///< horizontal field of view
+  double fov_v_deg{0.0};       ///< vertical field of view; 0 = square pixels
   int width_px{1280};
   int height_px{1024};
   /// Eye in the hull frame for the helm camera (BoatConfig::helm_point_m).

@@ -20,18 +20,18 @@
 namespace cox::channel {
 
 struct Frame {
-  cv::Mat bgr;                 ///< owned (the renderer's image is reused)
+  cv::Mat bgr;  ///< owned (the renderer's image is reused)
   double sim_time_s{0.0};
-  uint64_t tick{0};            ///< State tick it shows (0 offline)
-  uint64_t state_ns{0};        ///< steady clock [ns] when its State arrived (latency start)
+  uint64_t tick{0};      ///< State tick it shows (0 offline)
+  uint64_t state_ns{0};  ///< steady clock [ns] when its State arrived (latency start)
 };
 
 struct EncoderOptions {
   bool jpeg{true};
-  int jpeg_quality{80};        ///< 0..100; 80 keeps a 1280x1024 sea frame near 150 KiB
-  std::string record_path;     ///< "" = no MP4
+  int jpeg_quality{80};     ///< 0..100; 80 keeps a 1280x1024 sea frame near 150 KiB
+  std::string record_path;  ///< "" = no MP4
   double video_fps{30.0};
-  size_t queue_capacity{2};    ///< frames waiting; one encoding + two waiting bounds the lag
+  size_t queue_capacity{2};  ///< frames waiting; one encoding + two waiting bounds the lag
   /// Called on the worker thread with each JPEG (e.g. to send it to the server).
   std::function<void(const std::vector<uint8_t>& jpeg, const Frame& frame)> on_jpeg;
 };
@@ -39,11 +39,11 @@ struct EncoderOptions {
 struct EncoderStats {
   uint64_t submitted{0};
   uint64_t encoded{0};
-  uint64_t dropped{0};         ///< frames dropped because the queue was full
-  long video_frames{0};        ///< frames written to the MP4
+  uint64_t dropped{0};   ///< frames dropped because the queue was full
+  long video_frames{0};  ///< frames written to the MP4
   size_t last_jpeg_bytes{0};
   double jpeg_ms_mean{0.0};
-  double latency_ms_mean{0.0}; ///< state arrival -> frame encoded
+  double latency_ms_mean{0.0};  ///< state arrival -> frame encoded
   double latency_ms_max{0.0};
 };
 

@@ -13,15 +13,15 @@ namespace cox::channel {
 /// Per-vertex material the object shader colours: the hull's materials plus
 /// the fixed colours of buoys and traffic.
 enum class MeshMaterial : uint8_t {
-  kRigid = 0,       ///< white GRP hull and console
-  kTube = 1,        ///< inflatable tubes (grey on the own boat, orange on others)
-  kPaint = 2,       ///< the object's uniform colour (buoys, traffic)
+  kRigid = 0,  ///< white GRP hull and console
+  kTube = 1,   ///< inflatable tubes (grey on the own boat, orange on others)
+  kPaint = 2,  ///< the object's uniform colour (buoys, traffic)
 };
 
 struct MeshVertex {
   float position[3];
   float normal[3];
-  float material;   ///< MeshMaterial as a float (a vertex attribute)
+  float material;  ///< MeshMaterial as a float (a vertex attribute)
 };
 
 struct Mesh {

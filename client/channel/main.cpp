@@ -6,6 +6,8 @@
 // Offline: renders a scene file (--scene) to a PNG (--snapshot) and/or an MP4
 // of --duration sim seconds, for tests, benchmarks and pictures.
 
+#include <spdlog/spdlog.h>
+
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
@@ -13,7 +15,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <spdlog/spdlog.h>
 #include <thread>
 #include <vector>
 
@@ -32,30 +33,29 @@ std::atomic<bool> g_stop{false};
 void OnSignal(int) { g_stop = true; }
 
 struct Options {
-  std::string server;            // HOST:PORT ("" = offline)
+  std::string server;  // HOST:PORT ("" = offline)
   std::string scene_file;
   std::string snapshot;
   std::string record;
-  std::string jpeg_file;         // newest JPEG, rewritten (atomically) per frame
+  std::string jpeg_file;  // newest JPEG, rewritten (atomically) per frame
   std::string stats_file;
   std::string camera{"helm"};
   std::string size{"1280x1024"};
-  int channel{-1};               // 0, 1, 2: the 270 deg screen's left, centre, right
+  int channel{-1};  // 0, 1, 2: the 270 deg screen's left, centre, right
   double yaw_offset_deg{0.0};
   double fov_h_deg{90.0};
   double fov_v_deg{0.0};
   uint32_t boat{1};
   double video_fps{30.0};
-  double duration_s{0.0};        // offline MP4 length in sim seconds
+  double duration_s{0.0};  // offline MP4 length in sim seconds
   int jpeg_quality{80};
   std::vector<double> corridor{0.0, 40.0, 0.0};
   bool no_corridor{false};
-  long max_frames{0};            // live: stop after this many rendered frames (tests)
+  long max_frames{0};  // live: stop after this many rendered frames (tests)
 };
 
 bool ParseSize(const std::string& s, int* w, int* h) {
-  return std::sscanf(s.c_str(), "%dx%d", w, h) == 2 && *w > 0 && *h > 0 && *w <= 8192 &&
-         *h <= 8192;
+  return std::sscanf(s.c_str(), "%dx%d", w, h) == 2 && *w > 0 && *h > 0 && *w <= 8192 && *h <= 8192;
 }
 
 bool ParseHostPort(const std::string& s, std::string* host, uint16_t* port) {
@@ -87,19 +87,26 @@ void WriteFileAtomic(const std::string& path, const std::vector<uint8_t>& bytes)
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
   }
   std::rename(tmp.c_str(), path.c_str());
 }
 
 nlohmann::json StatsJson(const EncoderStats& e, const RenderStats& r, long rendered, int connects,
                          bool connected, uint64_t tick) {
-  return {{"frames_rendered", rendered},       {"frames_encoded", e.encoded},
-          {"frames_dropped", e.dropped},       {"video_frames", e.video_frames},
-          {"connects", connects},              {"connected", connected},
-          {"last_tick", tick},                 {"draw_ms", r.draw_ms},
-          {"readback_ms", r.readback_ms},      {"jpeg_ms_mean", e.jpeg_ms_mean},
-          {"latency_ms_mean", e.latency_ms_mean}, {"latency_ms_max", e.latency_ms_max},
+  return {{"frames_rendered", rendered},
+          {"frames_encoded", e.encoded},
+          {"frames_dropped", e.dropped},
+          {"video_frames", e.video_frames},
+          {"connects", connects},
+          {"connected", connected},
+          {"last_tick", tick},
+          {"draw_ms", r.draw_ms},
+          {"readback_ms", r.readback_ms},
+          {"jpeg_ms_mean", e.jpeg_ms_mean},
+          {"latency_ms_mean", e.latency_ms_mean},
+          {"latency_ms_max", e.latency_ms_max},
           {"jpeg_bytes", e.last_jpeg_bytes}};
 }
 
@@ -178,7 +185,8 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
       }
       spdlog::warn("connect {}:{}: {} (retrying in {:.2f} s)", co.host, co.port, e.what(),
                    backoff_s);
-      WriteStats(o.stats_file, StatsJson(enc.stats(), renderer.stats(), rendered, connects, false, tick));
+      WriteStats(o.stats_file,
+                 StatsJson(enc.stats(), renderer.stats(), rendered, connects, false, tick));
       std::this_thread::sleep_for(std::chrono::duration<double>(backoff_s));
       // Back off to 2 s so a server restart is picked up quickly but a dead
       // server is not hammered.

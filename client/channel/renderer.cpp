@@ -77,8 +77,9 @@ GpuMesh Upload(const Mesh& m) {
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.vertices.size() * sizeof(MeshVertex)),
                m.vertices.data(), GL_STATIC_DRAW);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.indices.size() * sizeof(uint32_t)),
-               m.indices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(m.indices.size() * sizeof(uint32_t)), m.indices.data(),
+               GL_STATIC_DRAW);
   const size_t offsets[3] = {offsetof(MeshVertex, position), offsetof(MeshVertex, normal),
                              offsetof(MeshVertex, material)};
   const GLint sizes[3] = {3, 3, 1};

@@ -20,9 +20,9 @@
 namespace cox::channel {
 
 struct RenderSettings {
-  double sun_azimuth_deg{150.0};    ///< nautical, where the sun is
+  double sun_azimuth_deg{150.0};  ///< nautical, where the sun is
   double sun_elevation_deg{28.0};
-  double fog_m{9000.0};             ///< haze e-folding distance: the horizon fades to the sky
+  double fog_m{9000.0};  ///< haze e-folding distance: the horizon fades to the sky
   /// Ring grid: segments per ring (angular resolution), innermost radius and
   /// outermost detailed radius. 192 segments give 3 cm cells at 1 m and 3 m
   /// cells at 100 m (wider radially far out, renderer.cpp); beyond, the waves
@@ -38,8 +38,8 @@ struct RenderStats {
   double readback_ms{0.0};  ///< glReadPixels + conversion to BGR
   int sea_vertices{0};
   int hull_quads{0};
-  int waves{0};             ///< components in the shader
-  int waves_dropped{0};     ///< components beyond the shader's limit
+  int waves{0};          ///< components in the shader
+  int waves_dropped{0};  ///< components beyond the shader's limit
 };
 
 class Renderer {

@@ -24,8 +24,8 @@ struct BoatPose {
 /// A traffic vessel drawn as a box centred on its pose.
 struct TrafficBox {
   uint32_t id{0};
-  double x_m{0}, y_m{0};      ///< world centre
-  double heading_deg{0};      ///< nautical
+  double x_m{0}, y_m{0};                          ///< world centre
+  double heading_deg{0};                          ///< nautical
   double length_m{60}, beam_m{12}, height_m{15};  ///< height above the waterline
 };
 
@@ -38,11 +38,11 @@ struct Buoy {
 
 /// The seed 000 §4.2 test course: two parallel lines of buoys.
 struct CorridorDef {
-  double x_m{0.0}, y_m{40.0};    ///< centre of the corridor's entrance (world)
-  double heading_deg{0.0};       ///< direction along the corridor (nautical)
-  int buoys_per_line{20};        ///< seed 000: 20
-  double line_spacing_m{20.0};   ///< seed 000: the lines are 20 m apart
-  double buoy_spacing_m{30.0};   ///< seed 000: 30 m between buoys
+  double x_m{0.0}, y_m{40.0};   ///< centre of the corridor's entrance (world)
+  double heading_deg{0.0};      ///< direction along the corridor (nautical)
+  int buoys_per_line{20};       ///< seed 000: 20
+  double line_spacing_m{20.0};  ///< seed 000: the lines are 20 m apart
+  double buoy_spacing_m{30.0};  ///< seed 000: 30 m between buoys
 };
 
 /// The 2 x buoys_per_line buoys of a corridor, port line first.
@@ -60,8 +60,7 @@ struct Scene {
 };
 
 /// Pose of a boat floating level at heading (nautical) with its keel at keel_z_m.
-BoatPose LevelBoat(uint32_t id, double x_m, double y_m, double heading_deg,
-                   double keel_z_m = -0.3);
+BoatPose LevelBoat(uint32_t id, double x_m, double y_m, double heading_deg, double keel_z_m = -0.3);
 /// Hull -> world rotation for nautical heading, roll (> 0 starboard down) and
 /// pitch (> 0 bow up), all degrees.
 Eigen::Quaterniond HullOrientation(double heading_deg, double roll_deg, double pitch_deg);

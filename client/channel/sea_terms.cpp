@@ -14,9 +14,8 @@ PackedWaves PackWaves(const sea::Sea& sea, double t_s, const Eigen::Vector2d& or
   std::iota(order.begin(), order.end(), size_t{0});
   PackedWaves out;
   if (order.size() > static_cast<size_t>(kMaxShaderWaves)) {
-    std::stable_sort(order.begin(), order.end(), [&](size_t i, size_t j) {
-      return c[i].amplitude_m > c[j].amplitude_m;
-    });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t i, size_t j) { return c[i].amplitude_m > c[j].amplitude_m; });
     out.dropped = static_cast<int>(order.size()) - kMaxShaderWaves;
     order.resize(kMaxShaderWaves);
     std::sort(order.begin(), order.end());

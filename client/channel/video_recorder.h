@@ -41,8 +41,8 @@ class VideoRecorder {
   double fps_;
   cv::VideoWriter writer_;
   bool started_{false};
-  double t0_{0.0};     // sim time of video frame 0 (after rebasing)
-  long next_{0};       // next video frame index
+  double t0_{0.0};  // sim time of video frame 0 (after rebasing)
+  long next_{0};    // next video frame index
   double last_t_{0.0};
   long written_{0};
 };

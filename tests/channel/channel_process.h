@@ -11,7 +11,8 @@
 
 namespace cox::channel::testing {
 
-inline const std::string kChannelBin = std::string(COXSWAIN_BINARY_DIR) + "/client/coxswain-channel";
+inline const std::string kChannelBin =
+    std::string(COXSWAIN_BINARY_DIR) + "/client/coxswain-channel";
 inline const std::string kServerBin = std::string(COXSWAIN_BINARY_DIR) + "/server/coxswain-server";
 
 /// Runs a shell command, returns its stdout (and sets *status to the exit code).

@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 /// A scratch folder of this test (ctest runs tests in parallel processes).
 inline fs::path TempDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() /
-                       (std::string("coxswain_channel_") + info->test_suite_name() + "_" + info->name());
+  const fs::path dir = fs::temp_directory_path() / (std::string("coxswain_channel_") +
+                                                    info->test_suite_name() + "_" + info->name());
   fs::create_directories(dir);
   return dir;
 }

@@ -30,7 +30,8 @@ struct Probe {
 Probe FfProbe(const std::string& path) {
   const std::string out = testing::Run(
       "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-      "stream=codec_name,nb_read_frames,duration -of json '" + path + "'");
+      "stream=codec_name,nb_read_frames,duration -of json '" +
+      path + "'");
   Probe p;
   try {
     const auto j = nlohmann::json::parse(out);
@@ -116,7 +117,8 @@ TEST(ChannelProgram, RecordWritesH264WithFramesTiedToSimTime) {
 
 TEST(ChannelProgram, BadFlagsExitWithAUsageError) {
   int rc = 0;
-  const std::string out = testing::Run(testing::kChannelBin + " --camera bridge --scene x 2>&1", &rc);
+  const std::string out =
+      testing::Run(testing::kChannelBin + " --camera bridge --scene x 2>&1", &rc);
   EXPECT_EQ(rc, 2);
   EXPECT_NE(out.find("bridge"), std::string::npos) << out;
   testing::Run(testing::kChannelBin + " --size 0x3 --scene x 2>&1", &rc);

@@ -59,7 +59,7 @@ TEST(Scene, CorridorIsTheSeedCourse) {
   ASSERT_EQ(b.size(), 40u);
   EXPECT_EQ(b[0].side, BuoySide::kPort);
   EXPECT_EQ(b[20].side, BuoySide::kStarboard);
-  EXPECT_NEAR(b[0].position_m.x(), 0.0, 1e-9);   // port = west of a northbound corridor
+  EXPECT_NEAR(b[0].position_m.x(), 0.0, 1e-9);  // port = west of a northbound corridor
   EXPECT_NEAR(b[20].position_m.x(), 20.0, 1e-9);
   EXPECT_NEAR((b[1].position_m - b[0].position_m).norm(), 30.0, 1e-9);
   EXPECT_NEAR(b[19].position_m.y(), 50.0 + 19 * 30.0, 1e-9);

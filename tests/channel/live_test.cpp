@@ -77,21 +77,29 @@ TEST(ChannelLive, FollowsTheServerAndReconnectsAfterARestart) {
                 (dir / "channel.log").string());
 
   // Frames flow from the State stream.
-  ASSERT_TRUE(WaitStats(stats, [](const nlohmann::json& j) {
-    return j.value("connects", 0) == 1 && j.value("frames_rendered", 0) >= 3;
-  }, 20.0)) << "no frames; see " << dir;
+  ASSERT_TRUE(WaitStats(
+      stats,
+      [](const nlohmann::json& j) {
+        return j.value("connects", 0) == 1 && j.value("frames_rendered", 0) >= 3;
+      },
+      20.0))
+      << "no frames; see " << dir;
   const long before = ReadStats(stats).value("frames_rendered", 0L);
 
   // The server goes away: the channel notices and keeps trying.
   server->Stop();
-  ASSERT_TRUE(WaitStats(stats, [](const nlohmann::json& j) { return !j.value("connected", true); },
-                        10.0));
+  ASSERT_TRUE(WaitStats(
+      stats, [](const nlohmann::json& j) { return !j.value("connected", true); }, 10.0));
 
   // Back on the same port: the channel reconnects and renders again.
   server = StartServer(port, (dir / "server2.log").string());
-  ASSERT_TRUE(WaitStats(stats, [&](const nlohmann::json& j) {
-    return j.value("connects", 0) == 2 && j.value("frames_rendered", 0L) >= before + 3;
-  }, 20.0)) << "no reconnect; see " << dir;
+  ASSERT_TRUE(WaitStats(
+      stats,
+      [&](const nlohmann::json& j) {
+        return j.value("connects", 0) == 2 && j.value("frames_rendered", 0L) >= before + 3;
+      },
+      20.0))
+      << "no reconnect; see " << dir;
   EXPECT_EQ(channel.Stop(), 0);
 }
 

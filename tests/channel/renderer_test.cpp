@@ -118,7 +118,7 @@ TEST(Renderer, BowUpPitchLowersTheHorizon) {
 TEST(Renderer, BoatAheadAppearsWhereProjected) {
   Scene s;
   s.boats.push_back(LevelBoat(2, -3.1, 40.0, 90.0));  // hull x runs east, centred on x = 0
-  const CameraDef cam = SmallCamera(99);               // no boat 99: camera at the origin
+  const CameraDef cam = SmallCamera(99);              // no boat 99: camera at the origin
   Renderer r(cam.width_px, cam.height_px, testing::DefaultHull());
   cv::Mat with_boat, without;
   r.Render(s, cam, &with_boat);
@@ -135,7 +135,8 @@ TEST(Renderer, BoatAheadAppearsWhereProjected) {
   double x0 = 1e9, x1 = -1e9, ytop = 1e9;
   for (int i = 0; i < 8; ++i) {
     const Eigen::Vector3d lo = h.MinCorner(), hi = h.MaxCorner();
-    const Eigen::Vector3d c(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+    const Eigen::Vector3d c(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(),
+                            i & 4 ? hi.z() : lo.z());
     const auto px = Project(cam, pose, s.boats[0].position_m + rot * c);
     ASSERT_TRUE(px.has_value());
     x0 = std::min(x0, px->x());
