@@ -114,6 +114,25 @@ TEST(Renderer, BowUpPitchLowersTheHorizon) {
   EXPECT_NEAR(row, expected, 2.5);
 }
 
+// Heeling 5 deg to starboard (roll > 0) tilts the helm view with the boat:
+// the horizon rises on the right of the image, by tan 5 deg per column.
+TEST(Renderer, StarboardRollRaisesTheHorizonOnTheRight) {
+  Scene s;
+  BoatPose b;
+  b.id = 1;
+  b.position_m = {0, 0, -0.3};
+  b.orientation = HullOrientation(0.0, 5.0, 0.0);
+  s.boats.push_back(b);
+  const CameraDef cam = SmallCamera(1);
+  Renderer r(cam.width_px, cam.height_px, testing::DefaultHull());
+  cv::Mat sea, sky;
+  r.Render(s, cam, &sea);
+  r.set_draw_sea(false);
+  r.Render(s, cam, &sky);
+  const int left = FirstSeaRow(sea, sky, 40), right = FirstSeaRow(sea, sky, 280);
+  EXPECT_NEAR(left - right, 240.0 * std::tan(5.0 * std::numbers::pi / 180.0), 3.0);
+}
+
 // A boat 40 m ahead, broadside, covers the pixels its hull projects to.
 TEST(Renderer, BoatAheadAppearsWhereProjected) {
   Scene s;

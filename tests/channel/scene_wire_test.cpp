@@ -1,0 +1,78 @@
+// Scenes from the State stream: the sea regenerated from the wire parameters
+// (the server's own sea), poses and traffic carried over.
+
+#include "channel/scene_wire.h"
+
+#include <gtest/gtest.h>
+
+#include "wire/sea_convert.h"
+
+namespace cox::channel {
+namespace {
+
+wire::State StateWithSwell(double height_m) {
+  sea::SeaParams p;
+  p.swell.push_back({height_m, 7.0, 90.0, 0.4, 0.2});
+  wire::State st;
+  st.set_tick(5);
+  st.set_sim_time_s(12.25);
+  wire::ToWire(p, st.mutable_environment()->mutable_sea());
+  wire::BoatState* b = st.add_boats();
+  b->set_id(3);
+  b->mutable_position_m()->set_x(10);
+  b->mutable_position_m()->set_y(-4);
+  b->mutable_position_m()->set_z(-0.35);
+  const Eigen::Quaterniond q = HullOrientation(45, 3, -2);
+  b->mutable_orientation()->set_w(q.w());
+  b->mutable_orientation()->set_x(q.x());
+  b->mutable_orientation()->set_y(q.y());
+  b->mutable_orientation()->set_z(q.z());
+  wire::TrafficState* t = st.add_traffic();
+  t->set_id(9);
+  t->mutable_pose()->set_x_m(100);
+  t->mutable_pose()->set_heading_deg(270);
+  return st;
+}
+
+TEST(SceneWire, RegeneratesTheServersSeaAndRebuildsOnlyOnChange) {
+  SeaCache cache;
+  const wire::State st = StateWithSwell(1.2);
+  const Scene a = SceneFromState(st, &cache, {});
+  const Scene b = SceneFromState(st, &cache, {});
+  EXPECT_EQ(cache.rebuilds(), 1);
+  EXPECT_EQ(a.sea.get(), b.sea.get());
+  // The same surface the server computes from the same parameters.
+  const sea::Sea server(wire::FromWire(st.environment().sea()));
+  EXPECT_EQ(a.sea->Height(3, 4, 12.25), server.Height(3, 4, 12.25));
+  // New parameters: a new sea.
+  const Scene c = SceneFromState(StateWithSwell(2.0), &cache, {});
+  EXPECT_EQ(cache.rebuilds(), 2);
+  EXPECT_NE(c.sea->Height(3, 4, 12.25), a.sea->Height(3, 4, 12.25));
+}
+
+TEST(SceneWire, CarriesTimePosesTrafficAndBuoys) {
+  SeaCache cache;
+  const Scene s = SceneFromState(StateWithSwell(1.0), &cache, CorridorBuoys({}));
+  EXPECT_DOUBLE_EQ(s.sim_time_s, 12.25);
+  ASSERT_NE(s.FindBoat(3), nullptr);
+  EXPECT_EQ(s.FindBoat(3)->position_m, Eigen::Vector3d(10, -4, -0.35));
+  EXPECT_TRUE(s.FindBoat(3)->orientation.isApprox(HullOrientation(45, 3, -2), 1e-12));
+  ASSERT_EQ(s.traffic.size(), 1u);
+  EXPECT_EQ(s.traffic[0].length_m, 60.0);  // unset on the wire: the server's default
+  EXPECT_EQ(s.traffic[0].heading_deg, 270.0);
+  EXPECT_EQ(s.buoys.size(), 40u);
+}
+
+TEST(SceneWire, AnUnsetOrientationFallsBackToHeadingRollPitch) {
+  wire::State st;
+  wire::BoatState* b = st.add_boats();
+  b->set_id(1);
+  b->set_heading_deg(90);
+  SeaCache cache;
+  const Scene s = SceneFromState(st, &cache, {});
+  const Eigen::Vector3d bow = s.boats[0].orientation * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(bow.x(), 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace cox::channel
