@@ -58,9 +58,10 @@ wire::State BenchState(double t) {
 Renderer& RendererFor(int w, int h) {
   static std::map<std::pair<int, int>, std::unique_ptr<Renderer>> cache;
   auto& r = cache[{w, h}];
-  // The default boat's hull. Built from RibDef, not BoatConfig: this program
-  // also links coxswain_physics (C++17), and BoatConfig's inline constructor
-  // from there does not match this C++20 unit's destructor (see docs/channel.md).
+  // The default boat's hull, built from RibDef rather than BoatConfig: every
+  // bench_* also links coxswain_physics (built as C++17), and constructing a
+  // BoatConfig here crashed in its destructor (free(): invalid pointer), which
+  // looks like the C++17 and C++20 copies of its inline constructor disagreeing.
   if (!r) r = std::make_unique<Renderer>(w, h, hull::MakeRib(hull::RibDef{}));
   return *r;
 }
