@@ -224,15 +224,8 @@ BoatState BoatBody::State() const {
   b.engine_rpm = engine_.rpm();
   b.thrust_n = engine_.thrust_n;
   b.controls = controls_;
-  // Draft: deepest cube bottom below the local surface.
-  double draft = -1e9;
-  for (int i = 0; i < model_.cube_count; ++i) {
-    const Eigen::Vector3d p(model_.px[i], model_.py[i], model_.pz[i]);
-    const Eigen::Vector3d w = k.com_m + R * p;
-    const double h = patch_->Height(w.x(), w.y());
-    draft = std::max(draft, h - (w.z() - 0.5 * model_.cube_size_m));
-  }
-  b.draft_m = draft;
+  // Draft: deepest cube bottom below the local surface, from the last force evaluation.
+  b.draft_m = last_forces_.draft_m;
   b.air_force_n = last_forces_.air_drag_n;
   b.water_force_n = last_forces_.water_drag_n;
   b.shadowed_faces = last_forces_.shadowed_faces;

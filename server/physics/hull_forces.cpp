@@ -112,7 +112,7 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
   const Eigen::Vector3d r0 = fr.R.row(0), r1 = fr.R.row(1), r2 = fr.R.row(2);
 
   Eigen::Vector3d f_water(0, 0, 0), f_air(0, 0, 0), torque(0, 0, 0);
-  double buoy = 0.0;
+  double buoy = 0.0, deepest = -1e300;
   int wet = 0, shadowed = 0;
   for (int i = 0; i < m.cube_count; ++i) {
     const HotCube& hc = m.hot[i];
@@ -126,6 +126,7 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
     sea(wx, wy, &h, &vs_world, &decay_k);
     // Submerged fraction from the water line through the cube (eq. 2's V).
     const double f = Clamp01((h - wz) / s + 0.5);
+    deepest = std::max(deepest, h - wz);
     if (hc.exposed == 0) {
       // Interior cube: no face meets air or water, buoyancy only.
       if (f > 0.0) {
@@ -190,6 +191,7 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
   out->force_n = out->buoyancy_n + out->water_drag_n + out->air_drag_n + weight;
   out->torque_nm = fr.R * torque;
   out->submerged_volume_m3 = buoy / (m.hydro.water_density_kgpm3 * kGravity_mps2);
+  out->draft_m = deepest + 0.5 * s;
   out->wet_cubes = wet;
   out->shadowed_faces = shadowed;
 }

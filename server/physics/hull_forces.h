@@ -27,6 +27,7 @@ struct HullForces {
   Eigen::Vector3d water_drag_n{0, 0, 0};  ///< world
   Eigen::Vector3d air_drag_n{0, 0, 0};    ///< world
   double submerged_volume_m3{0};
+  double draft_m{0};              ///< deepest cube bottom below the local surface (< 0: airborne)
   int wet_cubes{0};
   int shadowed_faces{0};
 };
