@@ -62,6 +62,8 @@ if(TARGET test_channel)
   # The program tests run coxswain-channel; the live test also coxswain-server
   # (built by the full build; the test skips, saying so, where it is missing).
   add_dependencies(test_channel coxswain-channel)
+  # The video relay test subscribes to the channel's frames through the server.
+  target_link_libraries(test_channel PRIVATE coxswain_client_common)
 endif()
 if(TARGET bench_channel)
   target_link_libraries(bench_channel PRIVATE coxswain_channel coxswain_boat)

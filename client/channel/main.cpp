@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -25,6 +26,7 @@
 #include "channel/scene.h"
 #include "channel/scene_wire.h"
 #include "common/connection.h"
+#include "common/video_sender.h"
 
 namespace {
 
@@ -52,6 +54,8 @@ struct Options {
   std::vector<double> corridor{0.0, 40.0, 0.0};
   bool no_corridor{false};
   long max_frames{0};  // live: stop after this many rendered frames (tests)
+  std::string name;    // channel name on the server ("" = boat<id>-<camera>-<yaw>)
+  double send_fps{0.0};  // cap on frames sent to the server (0 = every rendered frame)
 };
 
 bool ParseSize(const std::string& s, int* w, int* h) {
@@ -156,15 +160,31 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
   co.software = "coxswain-channel 0.1.0";
   co.timeout_s = 2.0;
 
+  // The channel's name on the server: --name, or boat<id>-<camera>-<yaw>.
+  const std::string name =
+      !o.name.empty() ? o.name
+                      : "boat" + std::to_string(o.boat) + "-" + CameraModeName(cam.mode) + "-" +
+                            std::to_string(static_cast<long>(std::lround(cam.yaw_offset_deg)));
+  // Each JPEG goes to the server (never waiting: the sender replaces a waiting frame).
+  cox::client::VideoSender sender(o.send_fps);
   EncoderOptions eo;
   eo.record_path = o.record;
   eo.video_fps = o.video_fps;
   eo.jpeg_quality = o.jpeg_quality;
-  if (!o.jpeg_file.empty()) {
-    eo.on_jpeg = [path = o.jpeg_file](const std::vector<uint8_t>& j, const Frame&) {
-      WriteFileAtomic(path, j);
-    };
-  }
+  eo.on_jpeg = [path = o.jpeg_file, name, &cam, &sender, seq = uint64_t{0}](
+                   const std::vector<uint8_t>& j, const Frame& f) mutable {
+    if (!path.empty()) WriteFileAtomic(path, j);
+    cox::wire::ChannelFrame cf;
+    cf.set_channel(name);
+    cf.set_boat_id(cam.boat_id);
+    cf.set_camera(CameraModeName(cam.mode));
+    cf.set_sim_time_s(f.sim_time_s);
+    cf.set_width(static_cast<uint32_t>(cam.width_px));
+    cf.set_height(static_cast<uint32_t>(cam.height_px));
+    cf.set_jpeg(j.data(), j.size());
+    cf.set_sequence(++seq);
+    sender.Offer(std::move(cf));
+  };
   Encoder enc(eo, cam.width_px, cam.height_px);
   SeaCache seas;
   cv::Mat img;
@@ -195,8 +215,10 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
     }
     ++connects;
     backoff_s = 0.25;
-    spdlog::info("connected to {} as session {} (state {} Hz)", conn->welcome().server(),
-                 conn->welcome().session_id(), conn->welcome().state_rate_hz());
+    spdlog::info("connected to {} as session {} (state {} Hz); channel '{}'",
+                 conn->welcome().server(), conn->welcome().session_id(),
+                 conn->welcome().state_rate_hz(), name);
+    sender.Attach(conn.get());
     uint64_t last = 0;
     while (!g_stop && !conn->closed()) {
       auto st = conn->WaitState(last, 0.5);
@@ -219,6 +241,8 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
                       renderer.stats().draw_ms);
       }
     }
+    // Detach before the connection goes (waits for a send in flight).
+    sender.Attach(nullptr);
     if (!g_stop) spdlog::warn("server connection lost; reconnecting");
   }
   enc.Flush();
@@ -228,8 +252,10 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
   }
   const EncoderStats es = enc.stats();
   WriteStats(o.stats_file, StatsJson(es, renderer.stats(), rendered, connects, false, tick));
-  spdlog::info("stopped: {} frames rendered, {} encoded, {} dropped, {} video frames", rendered,
-               es.encoded, es.dropped, es.video_frames);
+  const cox::client::VideoSenderStats vs = sender.stats();
+  spdlog::info("stopped: {} frames rendered, {} encoded, {} dropped, {} video frames; sent {}, "
+               "replaced {}, capped {}",
+               rendered, es.encoded, es.dropped, es.video_frames, vs.sent, vs.replaced, vs.capped);
   return 0;
 }
 
@@ -255,6 +281,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--jpeg", o.jpeg_file, "keep the newest JPEG frame in this file");
   app.add_option("--jpeg-quality", o.jpeg_quality, "0..100")->capture_default_str();
+  app.add_option("--name", o.name,
+                 "channel name on the server (default boat<id>-<camera>-<yaw deg>)");
+  app.add_option("--send-fps", o.send_fps,
+                 "cap on JPEG frames sent to the server per second (0 = every rendered frame)")
+      ->capture_default_str();
   app.add_option("--stats", o.stats_file, "write counters (frames, drops, connects) as JSON");
   app.add_option("--corridor", o.corridor,
                  "buoy corridor entrance X Y (m) and heading (deg); seed 000 course")

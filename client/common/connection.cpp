@@ -29,7 +29,7 @@ std::chrono::steady_clock::time_point Deadline(double s) {
 }  // namespace
 
 Connection::Connection(const ConnectOptions& o, StateCallback on_state)
-    : socket_(ioc_), on_state_(std::move(on_state)) {
+    : socket_(ioc_), on_state_(std::move(on_state)), on_video_(o.on_video) {
   // Connect (blocking; loopback and LAN connects are fast).
   try {
     tcp::resolver resolver(ioc_);
@@ -182,6 +182,55 @@ std::optional<wire::Error> Connection::WaitError(double timeout_s) {
   return e;
 }
 
+bool Connection::SubscribeVideo(const std::string& channel, bool unsubscribe) {
+  wire::ClientMessage m;
+  m.mutable_subscribe_video()->set_channel(channel);
+  m.mutable_subscribe_video()->set_unsubscribe(unsubscribe);
+  return Send(m);
+}
+
+std::optional<wire::ChannelList> Connection::ListChannels(double timeout_s) {
+  uint64_t before = 0;
+  {
+    std::lock_guard lock(mu_);
+    before = lists_received_;
+  }
+  wire::ClientMessage m;
+  m.mutable_list_channels();
+  if (!Send(m)) return std::nullopt;
+  std::unique_lock lock(mu_);
+  if (!cv_.wait_until(lock, Deadline(timeout_s),
+                      [&] { return lists_received_ > before || closed_; }) ||
+      lists_received_ == before) {
+    return std::nullopt;
+  }
+  return channel_list_;
+}
+
+std::shared_ptr<const wire::ChannelFrame> Connection::LatestVideo(const std::string& channel) const {
+  std::lock_guard lock(mu_);
+  auto it = video_.find(channel);
+  return it == video_.end() ? nullptr : it->second;
+}
+
+std::shared_ptr<const wire::ChannelFrame> Connection::WaitVideo(const std::string& channel,
+                                                                uint64_t after_sequence,
+                                                                double timeout_s) {
+  std::unique_lock lock(mu_);
+  std::shared_ptr<const wire::ChannelFrame> got;
+  cv_.wait_until(lock, Deadline(timeout_s), [&] {
+    auto it = video_.find(channel);
+    if (it != video_.end() && it->second->sequence() > after_sequence) got = it->second;
+    return got != nullptr || closed_;
+  });
+  return got;
+}
+
+uint64_t Connection::video_frames_received() const {
+  std::lock_guard lock(mu_);
+  return video_received_;
+}
+
 bool Connection::closed() const {
   std::lock_guard lock(mu_);
   return closed_;
@@ -218,6 +267,7 @@ void Connection::ReadLoop() {
 
 void Connection::Dispatch(wire::ServerMessage& m, uint64_t received_ns) {
   if (m.has_state() && on_state_) on_state_(m.state(), received_ns);
+  if (m.has_channel_frame() && on_video_) on_video_(m.channel_frame());
   std::lock_guard lock(mu_);
   switch (m.body_case()) {
     case wire::ServerMessage::kWelcome:
@@ -230,6 +280,17 @@ void Connection::Dispatch(wire::ServerMessage& m, uint64_t received_ns) {
       break;
     case wire::ServerMessage::kState:
       latest_ = std::make_shared<const wire::State>(std::move(*m.mutable_state()));
+      break;
+    case wire::ServerMessage::kChannelFrame: {
+      // Only the newest per channel is kept.
+      auto f = std::make_shared<const wire::ChannelFrame>(std::move(*m.mutable_channel_frame()));
+      video_[f->channel()] = f;
+      ++video_received_;
+      break;
+    }
+    case wire::ServerMessage::kChannelList:
+      channel_list_ = m.channel_list();
+      ++lists_received_;
       break;
     case wire::ServerMessage::kEvent:
       // Bounded: a client that never takes events keeps the newest 1000.

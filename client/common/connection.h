@@ -26,6 +26,9 @@ namespace cox::client {
 /// Default TCP port of coxswain-server (docs/server.md).
 inline constexpr uint16_t kDefaultPort = 7700;
 
+/// Called on the reader thread for each relayed channel frame (subscribers).
+using VideoCallback = std::function<void(const wire::ChannelFrame&)>;
+
 struct ConnectOptions {
   std::string host{"127.0.0.1"};
   uint16_t port{kDefaultPort};
@@ -36,6 +39,7 @@ struct ConnectOptions {
   std::optional<std::string> boat_name;   ///< trainee claim by name
   std::string software{"coxswain-client"};
   double timeout_s{5.0};                  ///< connect + handshake
+  VideoCallback on_video;                 ///< subscriber: each ChannelFrame received
 };
 
 /// Connecting failed: the server refused (code set), or the network did.
@@ -88,6 +92,19 @@ class Connection {
   /// Waits for an Error (e.g. after a bad frame). nullopt on timeout.
   std::optional<wire::Error> WaitError(double timeout_s = 5.0);
 
+  /// Observer / instructor: asks for a channel's frames (or stops them).
+  bool SubscribeVideo(const std::string& channel, bool unsubscribe = false);
+  /// Asks for the live channels and waits for the answer. nullopt on timeout.
+  std::optional<wire::ChannelList> ListChannels(double timeout_s = 5.0);
+  /// Newest frame received of `channel` (nullptr before the first).
+  std::shared_ptr<const wire::ChannelFrame> LatestVideo(const std::string& channel) const;
+  /// Waits for a frame of `channel` with sequence > after. nullptr on timeout or close.
+  std::shared_ptr<const wire::ChannelFrame> WaitVideo(const std::string& channel,
+                                                      uint64_t after_sequence,
+                                                      double timeout_s = 5.0);
+  /// Channel frames received so far.
+  uint64_t video_frames_received() const;
+
   /// True once the server closed the connection (or it failed).
   bool closed() const;
   /// Waits for the server to close the connection.
@@ -113,6 +130,11 @@ class Connection {
   std::deque<wire::Event> events_;
   std::deque<wire::Error> errors_;
   std::map<uint64_t, wire::CommandResult> results_;
+  VideoCallback on_video_;
+  std::map<std::string, std::shared_ptr<const wire::ChannelFrame>> video_;
+  uint64_t video_received_{0};
+  uint64_t lists_received_{0};
+  std::optional<wire::ChannelList> channel_list_;
   uint64_t next_request_{1};
   std::thread reader_;
 };

@@ -45,8 +45,19 @@ void Hub::Join(uint64_t id, const std::shared_ptr<Session>& session) {
 }
 
 void Hub::Leave(uint64_t id) {
-  std::lock_guard lock(sessions_mu_);
-  sessions_.erase(id);
+  {
+    std::lock_guard lock(sessions_mu_);
+    sessions_.erase(id);
+  }
+  // Its subscriptions end; the channels it sent go off the list.
+  std::lock_guard lock(video_mu_);
+  for (auto it = subscribers_.begin(); it != subscribers_.end();) {
+    it->second.erase(id);
+    it = it->second.empty() ? subscribers_.erase(it) : std::next(it);
+  }
+  for (auto it = channels_.begin(); it != channels_.end();) {
+    it = it->second.session == id ? channels_.erase(it) : std::next(it);
+  }
 }
 
 size_t Hub::client_count() const {
@@ -221,6 +232,77 @@ void Hub::Broadcast(std::shared_ptr<const std::string> frame) {
     }
     for (auto& s : live) s->Deliver(frame);
   });
+}
+
+bool Hub::PublishVideo(uint64_t session, wire::ChannelFrame frame, std::string* why) {
+  const std::string name = frame.channel();
+  frame.set_server_stamp_ns(SteadyNowNs());
+  wire::ChannelInfo info;
+  info.set_channel(name);
+  info.set_boat_id(frame.boat_id());
+  info.set_camera(frame.camera());
+  info.set_width(frame.width());
+  info.set_height(frame.height());
+  info.set_last_sequence(frame.sequence());
+  info.set_session_id(session);
+  // Framed once; every subscriber shares the same bytes.
+  wire::ServerMessage m;
+  *m.mutable_channel_frame() = std::move(frame);
+  auto framed = std::make_shared<const std::string>(wire::EncodeMessage(m));
+  std::vector<uint64_t> to;
+  {
+    std::lock_guard lock(video_mu_);
+    auto [it, added] = channels_.try_emplace(name);
+    if (!added && it->second.session != session) {
+      *why = "channel '" + name + "' is already sent by session " +
+             std::to_string(it->second.session) + "; choose another --name";
+      return false;
+    }
+    if (added) spdlog::info("session {}: channel '{}' is live", session, name);
+    it->second.session = session;
+    it->second.info = std::move(info);
+    it->second.latest = framed;
+    if (auto s = subscribers_.find(name); s != subscribers_.end()) {
+      to.assign(s->second.begin(), s->second.end());
+    }
+  }
+  if (to.empty()) return true;
+  std::vector<std::shared_ptr<Session>> live;
+  {
+    std::lock_guard lock(sessions_mu_);
+    for (uint64_t id : to) {
+      if (auto it = sessions_.find(id); it != sessions_.end()) {
+        if (auto s = it->second.lock()) live.push_back(std::move(s));
+      }
+    }
+  }
+  for (auto& s : live) s->DeliverVideo(name, framed);
+  return true;
+}
+
+std::shared_ptr<const std::string> Hub::Subscribe(uint64_t session, const std::string& channel,
+                                                  bool unsubscribe) {
+  std::lock_guard lock(video_mu_);
+  if (unsubscribe) {
+    if (auto it = subscribers_.find(channel); it != subscribers_.end()) {
+      it->second.erase(session);
+      if (it->second.empty()) subscribers_.erase(it);
+    }
+    return nullptr;
+  }
+  subscribers_[channel].insert(session);
+  auto it = channels_.find(channel);
+  return it == channels_.end() ? nullptr : it->second.latest;
+}
+
+wire::ChannelList Hub::Channels(uint64_t session) const {
+  wire::ChannelList list;
+  std::lock_guard lock(video_mu_);
+  for (const auto& [name, c] : channels_) *list.add_channels() = c.info;
+  for (const auto& [name, subs] : subscribers_) {
+    if (subs.count(session)) list.add_subscribed(name);
+  }
+  return list;
 }
 
 void Hub::CloseAll() {

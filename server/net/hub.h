@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 
 #include "coxswain.pb.h"
@@ -78,6 +79,18 @@ class Hub {
   /// Closes every session (server shutdown).
   void CloseAll();
 
+  /// Channel session `session`: its newest frame (role already checked). Kept
+  /// as the channel's latest and handed to every subscriber, whose slot for
+  /// this channel it replaces. False (and `why`) if another session already
+  /// sends under this channel name.
+  bool PublishVideo(uint64_t session, wire::ChannelFrame frame, std::string* why);
+  /// Subscribes (or unsubscribes) `session` to a channel's frames; returns the
+  /// channel's latest framed ChannelFrame, if it has one, to send right away.
+  std::shared_ptr<const std::string> Subscribe(uint64_t session, const std::string& channel,
+                                               bool unsubscribe);
+  /// The live channels, and what `session` is subscribed to.
+  wire::ChannelList Channels(uint64_t session) const;
+
  private:
   Admission AdmitTrainee(const wire::Hello& hello, uint64_t session);
 
@@ -92,6 +105,17 @@ class Hub {
 
   mutable std::mutex latest_mu_;
   SnapshotPtr latest_;
+
+  /// A channel that has sent at least one frame, until its session leaves.
+  struct LiveChannel {
+    uint64_t session{0};                        ///< the channel's session
+    wire::ChannelInfo info;
+    std::shared_ptr<const std::string> latest;  ///< framed ServerMessage{channel_frame}
+  };
+  // Never held together with sessions_mu_ (taken one after the other).
+  mutable std::mutex video_mu_;
+  std::map<std::string, LiveChannel> channels_;               ///< by channel name
+  std::map<std::string, std::set<uint64_t>> subscribers_;     ///< channel name -> sessions
 };
 
 }  // namespace cox::net

@@ -23,8 +23,9 @@ Session::Session(asio::ip::tcp::socket socket, Hub& hub)
 }
 
 Session::~Session() {
-  spdlog::debug("session {} ({}) gone: {} states sent, {} stale replaced", id_, remote_,
-                states_sent_, states_replaced_);
+  spdlog::debug("session {} ({}) gone: {} states sent, {} stale replaced; {} video frames sent, "
+                "{} replaced",
+                id_, remote_, states_sent_, states_replaced_, video_sent_, video_replaced_);
 }
 
 void Session::Start() {
@@ -117,6 +118,15 @@ void Session::HandlePayload(const std::string& payload) {
     case wire::ClientMessage::kCommand:
       HandleCommand(m.command());
       break;
+    case wire::ClientMessage::kChannelFrame:
+      HandleChannelFrame(m.mutable_channel_frame());
+      break;
+    case wire::ClientMessage::kSubscribeVideo:
+      HandleSubscribe(m.subscribe_video());
+      break;
+    case wire::ClientMessage::kListChannels:
+      SendChannelList();
+      break;
     case wire::ClientMessage::kPing: {
       wire::ServerMessage pong;
       pong.mutable_pong()->set_client_stamp_ns(m.ping().client_stamp_ns());
@@ -188,6 +198,59 @@ void Session::HandleCommand(const wire::Command& command) {
   hub_.sink().PushCommand(id_, who_, command);
 }
 
+void Session::HandleChannelFrame(wire::ChannelFrame* frame) {
+  // Only a visual channel sends video; nothing is kept or relayed otherwise.
+  if (role_ != wire::ROLE_CHANNEL) {
+    spdlog::warn("session {} ({}): {} sent a channel frame; refused", id_, remote_, who_);
+    Send(wire::MakeError(wire::ERROR_UNAUTHORISED,
+                         std::string("channel frames need the channel role; a ") +
+                             wire::RoleName(role_) + " may not send them; nothing relayed"));
+    return;
+  }
+  // A name of 1..64 characters and a picture.
+  if (frame->channel().empty() || frame->channel().size() > 64 || frame->jpeg().empty()) {
+    Send(wire::MakeError(wire::ERROR_INVALID,
+                         "a channel frame needs a channel name (1..64 characters) and JPEG "
+                         "bytes; nothing relayed"));
+    return;
+  }
+  std::string why;
+  if (!hub_.PublishVideo(id_, std::move(*frame), &why)) {
+    Send(wire::MakeError(wire::ERROR_INVALID, why + "; nothing relayed"));
+  }
+}
+
+void Session::HandleSubscribe(const wire::SubscribeVideo& sub) {
+  // Those who watch: observers (the web console) and instructors.
+  if (role_ != wire::ROLE_OBSERVER && role_ != wire::ROLE_INSTRUCTOR) {
+    Send(wire::MakeError(wire::ERROR_UNAUTHORISED,
+                         std::string("video subscriptions are for observers and instructors; a ") +
+                             wire::RoleName(role_) + " may not subscribe; nothing changed"));
+    return;
+  }
+  if (sub.channel().empty() || sub.channel().size() > 64) {
+    Send(wire::MakeError(wire::ERROR_INVALID, "SubscribeVideo needs a channel name (1..64 "
+                                              "characters); nothing changed"));
+    return;
+  }
+  auto latest = hub_.Subscribe(id_, sub.channel(), sub.unsubscribe());
+  if (sub.unsubscribe()) pending_video_.erase(sub.channel());
+  spdlog::info("session {}: {} {} channel '{}'", id_, who_,
+               sub.unsubscribe() ? "unsubscribed from" : "subscribed to", sub.channel());
+  SendChannelList();
+  // The channel's newest frame right away, after the list.
+  if (latest) {
+    pending_video_[sub.channel()] = std::move(latest);
+    MaybeWrite();
+  }
+}
+
+void Session::SendChannelList() {
+  wire::ServerMessage m;
+  *m.mutable_channel_list() = hub_.Channels(id_);
+  Send(m);
+}
+
 // ---------------------------------------------------------------- writing
 
 void Session::DeliverState(std::shared_ptr<const std::string> frame) {
@@ -198,6 +261,18 @@ void Session::DeliverState(std::shared_ptr<const std::string> frame) {
     self->pending_state_ = std::move(f);
     self->MaybeWrite();
   });
+}
+
+void Session::DeliverVideo(const std::string& channel, std::shared_ptr<const std::string> frame) {
+  asio::post(socket_.get_executor(),
+             [self = shared_from_this(), channel, f = std::move(frame)]() mutable {
+               if (self->phase_ != Phase::kActive) return;
+               // Replace, never queue: one waiting frame per channel bounds memory.
+               auto& slot = self->pending_video_[channel];
+               if (slot) ++self->video_replaced_;
+               slot = std::move(f);
+               self->MaybeWrite();
+             });
 }
 
 void Session::Deliver(std::shared_ptr<const std::string> frame) {
@@ -234,6 +309,7 @@ void Session::SendAndClose(const wire::ServerMessage& m) {
   queue_.clear();
   queued_bytes_ = 0;
   pending_state_.reset();
+  pending_video_.clear();
   auto f = std::make_shared<const std::string>(wire::EncodeMessage(m));
   queued_bytes_ = f->size();
   queue_.push_back(std::move(f));
@@ -258,6 +334,14 @@ void Session::MaybeWrite() {
     in_flight_ = std::move(pending_state_);
     pending_state_.reset();
     ++states_sent_;
+  } else if (!pending_video_.empty() && phase_ == Phase::kActive) {
+    // Round-robin over the channels, so one busy channel cannot starve another.
+    auto it = pending_video_.upper_bound(last_video_);
+    if (it == pending_video_.end()) it = pending_video_.begin();
+    last_video_ = it->first;
+    in_flight_ = std::move(it->second);
+    pending_video_.erase(it);
+    ++video_sent_;
   } else {
     if (phase_ == Phase::kClosing) BeginLinger();
     return;
@@ -306,6 +390,7 @@ void Session::CloseNow() {
   socket_.close(ec);
   queue_.clear();
   pending_state_.reset();
+  pending_video_.clear();
   hub_.claims().SessionClosed(id_);
   hub_.Leave(id_);
 }

@@ -4,12 +4,14 @@
 /// own strand. Reliable messages (results, events, errors) are queued up to a
 /// byte cap; State frames are never queued: a newer one REPLACES the one
 /// waiting, so a client that stops reading costs one frame of memory and
-/// never stalls anyone. Handlers take error_code and never throw out.
+/// never stalls anyone. Video frames likewise: one waiting per subscribed
+/// channel. Handlers take error_code and never throw out.
 
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <array>
 #include <deque>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -29,6 +31,9 @@ class Session : public std::enable_shared_from_this<Session> {
   void Start();
   /// Any thread: the newest state frame (replaces a waiting one).
   void DeliverState(std::shared_ptr<const std::string> frame);
+  /// Any thread: the newest video frame of `channel` (replaces the one of
+  /// that channel waiting; frames are never queued).
+  void DeliverVideo(const std::string& channel, std::shared_ptr<const std::string> frame);
   /// Any thread: a reliable frame (queued in order).
   void Deliver(std::shared_ptr<const std::string> frame);
   /// Any thread: close now (server shutdown).
@@ -45,6 +50,9 @@ class Session : public std::enable_shared_from_this<Session> {
   void HandleHello(const wire::Hello& hello);
   void HandleControls(const wire::Controls& controls);
   void HandleCommand(const wire::Command& command);
+  void HandleChannelFrame(wire::ChannelFrame* frame);
+  void HandleSubscribe(const wire::SubscribeVideo& sub);
+  void SendChannelList();
 
   void Enqueue(std::shared_ptr<const std::string> frame);
   void Send(const wire::ServerMessage& m);
@@ -76,12 +84,17 @@ class Session : public std::enable_shared_from_this<Session> {
   std::shared_ptr<const std::string> pending_state_;
   std::shared_ptr<const std::string> in_flight_;
   bool writing_{false};
+  // One waiting video frame per subscribed channel, replaced by a newer one;
+  // sent round-robin after the State.
+  std::map<std::string, std::shared_ptr<const std::string>> pending_video_;
+  std::string last_video_;
 
   // Who this is once admitted.
   wire::Role role_{wire::ROLE_UNSPECIFIED};
   uint32_t boat_{0};
   std::string who_;
   uint64_t states_sent_{0}, states_replaced_{0};
+  uint64_t video_sent_{0}, video_replaced_{0};
 };
 
 }  // namespace cox::net

@@ -1,0 +1,109 @@
+// The real coxswain-channel streaming JPEG frames through the real
+// coxswain-server to an observer over loopback: the frames decode, have the
+// channel's size, and arrive in increasing sequence.
+
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <opencv2/imgcodecs.hpp>
+#include <thread>
+#include <vector>
+
+#include "channel_process.h"
+#include "channel_test_util.h"
+#include "common/connection.h"
+
+namespace cox::channel {
+namespace {
+
+using testing::Child;
+using testing::TempDir;
+
+// A loopback port nobody listens on right now.
+int FreeVideoPort() {
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t n = sizeof a;
+  getsockname(s, reinterpret_cast<sockaddr*>(&a), &n);
+  close(s);
+  return ntohs(a.sin_port);
+}
+
+// Connects as an observer, retrying while the server starts.
+std::unique_ptr<client::Connection> ConnectObserver(client::ConnectOptions o) {
+  for (int i = 0; i < 100; ++i) {
+    try {
+      return std::make_unique<client::Connection>(o);
+    } catch (const client::ConnectError&) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
+  return nullptr;
+}
+
+TEST(ChannelVideo, ObserverReceivesTheChannelsJpegFramesThroughTheServer) {
+  if (access(testing::kServerBin.c_str(), X_OK) != 0) {
+    GTEST_SKIP() << testing::kServerBin << " not built (build the coxswain-server target)";
+  }
+  const int port = FreeVideoPort();
+  const auto dir = TempDir();
+  Child server({testing::kServerBin, "--listen", "127.0.0.1", "--port", std::to_string(port),
+                "--log-level", "warn"},
+               (dir / "server.log").string());
+  client::ConnectOptions o;
+  o.port = static_cast<uint16_t>(port);
+  o.role = wire::ROLE_OBSERVER;
+  o.identity = "web";
+  std::mutex mu;
+  std::vector<uint64_t> seqs;
+  o.on_video = [&](const wire::ChannelFrame& f) {
+    std::lock_guard lock(mu);
+    seqs.push_back(f.sequence());
+  };
+  auto watcher = ConnectObserver(o);
+  ASSERT_TRUE(watcher) << "server did not start on port " << port;
+  ASSERT_TRUE(watcher->SubscribeVideo("bow"));
+
+  Child channel({testing::kChannelBin, "--server", "127.0.0.1:" + std::to_string(port), "--size",
+                 "160x128", "--name", "bow", "--send-fps", "30", "--no-corridor"},
+                (dir / "channel.log").string());
+
+  // Frames arrive, decode, and have the channel's size.
+  auto first = watcher->WaitVideo("bow", 0, 20.0);
+  ASSERT_TRUE(first) << "no frame from the channel; see " << dir;
+  auto last = watcher->WaitVideo("bow", first->sequence() + 5, 10.0);
+  ASSERT_TRUE(last);
+  EXPECT_EQ(last->width(), 160u);
+  EXPECT_EQ(last->height(), 128u);
+  EXPECT_EQ(last->camera(), "helm");
+  EXPECT_EQ(last->boat_id(), 1u);
+  const std::vector<uint8_t> bytes(last->jpeg().begin(), last->jpeg().end());
+  const cv::Mat img = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(img.cols, 160);
+  EXPECT_EQ(img.rows, 128);
+  EXPECT_GE(last->sim_time_s(), first->sim_time_s());
+
+  // The list names it as live.
+  auto list = watcher->ListChannels();
+  ASSERT_TRUE(list);
+  ASSERT_EQ(list->channels_size(), 1);
+  EXPECT_EQ(list->channels(0).channel(), "bow");
+  {
+    std::lock_guard lock(mu);
+    for (size_t i = 1; i < seqs.size(); ++i) EXPECT_GT(seqs[i], seqs[i - 1]);
+  }
+  EXPECT_EQ(channel.Stop(), 0);
+}
+
+}  // namespace
+}  // namespace cox::channel
