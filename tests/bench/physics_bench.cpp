@@ -153,7 +153,7 @@ void BM_WorldStep(benchmark::State& st) {
     BoatDef d;
     d.config.hull.cube_size_m = 0.122;
     d.spawn = {15.0 * (i % 8), -15.0 * (i / 8), 90.0};
-    d.controls = {0.6, Gear::kForward, 5.0};
+    d.controls = {0.8, Gear::kForward, 5.0};  // planing, ~25 kn: the usual training case
     const BoatId id = w.AddBoat(d);
     (void)id;
     cubes += BuildBoatModel(d.config).cube_count;
