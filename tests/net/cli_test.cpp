@@ -11,23 +11,6 @@
 namespace cox::testing {
 namespace {
 
-struct RunResult {
-  int status{-1};
-  std::string out;
-};
-
-/// Runs a shell command, capturing stdout; returns the exit status.
-RunResult Shell(const std::string& cmd) {
-  RunResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
 
 class Cli : public ServerTest {
  protected:

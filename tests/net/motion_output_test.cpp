@@ -89,41 +89,13 @@ std::string Write(const std::filesystem::path& p, const std::string& text) {
   return p.string();
 }
 
-struct RunResult {
-  int status{-1};
-  std::string out;
-};
-
-RunResult Shell(const std::string& cmd) {
-  RunResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
 
 class Platform : public ServerTest {
  protected:
   /// The server of ServerTest::StartServer, plus a motion config file.
   void StartWithMotion(const std::string& motion_file, double time_scale = 4.0) {
     const nlohmann::json j = {{"motion", motion_file}};
-    app::ServerConfig c = app::ParseServerConfig(j, "test");
-    c.listen_address = "127.0.0.1";
-    c.port = 0;
-    c.physics_rate_hz = 120;
-    c.state_rate_hz = 60;
-    c.time_scale = time_scale;
-    c.instructor_token = kToken;
-    c.max_frame_bytes = 64 * 1024;
-    c.log_level = "warn";
-    spdlog::set_level(spdlog::level::warn);
-    server_ = std::make_unique<app::Server>(c);
-    server_->Start();
-    instructor_ = Connect(wire::ROLE_INSTRUCTOR, "ines");
+    StartServer(app::ParseServerConfig(j, "test"), time_scale);
   }
 };
 

@@ -5,7 +5,11 @@
 #include <gtest/gtest.h>
 #include <spdlog/spdlog.h>
 
+#include <sys/wait.h>
+
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <memory>
 #include <string>
@@ -14,6 +18,24 @@
 #include "common/connection.h"
 
 namespace cox::testing {
+
+struct RunResult {
+  int status{-1};
+  std::string out;
+};
+
+/// Runs a shell command, capturing stdout; returns the exit status.
+inline RunResult Shell(const std::string& cmd) {
+  RunResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
 
 inline constexpr const char* kToken = "test-token";
 
@@ -41,8 +63,9 @@ class ServerTest : public ::testing::Test {
  protected:
   /// Starts the server: 120 Hz physics (the envelopes hold there too) at a
   /// fast-forward time scale to keep the tests short.
-  void StartServer(double time_scale = 4.0) {
-    app::ServerConfig c;
+  void StartServer(double time_scale = 4.0) { StartServer(app::ServerConfig{}, time_scale); }
+  /// The same with `c`'s other fields (e.g. a motion config) kept.
+  void StartServer(app::ServerConfig c, double time_scale) {
     c.listen_address = "127.0.0.1";
     c.port = 0;
     c.physics_rate_hz = 120;
