@@ -16,9 +16,14 @@ PACKAGES=(
   libassimp-dev
   # rendering, encoding, plots, video checks
   libosmesa6-dev libopencv-dev ffmpeg
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks; headless Chromium for the web console's browser tests
+  libgtest-dev libgmock-dev libbenchmark-dev chromium
 )
+# The web console (web/) builds with Node.js and npm; Debian's packages unless
+# the machine already has a Node.js (with its own npm).
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  PACKAGES+=(nodejs npm)
+fi
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi

@@ -1,0 +1,170 @@
+// The coxswain instructor console: log in (the instructor token, or watch
+// as an observer), then the live map, boats and plots, environment and
+// session controls, platform, channel video and the event log, all fed by
+// one WebSocket to the server that served this page.
+import "uplot/dist/uPlot.min.css";
+import "./style.css";
+import { Role } from "./gen/coxswain_pb.ts";
+import { Store } from "./model/store.ts";
+import { Connection, type LinkStatus } from "./net/connection.ts";
+import { BoatsPanel } from "./ui/boats.ts";
+import { el } from "./ui/dom.ts";
+import { EnvironmentPanel } from "./ui/environment.ts";
+import { EventsPanel } from "./ui/events.ts";
+import { Feedback, refusalText } from "./ui/feedback.ts";
+import { clock, fmt } from "./ui/format.ts";
+import { MapView } from "./ui/map.ts";
+import { PlatformPanel } from "./ui/platform.ts";
+import { SessionPanel } from "./ui/session.ts";
+import { VideoPanel } from "./ui/video.ts";
+
+const store = new Store();
+const fb = new Feedback(store);
+let conn: Connection | null = null;
+const getConn = () => conn;
+
+// ---------------------------------------------------------------- layout
+const status = el("span", { class: "link", "data-testid": "link-status" }, "not connected");
+const roleBadge = el("span", { class: "role", "data-testid": "role" }, "");
+const simClock = el("span", { class: "simclock", "data-testid": "sim-clock" }, "");
+const health = el("span", { class: "health", "data-testid": "loop-health" }, "");
+const logout = el("button", { "data-testid": "logout", title: "Leave and log in again" }, "Log out") as HTMLButtonElement;
+const header = el("header", {}, el("h1", {}, "coxswain"), el("span", { class: "sub" }, "instructor console"),
+  roleBadge, status, simClock, health, logout);
+
+const map = new MapView(store);
+const boats = new BoatsPanel(store, getConn, fb);
+const env = new EnvironmentPanel(getConn, fb);
+const session = new SessionPanel(getConn, fb);
+const platform = new PlatformPanel();
+const video = new VideoPanel(getConn);
+const events = new EventsPanel(store);
+const observerNote = el("div", { class: "observer-note", "data-testid": "observer-note", hidden: true },
+  "Observer: you can watch everything; log in with the instructor token to change anything.");
+
+const select = (id: number) => {
+  map.selected = id;
+  boats.select(id);
+  platform.update(store.boat(id));
+};
+map.onSelect = select;
+boats.onSelect = select;
+boats.onFollow = (id) => map.setFollow(id);
+
+const app = el("div", { class: "app", hidden: true, "data-testid": "console" },
+  header,
+  el("main", {},
+    el("div", { class: "col left" }, observerNote, env.root, session.root),
+    el("div", { class: "col centre" }, map.root, boats.root),
+    el("div", { class: "col right" }, platform.root, video.root, events.root)));
+document.body.append(app);
+
+// ---------------------------------------------------------------- login
+const params = new URLSearchParams(location.search);
+const tokenIn = el("input", { type: "password", id: "token", placeholder: "instructor token", autocomplete: "current-password", "data-testid": "login-token" }) as HTMLInputElement;
+const nameIn = el("input", { type: "text", id: "who", value: sessionStorage.getItem("cox.who") ?? "instructor", "data-testid": "login-name" }) as HTMLInputElement;
+const loginMsg = el("p", { class: "login-msg", "data-testid": "login-message" });
+const asInstructor = el("button", { type: "submit", "data-testid": "login-instructor" }, "Log in as instructor") as HTMLButtonElement;
+const asObserver = el("button", { type: "button", "data-testid": "login-observer" }, "Watch as observer") as HTMLButtonElement;
+const loginForm = el("form", { class: "login", "data-testid": "login" },
+  el("h1", {}, "coxswain"), el("p", {}, "Instructor console"),
+  el("label", {}, "Your name", nameIn), el("label", {}, "Token", tokenIn),
+  el("div", { class: "actions" }, asInstructor, asObserver), loginMsg) as HTMLFormElement;
+document.body.append(loginForm);
+
+function wsUrl(): string {
+  const explicit = params.get("ws");
+  if (explicit) return explicit;
+  const proto = location.protocol === "https:" ? "wss:" : "ws:";
+  return `${proto}//${location.host}/ws`;
+}
+
+function setEnabled(on: boolean): void {
+  env.setEnabled(on);
+  session.setEnabled(on);
+  boats.setEnabled(on);
+  observerNote.hidden = on;
+}
+
+function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
+  const identity = nameIn.value.trim() || "console";
+  sessionStorage.setItem("cox.who", identity);
+  if (role === Role.INSTRUCTOR) sessionStorage.setItem("cox.token", tokenIn.value);
+  sessionStorage.setItem("cox.role", role === Role.INSTRUCTOR ? "instructor" : "observer");
+  conn?.stop();
+  store.resetHistory();
+  conn = new Connection(wsUrl(), { role, token: tokenIn.value, identity }, {
+    status: (s: LinkStatus, detail: string) => {
+      status.className = `link ${s}`;
+      status.textContent = { connecting: "connecting…", open: "live", reconnecting: "reconnecting…", refused: "refused", stopped: "logged out" }[s];
+      status.title = detail;
+      if (s === "reconnecting") status.textContent = `reconnecting… (${detail})`;
+    },
+    welcome: (w) => {
+      loginForm.hidden = true;
+      app.hidden = false;
+      const instructor = w.role === Role.INSTRUCTOR;
+      roleBadge.textContent = instructor ? `instructor ${identity}` : "observer";
+      roleBadge.className = `role ${instructor ? "instructor" : "observer"}`;
+      setEnabled(instructor);
+      video.resubscribe();
+      store.log({ simTime: store.state?.simTimeS ?? 0, who: w.server, what: "connected", oldValue: "",
+                  newValue: `${instructor ? "instructor" : "observer"} session ${w.sessionId}`, kind: "info" });
+    },
+    refused: (r) => {
+      loginMsg.textContent = `The server refused: ${r.reason}`;
+      loginForm.hidden = false;
+      app.hidden = true;
+      sessionStorage.removeItem("cox.role");
+    },
+    state: (s) => store.onState(s),
+    event: (e) => store.onEvent(e),
+    channelList: (l) => { store.channels = l; video.onList(l); },
+    channelFrame: (f) => video.onFrame(f),
+    error: (code, reason) => {
+      fb.toast(`server: ${refusalText({ code, reason })}`, "refused");
+      store.log({ simTime: store.state?.simTimeS ?? 0, who: "server", what: "error", oldValue: "", newValue: reason, kind: "error" });
+    },
+  });
+  conn.start();
+  // For tests and operators at the browser's devtools: the live objects.
+  (window as unknown as { coxswain: unknown }).coxswain = { store, connection: conn };
+}
+
+loginForm.onsubmit = (e) => { e.preventDefault(); login(Role.INSTRUCTOR); };
+asObserver.onclick = () => login(Role.OBSERVER);
+logout.onclick = () => {
+  conn?.stop();
+  conn = null;
+  sessionStorage.removeItem("cox.role");
+  app.hidden = true;
+  loginForm.hidden = false;
+  loginMsg.textContent = "Logged out.";
+};
+
+// Views redraw from the store at 10 Hz (the map itself at the display rate).
+let lastUi = 0;
+store.subscribe(() => {
+  const now = performance.now();
+  if (now - lastUi < 100) return;
+  lastUi = now;
+  const s = store.state!;
+  simClock.textContent = `sim ${clock(s.simTimeS)}${s.environment?.paused ? " (paused)" : ""} · ${fmt(s.environment?.timeScale, 2)}×`;
+  const l = s.loop;
+  health.textContent = l ? `step ${fmt(l.stepCostUs, 0)} µs · jitter p99 ${fmt(l.tickJitterP99Us, 0)} µs · ${l.clients} clients` : "";
+  if (s.environment) env.update(s.environment);
+  boats.update(s.boats);
+  if (!store.boat(map.selected) && s.boats.length) select(s.boats[0].id);
+  platform.update(store.boat(map.selected));
+  session.update(s, conn?.role === Role.INSTRUCTOR);
+});
+
+// Reload keeps the login of this tab (sessionStorage), ?observer watches at once.
+if (params.has("observer")) {
+  login(Role.OBSERVER);
+} else if (sessionStorage.getItem("cox.role") === "instructor") {
+  tokenIn.value = sessionStorage.getItem("cox.token") ?? "";
+  login(Role.INSTRUCTOR);
+} else if (sessionStorage.getItem("cox.role") === "observer") {
+  login(Role.OBSERVER);
+}

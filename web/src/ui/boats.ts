@@ -1,0 +1,169 @@
+// Boats: a table of every boat's telemetry (speed in knots, heading, rpm,
+// throttle, gear, helm, trainee), the selected boat's plots over the recent
+// minutes, and the selected boat's actions (follow, reset, remove).
+import uPlot from "uplot";
+import { Gear, type BoatState } from "../gen/coxswain_pb.ts";
+import type { Connection } from "../net/connection.ts";
+import type { Store } from "../model/store.ts";
+import { kTelemetryMinutes } from "../model/store.ts";
+import { button, el, panel } from "./dom.ts";
+import type { Feedback } from "./feedback.ts";
+import { bearing, boatColour, fmt } from "./format.ts";
+
+const kGear: Record<number, string> = { [Gear.NEUTRAL]: "N", [Gear.FORWARD]: "F", [Gear.REVERSE]: "R" };
+
+interface PlotDef {
+  title: string;
+  series: { label: string; key: "speedKn" | "rpm" | "throttlePct" | "helmDeg" | "headingDeg" | "rollDeg" | "pitchDeg"; colour: string }[];
+}
+
+const kPlots: PlotDef[] = [
+  { title: "Speed [kn]", series: [{ label: "speed kn", key: "speedKn", colour: "#4cc9f0" }] },
+  { title: "Engine [rpm]", series: [{ label: "rpm", key: "rpm", colour: "#f77f00" }] },
+  { title: "Throttle [%] and helm [°]", series: [
+    { label: "throttle %", key: "throttlePct", colour: "#90be6d" },
+    { label: "helm °", key: "helmDeg", colour: "#f94144" }] },
+  { title: "Heading [°]", series: [{ label: "heading °", key: "headingDeg", colour: "#f9c74f" }] },
+  { title: "Roll and pitch [°]", series: [
+    { label: "roll °", key: "rollDeg", colour: "#b5179e" },
+    { label: "pitch °", key: "pitchDeg", colour: "#43aa8b" }] },
+];
+
+export class BoatsPanel {
+  readonly root: HTMLElement;
+  private table: HTMLTableSectionElement;
+  private detail: HTMLElement;
+  private title: HTMLElement;
+  private actions: HTMLElement;
+  private plots: uPlot[] = [];
+  private plotBox: HTMLElement;
+  private windowSel: HTMLSelectElement;
+  private rows = new Map<number, HTMLTableRowElement>();
+  private lastPlotMs = 0;
+  selected = 0;
+  onSelect: (id: number) => void = () => {};
+  onFollow: (id: number) => void = () => {};
+
+  constructor(private readonly store: Store, private readonly conn: () => Connection | null, private readonly fb: Feedback) {
+    const [p, body] = panel("Boats", "boats");
+    this.root = p;
+    this.table = el("tbody") as HTMLTableSectionElement;
+    const head = el("thead", {}, el("tr", {}, ...["", "Boat", "Trainee", "kn", "Hdg", "rpm", "Thr", "Gear", "Helm"].map((h) => el("th", {}, h))));
+    body.append(el("table", { class: "boats", "data-testid": "boats-table" }, head, this.table));
+    this.title = el("h3", { "data-testid": "boat-detail-title" }, "Select a boat");
+    this.windowSel = el("select", { title: "How much history the plots show" },
+      ...[1, 2, 5, 10].map((m) => el("option", { value: String(m), selected: m === 5 }, `${m} min`))) as HTMLSelectElement;
+    this.windowSel.onchange = () => this.redrawPlots(true);
+    const status = el("span", { class: "status" });
+    this.actions = el("div", { class: "actions boat-actions" },
+      button("Follow on map", "Keep this boat centred on the map", "boat-follow", () => this.onFollow(this.selected)),
+      button("Reset to spawn", "Put the boat back at its spawn pose, at rest", "boat-reset", () => {
+        const c = this.conn();
+        if (c && this.selected) void this.fb.run(c, "boat reset", status, (cc) => cc.command({ case: "resetBoat", value: { boatId: this.selected } }));
+      }),
+      button("Remove", "Take the boat out of the exercise", "boat-remove", () => {
+        const c = this.conn();
+        const b = this.store.boat(this.selected);
+        if (!c || !b || !window.confirm(`Remove boat ${b.name} from the exercise?`)) return;
+        void this.fb.run(c, "remove boat", status, (cc) => cc.command({ case: "removeBoat", value: { boatId: this.selected } }));
+      }),
+      status);
+    this.plotBox = el("div", { class: "plots", "data-testid": "boat-plots" });
+    this.detail = el("div", { class: "boat-detail" }, el("div", { class: "detail-head" }, this.title,
+      el("label", {}, "Plots ", this.windowSel)), this.actions, this.plotBox);
+    body.append(this.detail);
+  }
+
+  setEnabled(on: boolean): void {
+    for (const b of this.actions.querySelectorAll("button")) {
+      if (b.dataset.testid !== "boat-follow") (b as HTMLButtonElement).disabled = !on;
+    }
+  }
+
+  select(id: number): void {
+    this.selected = id;
+    this.redrawPlots(true);
+  }
+
+  update(boats: BoatState[]): void {
+    const seen = new Set<number>();
+    for (const b of boats) {
+      seen.add(b.id);
+      let tr = this.rows.get(b.id);
+      if (!tr) {
+        tr = el("tr", { "data-boat-id": b.id }) as HTMLTableRowElement;
+        tr.onclick = () => this.onSelect(b.id);
+        this.rows.set(b.id, tr);
+        this.table.append(tr);
+      }
+      const cells = [
+        el("span", { class: "swatch", style: `background:${boatColour(b.id, 1)}` }),
+        b.name, b.owner || "—", fmt(b.speedKn, 1), bearing(b.headingDeg), fmt(b.engineRpm, 0),
+        `${fmt(b.throttle * 100, 0)}%`, kGear[b.gear] ?? "?", `${fmt(b.helmDeg, 0)}°`,
+      ];
+      if (tr.childElementCount !== cells.length) tr.replaceChildren(...cells.map(() => el("td")));
+      cells.forEach((c, i) => {
+        const td = tr!.children[i] as HTMLElement;
+        if (typeof c === "string") {
+          if (td.textContent !== c) td.textContent = c;
+        } else if (!td.firstChild) {
+          td.append(c);
+        }
+      });
+      tr.classList.toggle("selected", b.id === this.selected);
+    }
+    for (const [id, tr] of this.rows) {
+      if (!seen.has(id)) { tr.remove(); this.rows.delete(id); }
+    }
+    const sel = boats.find((b) => b.id === this.selected);
+    this.title.textContent = sel ? `${sel.name} — ${sel.owner ? `driven by ${sel.owner}` : "no trainee"}` +
+      (sel.resets ? ` · ${sel.resets} numerical resets` : "") : "Select a boat";
+    if (performance.now() - this.lastPlotMs > 500) this.redrawPlots(false);
+  }
+
+  private redrawPlots(rebuild: boolean): void {
+    this.lastPlotMs = performance.now();
+    const tel = this.store.telemetry.get(this.selected);
+    if (!tel) {
+      for (const p of this.plots) p.destroy();
+      this.plots = [];
+      this.plotBox.replaceChildren(el("p", { class: "hint" }, "Click a boat on the map or in the table."));
+      return;
+    }
+    const minutes = Math.min(kTelemetryMinutes, Number(this.windowSel.value));
+    const tEnd = tel.t.length ? tel.t[tel.t.length - 1] : 0;
+    let i0 = 0;
+    while (i0 < tel.t.length && tel.t[i0] < tEnd - minutes * 60) i0++;
+    const t = tel.t.slice(i0);
+    const width = Math.max(260, this.plotBox.clientWidth - 8);
+    if (rebuild || this.plots.length !== kPlots.length || this.plotBox.dataset.width !== String(width)) {
+      for (const p of this.plots) p.destroy();
+      this.plots = [];
+      this.plotBox.replaceChildren();
+      this.plotBox.dataset.width = String(width);
+      for (const def of kPlots) {
+        const opts: uPlot.Options = {
+          title: def.title,
+          width,
+          height: 120,
+          legend: { show: true },
+          cursor: { drag: { x: false, y: false } },
+          scales: { x: { time: false } },
+          axes: [
+            { stroke: "#9fb3c8", grid: { stroke: "rgba(255,255,255,0.06)" }, label: "sim time [s]", labelSize: 14, size: 30 },
+            { stroke: "#9fb3c8", grid: { stroke: "rgba(255,255,255,0.06)" }, size: 44 },
+          ],
+          series: [{ label: "t" }, ...def.series.map((s) => ({ label: s.label, stroke: s.colour, width: 1.5 }))],
+        };
+        const data: uPlot.AlignedData = [t, ...def.series.map((s) => tel[s.key].slice(i0))];
+        const div = el("div", { class: "plot" });
+        this.plotBox.append(div);
+        this.plots.push(new uPlot(opts, data, div));
+      }
+      return;
+    }
+    kPlots.forEach((def, k) => {
+      this.plots[k].setData([t, ...def.series.map((s) => tel[s.key].slice(i0))]);
+    });
+  }
+}

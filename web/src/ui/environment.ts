@@ -1,0 +1,297 @@
+// The environment panel: wind, waves (explicit swell trains and/or a
+// spectral sea state with a preview of its spectrum), wind shadowing and
+// current, each applied live with one command. Speeds are shown in knots as
+// instructors think of them; the wire carries m/s.
+import { Spectrum, type Environment, type SeaState } from "../gen/coxswain_pb.ts";
+import type { Connection } from "../net/connection.ts";
+import { el, num, numberInput, panel } from "./dom.ts";
+import type { Feedback } from "./feedback.ts";
+import { fmt, kMpsToKn } from "./format.ts";
+import { Section } from "./section.ts";
+
+/// WMO sea-state code 3700: the band of significant wave height per code,
+/// shown as the option text and used for the spectrum preview (the server
+/// uses its own table, shared/sea/sea_params.cpp).
+const kWmo: [string, number, number][] = [
+  ["calm (glassy)", 0, 0], ["calm (rippled)", 0, 0.1], ["smooth", 0.1, 0.5], ["slight", 0.5, 1.25],
+  ["moderate", 1.25, 2.5], ["rough", 2.5, 4], ["very rough", 4, 6], ["high", 6, 9], ["very high", 9, 14],
+  ["phenomenal", 14, 14],
+];
+
+interface SwellRow {
+  row: HTMLElement;
+  height: HTMLInputElement;
+  period: HTMLInputElement;
+  from: HTMLInputElement;
+  steep: HTMLInputElement;
+}
+
+export class EnvironmentPanel {
+  readonly root: HTMLElement;
+  private sections: Section[] = [];
+  private wind!: { speed: HTMLInputElement; from: HTMLInputElement; gust: HTMLInputElement; period: HTMLInputElement; sec: Section };
+  private shadow!: { enabled: HTMLInputElement; reach: HTMLInputElement; sec: Section };
+  private current!: { speed: HTMLInputElement; toward: HTMLInputElement; sec: Section };
+  private sea!: {
+    spectral: HTMLInputElement; wmo: HTMLSelectElement; hs: HTMLInputElement; tp: HTMLInputElement;
+    spectrum: HTMLSelectElement; gamma: HTMLInputElement; from: HTMLInputElement; spread: HTMLInputElement;
+    comps: HTMLInputElement; rows: SwellRow[]; rowsBox: HTMLElement; plot: HTMLCanvasElement; sec: Section;
+  };
+
+  constructor(private readonly conn: () => Connection | null, private readonly fb: Feedback) {
+    const [p, body] = panel("Environment", "environment");
+    this.root = p;
+    body.append(this.buildWind().root, this.buildSea().root, this.buildShadow().root, this.buildCurrent().root);
+  }
+
+  setEnabled(on: boolean): void {
+    for (const s of this.sections) s.setEnabled(on);
+  }
+
+  private async send(what: string, sec: Section, cmd: Parameters<Connection["command"]>[0]): Promise<void> {
+    const c = this.conn();
+    if (!c) return;
+    const o = await this.fb.run(c, what, sec.status, (cc) => cc.command(cmd));
+    sec.applied(o.ok);
+  }
+
+  private buildWind(): Section {
+    const speed = numberInput("wind-speed", "Speed", 0, { min: 0, max: 116, step: 1, unit: "kn", title: "Mean wind speed, 0..116 kn (60 m/s)" });
+    const from = numberInput("wind-from", "From", 0, { min: 0, max: 360, step: 5, unit: "°", title: "Where the wind comes from, nautical degrees" });
+    const gust = numberInput("wind-gust", "Gusts ±", 0, { min: 0, max: 58, step: 1, unit: "kn", title: "Gust amplitude, 0..58 kn (30 m/s)" });
+    const period = numberInput("wind-gust-period", "Gust period", 10, { min: 0.1, step: 1, unit: "s" });
+    const sec = new Section("Wind", "wind", [speed.row, from.row, gust.row, period.row], "Apply wind", () => {
+      void this.send("wind", sec, {
+        case: "wind",
+        value: {
+          speedMps: num(speed.input) / kMpsToKn,
+          fromDeg: num(from.input),
+          gustMps: num(gust.input) / kMpsToKn,
+          gustPeriodS: num(period.input),
+        },
+      });
+    });
+    this.wind = { speed: speed.input, from: from.input, gust: gust.input, period: period.input, sec };
+    this.sections.push(sec);
+    return sec;
+  }
+
+  private buildSea(): Section {
+    const spectral = el("input", { type: "checkbox", id: "sea-spectral", "data-testid": "sea-spectral" }) as HTMLInputElement;
+    const wmo = el("select", { id: "sea-wmo", "data-testid": "sea-wmo" },
+      el("option", { value: "-1" }, "custom Hs / Tp"),
+      ...kWmo.map(([name, lo, hi], i) => el("option", { value: String(i) },
+        `${i} — ${name}${i === 9 ? " (> 14 m)" : i === 0 ? "" : ` (${lo}–${hi} m)`}`))) as HTMLSelectElement;
+    const hs = numberInput("sea-hs", "Hs", 1, { min: 0, max: 20, step: 0.1, unit: "m", title: "Significant wave height (custom)" });
+    const tp = numberInput("sea-tp", "Tp", 6, { min: 0.5, max: 30, step: 0.5, unit: "s", title: "Peak period (custom)" });
+    const spectrum = el("select", { id: "sea-spectrum" },
+      el("option", { value: String(Spectrum.JONSWAP) }, "JONSWAP"),
+      el("option", { value: String(Spectrum.PIERSON_MOSKOWITZ) }, "Pierson–Moskowitz")) as HTMLSelectElement;
+    const gamma = numberInput("sea-gamma", "γ", 3.3, { min: 1, max: 10, step: 0.1, title: "JONSWAP peak enhancement" });
+    const from = numberInput("sea-from", "From", 0, { min: 0, max: 360, step: 5, unit: "°" });
+    const spread = numberInput("sea-spread", "Spreading", 30, { min: 0, max: 90, step: 5, unit: "°" });
+    const comps = numberInput("sea-components", "Waves", 16, { min: 1, max: 256, step: 1, title: "Gerstner components the sea is made of" });
+    const plot = el("canvas", { class: "spectrum", width: 300, height: 110, "data-testid": "sea-spectrum-plot" }) as HTMLCanvasElement;
+    const rowsBox = el("div", { class: "swell-rows" });
+    const add = el("button", { title: "Add a swell train", "data-testid": "swell-add" }, "+ swell train") as HTMLButtonElement;
+    const calm = el("button", { title: "No waves at all", "data-testid": "sea-calm" }, "Calm sea") as HTMLButtonElement;
+    const spectralBox = el("div", { class: "subgroup" },
+      el("label", { class: "field" }, el("span", { class: "field-label" }, "Sea state"), wmo),
+      hs.row, tp.row, el("label", { class: "field" }, el("span", { class: "field-label" }, "Spectrum"), spectrum),
+      gamma.row, from.row, spread.row, comps.row, plot);
+    const sec = new Section("Waves", "sea", [
+      el("div", { class: "subhead" }, "Swell trains (explicit components)"), rowsBox, add,
+      el("label", { class: "check" }, spectral, " Spectral sea state"), spectralBox,
+    ], "Apply waves", () => this.applySea(), [calm]);
+    this.sea = { spectral, wmo, hs: hs.input, tp: tp.input, spectrum, gamma: gamma.input, from: from.input,
+                 spread: spread.input, comps: comps.input, rows: [], rowsBox, plot, sec };
+    add.onclick = (e) => { e.preventDefault(); this.addSwellRow(1, 8, 0, 0.3); sec.root.dispatchEvent(new Event("input")); };
+    calm.onclick = (e) => {
+      e.preventDefault();
+      void this.send("calm sea", sec, { case: "swell", value: { swell: [] } });
+    };
+    const redraw = () => this.drawSpectrum();
+    for (const x of [wmo, spectrum, hs.input, tp.input, gamma.input, spectral]) x.addEventListener("input", redraw);
+    wmo.addEventListener("change", () => {
+      const custom = wmo.value === "-1";
+      hs.input.disabled = !custom;
+      tp.input.disabled = !custom;
+      redraw();
+    });
+    this.sections.push(sec);
+    return sec;
+  }
+
+  private addSwellRow(h: number, t: number, from: number, steep: number): void {
+    const i = this.sea.rows.length;
+    const mk = (name: string, v: number, unit: string, title: string) =>
+      el("input", { type: "number", step: "any", value: String(v), "data-testid": `swell-${i}-${name}`, title: `${title} [${unit}]` }) as HTMLInputElement;
+    const height = mk("height", h, "m", "Wave height");
+    const period = mk("period", t, "s", "Period");
+    const fromIn = mk("from", from, "°", "From");
+    const steepIn = mk("steepness", steep, "0..1", "Gerstner steepness");
+    const del = el("button", { title: "Remove this swell train" }, "×") as HTMLButtonElement;
+    const row = el("div", { class: "swell-row" }, height, el("span", { class: "unit" }, "m"), period,
+      el("span", { class: "unit" }, "s"), fromIn, el("span", { class: "unit" }, "°"), steepIn, del);
+    const r = { row, height, period, from: fromIn, steep: steepIn };
+    del.onclick = (e) => {
+      e.preventDefault();
+      this.sea.rows = this.sea.rows.filter((x) => x !== r);
+      row.remove();
+      this.sea.sec.root.dispatchEvent(new Event("input"));
+    };
+    this.sea.rows.push(r);
+    this.sea.rowsBox.append(row);
+  }
+
+  private applySea(): void {
+    const s = this.sea;
+    const swell = s.rows.map((r) => ({ heightM: num(r.height), periodS: num(r.period), fromDeg: num(r.from), steepness: num(r.steep) }));
+    const wmo = Number(s.wmo.value);
+    const seaState = s.spectral.checked ? {
+      wmoCode: wmo,
+      hsM: num(s.hs),
+      tpS: num(s.tp),
+      spectrum: Number(s.spectrum.value) as Spectrum,
+      gamma: num(s.gamma),
+      fromDeg: num(s.from),
+      spreadingDeg: num(s.spread),
+      components: Math.round(num(s.comps)),
+      seed: 1n,
+      steepness: 0.5,
+    } : undefined;
+    void this.send("waves", s.sec, { case: "swell", value: { swell, seaState } });
+  }
+
+  /// Shows the server's environment in the fields (unless being edited).
+  update(env: Environment): void {
+    const w = env.wind;
+    if (w) {
+      this.wind.sec.fill(() => {
+        this.wind.speed.value = fmt(w.speedMps * kMpsToKn, 1);
+        this.wind.from.value = fmt(w.fromDeg, 0);
+        this.wind.gust.value = fmt(w.gustMps * kMpsToKn, 1);
+        this.wind.period.value = fmt(w.gustPeriodS, 1);
+      });
+    }
+    const sh = env.shadow;
+    if (sh) {
+      this.shadow.sec.fill(() => {
+        this.shadow.enabled.checked = sh.enabled;
+        this.shadow.reach.value = fmt(sh.reachM, 0);
+      });
+    }
+    const sea = env.sea;
+    if (sea) {
+      this.current.sec.fill(() => {
+        const e = sea.currentEastMps, n = sea.currentNorthMps;
+        this.current.speed.value = fmt(Math.hypot(e, n) * kMpsToKn, 2);
+        this.current.toward.value = fmt(((Math.atan2(e, n) * 180) / Math.PI + 360) % 360, 0);
+      });
+      this.sea.sec.fill(() => this.fillSea(sea.swell, sea.seaState));
+    }
+  }
+
+  private fillSea(swell: { heightM: number; periodS: number; fromDeg: number; steepness: number }[], ss: SeaState | undefined): void {
+    const s = this.sea;
+    const key = JSON.stringify({ swell, ss: ss ? { ...ss, seed: String(ss.seed) } : null });
+    if (s.rowsBox.dataset.key === key) return;
+    s.rowsBox.dataset.key = key;
+    s.rows = [];
+    s.rowsBox.replaceChildren();
+    for (const c of swell) this.addSwellRow(c.heightM, c.periodS, c.fromDeg, c.steepness);
+    s.spectral.checked = !!ss;
+    if (ss) {
+      s.wmo.value = String(ss.wmoCode >= 0 && ss.wmoCode <= 9 ? ss.wmoCode : -1);
+      s.hs.value = fmt(ss.hsM, 2);
+      s.tp.value = fmt(ss.tpS, 2);
+      s.spectrum.value = String(ss.spectrum);
+      s.gamma.value = fmt(ss.gamma, 2);
+      s.from.value = fmt(ss.fromDeg, 0);
+      s.spread.value = fmt(ss.spreadingDeg, 0);
+      s.comps.value = String(ss.components);
+      s.hs.disabled = s.tp.disabled = s.wmo.value !== "-1";
+    }
+    this.drawSpectrum();
+  }
+
+  /// The one-sided spectrum S(f) of the sea state being edited (PM or JONSWAP).
+  private drawSpectrum(): void {
+    const s = this.sea;
+    const g = s.plot.getContext("2d");
+    if (!g) return;
+    const W = s.plot.width, H = s.plot.height;
+    g.clearRect(0, 0, W, H);
+    g.fillStyle = "#0e1a26";
+    g.fillRect(0, 0, W, H);
+    if (!s.spectral.checked) {
+      g.fillStyle = "#7d8a99";
+      g.font = "12px system-ui, sans-serif";
+      g.fillText("no spectral sea", 10, H / 2);
+      return;
+    }
+    const code = Number(s.wmo.value);
+    let hs = num(s.hs), tp = num(s.tp);
+    if (code >= 0) {
+      const [, lo, hi] = kWmo[code];
+      hs = code === 9 ? lo : (lo + hi) / 2;
+      tp = ((2 * Math.PI) / 0.877) * Math.sqrt(hs / (0.21 * 9.80665));
+    }
+    if (!(hs > 0) || !(tp > 0)) return;
+    const jonswap = Number(s.spectrum.value) === Spectrum.JONSWAP;
+    const gamma = num(s.gamma) || 3.3;
+    const wp = (2 * Math.PI) / tp;
+    const S = (w: number) => {
+      const pm = (5 / 16) * hs * hs * Math.pow(wp, 4) / Math.pow(w, 5) * Math.exp(-1.25 * Math.pow(wp / w, 4));
+      if (!jonswap) return pm;
+      const sigma = w <= wp ? 0.07 : 0.09;
+      const r = Math.exp(-((w - wp) ** 2) / (2 * sigma * sigma * wp * wp));
+      return pm * (1 - 0.287 * Math.log(gamma)) * Math.pow(gamma, r);
+    };
+    const fmax = Math.min(2, 4 / tp);
+    const n = 200;
+    const vals: number[] = [];
+    for (let i = 1; i <= n; i++) vals.push(S(2 * Math.PI * (fmax * i) / n) * 2 * Math.PI);  // per Hz
+    const vmax = Math.max(...vals);
+    g.strokeStyle = "#4cc9f0";
+    g.lineWidth = 2;
+    g.beginPath();
+    vals.forEach((v, i) => {
+      const x = 30 + ((W - 40) * (i + 1)) / n;
+      const y = H - 18 - ((H - 30) * v) / vmax;
+      if (i === 0) g.moveTo(x, y); else g.lineTo(x, y);
+    });
+    g.stroke();
+    g.fillStyle = "#9fb3c8";
+    g.font = "10px system-ui, sans-serif";
+    g.fillText(`S(f), peak ${fmt(vmax, 2)} m²/Hz`, 32, 12);
+    g.fillText(`0`, 26, H - 5);
+    g.fillText(`${fmt(fmax, 2)} Hz`, W - 44, H - 5);
+    g.fillText(`Hs ${fmt(hs, 2)} m · Tp ${fmt(tp, 1)} s`, W - 130, 12);
+  }
+
+  private buildShadow(): Section {
+    const enabled = el("input", { type: "checkbox", id: "shadow-enabled", "data-testid": "shadow-enabled" }) as HTMLInputElement;
+    const reach = numberInput("shadow-reach", "Reach", 150, { min: 1, step: 10, unit: "m", title: "How far downwind a vessel shelters others" });
+    const sec = new Section("Wind shadowing", "shadow",
+      [el("label", { class: "check" }, enabled, " Other ships shelter a boat from the wind"), reach.row], "Apply shadowing", () => {
+        void this.send("wind shadowing", sec, { case: "shadow", value: { enabled: enabled.checked, reachM: num(reach.input) } });
+      });
+    this.shadow = { enabled, reach: reach.input, sec };
+    this.sections.push(sec);
+    return sec;
+  }
+
+  private buildCurrent(): Section {
+    const speed = numberInput("current-speed", "Speed", 0, { min: 0, max: 10, step: 0.1, unit: "kn" });
+    const toward = numberInput("current-toward", "Setting toward", 0, { min: 0, max: 360, step: 5, unit: "°", title: "Where the current flows TO" });
+    const sec = new Section("Current", "current", [speed.row, toward.row], "Apply current", () => {
+      const v = num(speed.input) / kMpsToKn;
+      const a = (num(toward.input) * Math.PI) / 180;
+      void this.send("current", sec, { case: "current", value: { eastMps: v * Math.sin(a), northMps: v * Math.cos(a) } });
+    });
+    this.current = { speed: speed.input, toward: toward.input, sec };
+    this.sections.push(sec);
+    return sec;
+  }
+}

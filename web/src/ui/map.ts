@@ -1,0 +1,406 @@
+// The live map: the sea seen from above, east to the right, north up. Boats
+// drawn at their size (never smaller than a few pixels) pointing along their
+// heading with their track behind them, traffic vessels as their boxes,
+// course buoys red (port) and green (starboard), a wind arrow and a scale
+// bar. Wheel zooms about the cursor, dragging pans, "follow" keeps a boat in
+// the centre. Boat names are DOM labels over the canvas (crisp text, and a
+// browser test can find every boat by its label).
+import type { BoatState, State, TrafficState } from "../gen/coxswain_pb.ts";
+import { BuoySide } from "../gen/coxswain_pb.ts";
+import type { Store } from "../model/store.ts";
+import { el } from "./dom.ts";
+import { boatColour, fmt, kMpsToKn } from "./format.ts";
+
+const kBoatLengthM = 6.2;
+const kBoatBeamM = 2.4;
+const kMinScale = 0.02;  // px per metre
+const kMaxScale = 60;
+
+export class MapView {
+  readonly root: HTMLElement;
+  private canvas: HTMLCanvasElement;
+  private labels: HTMLElement;
+  private followSelect: HTMLSelectElement;
+  private info: HTMLElement;
+  private cx = 0;  // view centre, world east [m]
+  private cy = 0;  // view centre, world north [m]
+  private scale = 2;  // px per metre
+  private follow = 0;  // boat id, 0 = none
+  private fitted = false;
+  private drag: { x: number; y: number; cx: number; cy: number } | null = null;
+  private labelEls = new Map<string, HTMLElement>();
+  selected = 0;
+  onSelect: (id: number) => void = () => {};
+
+  constructor(private readonly store: Store) {
+    this.canvas = el("canvas", { class: "map-canvas" }) as HTMLCanvasElement;
+    this.labels = el("div", { class: "map-labels" });
+    this.followSelect = el("select", { title: "Keep this boat in the centre of the map", "data-testid": "map-follow" }) as HTMLSelectElement;
+    this.followSelect.onchange = () => this.setFollow(Number(this.followSelect.value));
+    const fit = el("button", { title: "Zoom and pan to show every boat and vessel" }, "Fit all");
+    fit.onclick = () => { this.setFollow(0); this.fitAll(); };
+    const zoomIn = el("button", { title: "Zoom in" }, "+");
+    zoomIn.onclick = () => this.zoomAt(1.5, this.canvas.clientWidth / 2, this.canvas.clientHeight / 2);
+    const zoomOut = el("button", { title: "Zoom out" }, "−");
+    zoomOut.onclick = () => this.zoomAt(1 / 1.5, this.canvas.clientWidth / 2, this.canvas.clientHeight / 2);
+    this.info = el("span", { class: "map-info" });
+    const bar = el("div", { class: "map-bar" }, el("label", {}, "Follow ", this.followSelect), fit, zoomIn, zoomOut, this.info);
+    this.root = el("div", { class: "map", "data-testid": "map" }, this.canvas, this.labels, bar);
+    this.hookInput();
+    const loop = () => {
+      this.draw();
+      requestAnimationFrame(loop);
+    };
+    requestAnimationFrame(loop);
+  }
+
+  setFollow(id: number): void {
+    this.follow = id;
+    this.followSelect.value = String(id);
+  }
+
+  private hookInput(): void {
+    const c = this.canvas;
+    c.addEventListener("wheel", (e) => {
+      e.preventDefault();
+      const r = c.getBoundingClientRect();
+      this.zoomAt(Math.exp(-e.deltaY * 0.0015), e.clientX - r.left, e.clientY - r.top);
+    }, { passive: false });
+    c.addEventListener("pointerdown", (e) => {
+      this.drag = { x: e.clientX, y: e.clientY, cx: this.cx, cy: this.cy };
+      c.setPointerCapture(e.pointerId);
+    });
+    c.addEventListener("pointermove", (e) => {
+      if (!this.drag) return;
+      const dx = e.clientX - this.drag.x;
+      const dy = e.clientY - this.drag.y;
+      if (Math.abs(dx) + Math.abs(dy) > 3 && this.follow) this.setFollow(0);
+      this.cx = this.drag.cx - dx / this.scale;
+      this.cy = this.drag.cy + dy / this.scale;
+    });
+    c.addEventListener("pointerup", (e) => {
+      const d = this.drag;
+      this.drag = null;
+      if (d && Math.abs(e.clientX - d.x) + Math.abs(e.clientY - d.y) <= 3) this.pick(e);
+    });
+  }
+
+  private pick(e: PointerEvent): void {
+    const s = this.store.state;
+    if (!s) return;
+    const r = this.canvas.getBoundingClientRect();
+    let best = 0;
+    let bestD = 20;  // px
+    for (const b of s.boats) {
+      const [px, py] = this.toScreen(b.positionM?.x ?? 0, b.positionM?.y ?? 0);
+      const d = Math.hypot(px - (e.clientX - r.left), py - (e.clientY - r.top));
+      if (d < bestD) { bestD = d; best = b.id; }
+    }
+    if (best) this.onSelect(best);
+  }
+
+  private zoomAt(factor: number, sx: number, sy: number): void {
+    const [wx, wy] = this.toWorld(sx, sy);
+    this.scale = Math.min(kMaxScale, Math.max(kMinScale, this.scale * factor));
+    const [nx, ny] = this.toWorld(sx, sy);
+    this.cx += wx - nx;
+    this.cy += wy - ny;
+  }
+
+  private toScreen(x: number, y: number): [number, number] {
+    return [this.canvas.clientWidth / 2 + (x - this.cx) * this.scale,
+            this.canvas.clientHeight / 2 - (y - this.cy) * this.scale];
+  }
+
+  private toWorld(sx: number, sy: number): [number, number] {
+    return [this.cx + (sx - this.canvas.clientWidth / 2) / this.scale,
+            this.cy - (sy - this.canvas.clientHeight / 2) / this.scale];
+  }
+
+  /// Shows every boat, vessel and buoy with a margin.
+  fitAll(): void {
+    const s = this.store.state;
+    if (!s) return;
+    const xs: number[] = [];
+    const ys: number[] = [];
+    for (const b of s.boats) { xs.push(b.positionM?.x ?? 0); ys.push(b.positionM?.y ?? 0); }
+    for (const t of s.traffic) { xs.push(t.pose?.xM ?? 0); ys.push(t.pose?.yM ?? 0); }
+    for (const b of this.store.course?.buoys ?? []) { xs.push(b.xM); ys.push(b.yM); }
+    if (!xs.length) return;
+    const minX = Math.min(...xs), maxX = Math.max(...xs), minY = Math.min(...ys), maxY = Math.max(...ys);
+    this.cx = (minX + maxX) / 2;
+    this.cy = (minY + maxY) / 2;
+    const w = Math.max(40, maxX - minX) * 1.3;
+    const h = Math.max(40, maxY - minY) * 1.3;
+    const cw = this.canvas.clientWidth || 800;
+    const ch = this.canvas.clientHeight || 600;
+    this.scale = Math.min(kMaxScale, Math.max(kMinScale, Math.min(cw / w, ch / h)));
+    this.fitted = true;
+  }
+
+  private syncFollowOptions(boats: BoatState[]): void {
+    const want = ["0", ...boats.map((b) => String(b.id))].join(",");
+    if (this.followSelect.dataset.ids === want) return;
+    this.followSelect.dataset.ids = want;
+    this.followSelect.replaceChildren(el("option", { value: "0" }, "— nobody —"),
+      ...boats.map((b) => el("option", { value: String(b.id) }, b.name || `boat ${b.id}`)));
+    if (this.follow && !boats.some((b) => b.id === this.follow)) this.follow = 0;
+    this.followSelect.value = String(this.follow);
+  }
+
+  private draw(): void {
+    const c = this.canvas;
+    const dpr = window.devicePixelRatio || 1;
+    const w = c.clientWidth;
+    const h = c.clientHeight;
+    if (!w || !h) return;
+    if (c.width !== Math.round(w * dpr) || c.height !== Math.round(h * dpr)) {
+      c.width = Math.round(w * dpr);
+      c.height = Math.round(h * dpr);
+    }
+    const g = c.getContext("2d")!;
+    g.setTransform(dpr, 0, 0, dpr, 0, 0);
+    g.fillStyle = "#0b2a3f";
+    g.fillRect(0, 0, w, h);
+    const s = this.store.state;
+    if (!s) {
+      this.placeLabels([]);
+      return;
+    }
+    if (!this.fitted) this.fitAll();
+    this.syncFollowOptions(s.boats);
+    if (this.follow) {
+      const b = s.boats.find((x) => x.id === this.follow);
+      if (b) { this.cx = b.positionM?.x ?? 0; this.cy = b.positionM?.y ?? 0; }
+    }
+    this.drawGrid(g, w, h);
+    this.drawShadowReach(g, s);
+    for (const buoy of this.store.course?.buoys ?? []) this.drawBuoy(g, buoy.xM, buoy.yM, buoy.side);
+    for (const t of s.traffic) this.drawTraffic(g, t);
+    const labels: { key: string; text: string; x: number; y: number; cls: string; id: number }[] = [];
+    for (const b of s.boats) {
+      this.drawTrack(g, b);
+      this.drawBoat(g, b);
+      const [px, py] = this.toScreen(b.positionM?.x ?? 0, b.positionM?.y ?? 0);
+      labels.push({ key: `b${b.id}`, id: b.id, text: `${b.name} ${fmt(b.speedKn, 1)} kn`, x: px, y: py,
+                    cls: b.id === this.selected ? "map-label boat selected" : "map-label boat" });
+    }
+    for (const t of s.traffic) {
+      const [px, py] = this.toScreen(t.pose?.xM ?? 0, t.pose?.yM ?? 0);
+      labels.push({ key: `t${t.id}`, id: t.id, text: t.name, x: px, y: py, cls: "map-label traffic" });
+    }
+    this.placeLabels(labels);
+    this.drawWind(g, s, w);
+    this.drawScaleBar(g, h);
+    this.info.textContent = `${fmt(this.cx, 0)} E, ${fmt(this.cy, 0)} N · ${fmt(this.scale, 2)} px/m`;
+  }
+
+  private placeLabels(labels: { key: string; text: string; x: number; y: number; cls: string; id: number }[]): void {
+    const seen = new Set<string>();
+    for (const l of labels) {
+      seen.add(l.key);
+      let e = this.labelEls.get(l.key);
+      if (!e) {
+        e = el("div", { class: l.cls });
+        e.dataset.key = l.key;
+        if (l.key.startsWith("b")) {
+          e.dataset.boatId = String(l.id);
+          e.onclick = () => this.onSelect(l.id);
+        }
+        this.labels.append(e);
+        this.labelEls.set(l.key, e);
+      }
+      if (e.textContent !== l.text) e.textContent = l.text;
+      if (e.className !== l.cls) e.className = l.cls;
+      e.style.transform = `translate(${Math.round(l.x + 10)}px, ${Math.round(l.y - 22)}px)`;
+      e.dataset.x = String(Math.round(l.x));
+      e.dataset.y = String(Math.round(l.y));
+    }
+    for (const [k, e] of this.labelEls) {
+      if (!seen.has(k)) { e.remove(); this.labelEls.delete(k); }
+    }
+  }
+
+  private drawGrid(g: CanvasRenderingContext2D, w: number, h: number): void {
+    // Grid spacing: a 1-2-5 step giving lines about 80 px apart.
+    const step = niceStep(80 / this.scale);
+    const [x0, y1] = this.toWorld(0, 0);
+    const [x1, y0] = this.toWorld(w, h);
+    g.strokeStyle = "rgba(255,255,255,0.07)";
+    g.lineWidth = 1;
+    g.beginPath();
+    for (let x = Math.ceil(x0 / step) * step; x <= x1; x += step) {
+      const [sx] = this.toScreen(x, 0);
+      g.moveTo(Math.round(sx) + 0.5, 0);
+      g.lineTo(Math.round(sx) + 0.5, h);
+    }
+    for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) {
+      const [, sy] = this.toScreen(0, y);
+      g.moveTo(0, Math.round(sy) + 0.5);
+      g.lineTo(w, Math.round(sy) + 0.5);
+    }
+    g.stroke();
+  }
+
+  private drawShadowReach(g: CanvasRenderingContext2D, s: State): void {
+    const env = s.environment;
+    if (!env?.shadow?.enabled || !env.wind || env.wind.speedMps < 0.1) return;
+    // Each vessel shadows downwind up to the reach: a faint band behind it.
+    const reach = env.shadow.reachM;
+    const to = ((env.wind.fromDeg + 180) * Math.PI) / 180;
+    const dx = Math.sin(to), dy = Math.cos(to);
+    g.fillStyle = "rgba(160,200,255,0.06)";
+    const band = (x: number, y: number, half: number) => {
+      const nx = dy * half, ny = -dx * half;
+      const p = [this.toScreen(x + nx, y + ny), this.toScreen(x - nx, y - ny),
+                 this.toScreen(x - nx + dx * reach, y - ny + dy * reach), this.toScreen(x + nx + dx * reach, y + ny + dy * reach)];
+      g.beginPath();
+      g.moveTo(p[0][0], p[0][1]);
+      for (const q of p.slice(1)) g.lineTo(q[0], q[1]);
+      g.closePath();
+      g.fill();
+    };
+    for (const t of s.traffic) band(t.pose?.xM ?? 0, t.pose?.yM ?? 0, Math.max(t.lengthM, t.beamM) / 2);
+    for (const b of s.boats) band(b.positionM?.x ?? 0, b.positionM?.y ?? 0, kBoatLengthM / 2);
+  }
+
+  private drawTrack(g: CanvasRenderingContext2D, b: BoatState): void {
+    const track = this.store.tracks.get(b.id);
+    if (!track || track.length < 2) return;
+    g.strokeStyle = boatColour(b.id, 0.55);
+    g.lineWidth = b.id === this.selected ? 2 : 1.3;
+    g.beginPath();
+    const [sx, sy] = this.toScreen(track[0].x, track[0].y);
+    g.moveTo(sx, sy);
+    for (const p of track) {
+      const [x, y] = this.toScreen(p.x, p.y);
+      g.lineTo(x, y);
+    }
+    const [ex, ey] = this.toScreen(b.positionM?.x ?? 0, b.positionM?.y ?? 0);
+    g.lineTo(ex, ey);
+    g.stroke();
+  }
+
+  private drawBoat(g: CanvasRenderingContext2D, b: BoatState): void {
+    const [px, py] = this.toScreen(b.positionM?.x ?? 0, b.positionM?.y ?? 0);
+    // The hull-frame origin is at the transom: the boat extends forward of it.
+    const len = Math.max(14, kBoatLengthM * this.scale);
+    const beam = Math.max(6, kBoatBeamM * this.scale);
+    g.save();
+    g.translate(px, py);
+    g.rotate((b.headingDeg * Math.PI) / 180);
+    g.beginPath();
+    g.moveTo(0, -len);                       // bow
+    g.quadraticCurveTo(beam / 2, -len * 0.55, beam / 2, 0);
+    g.lineTo(-beam / 2, 0);                  // transom
+    g.quadraticCurveTo(-beam / 2, -len * 0.55, 0, -len);
+    g.fillStyle = boatColour(b.id, 1);
+    g.fill();
+    g.lineWidth = b.id === this.selected ? 2.5 : 1;
+    g.strokeStyle = b.id === this.selected ? "#ffffff" : "rgba(0,0,0,0.6)";
+    g.stroke();
+    // Velocity vector: where it goes in the next 10 s.
+    g.restore();
+    const v = b.velocityMps;
+    if (v && Math.hypot(v.x, v.y) > 0.3) {
+      const [qx, qy] = this.toScreen((b.positionM?.x ?? 0) + v.x * 10, (b.positionM?.y ?? 0) + v.y * 10);
+      g.strokeStyle = "rgba(255,255,255,0.35)";
+      g.setLineDash([4, 4]);
+      g.beginPath();
+      g.moveTo(px, py);
+      g.lineTo(qx, qy);
+      g.stroke();
+      g.setLineDash([]);
+    }
+  }
+
+  private drawTraffic(g: CanvasRenderingContext2D, t: TrafficState): void {
+    const [px, py] = this.toScreen(t.pose?.xM ?? 0, t.pose?.yM ?? 0);
+    const len = Math.max(10, t.lengthM * this.scale);
+    const beam = Math.max(4, t.beamM * this.scale);
+    g.save();
+    g.translate(px, py);
+    g.rotate(((t.pose?.headingDeg ?? 0) * Math.PI) / 180);
+    g.fillStyle = "#8c8f96";
+    g.strokeStyle = "#22262c";
+    g.beginPath();
+    g.moveTo(0, -len / 2);
+    g.lineTo(beam / 2, -len / 2 + beam / 2);
+    g.lineTo(beam / 2, len / 2);
+    g.lineTo(-beam / 2, len / 2);
+    g.lineTo(-beam / 2, -len / 2 + beam / 2);
+    g.closePath();
+    g.fill();
+    g.stroke();
+    g.restore();
+  }
+
+  private drawBuoy(g: CanvasRenderingContext2D, x: number, y: number, side: BuoySide): void {
+    const [px, py] = this.toScreen(x, y);
+    g.beginPath();
+    g.arc(px, py, Math.max(3, 0.6 * this.scale), 0, Math.PI * 2);
+    g.fillStyle = side === BuoySide.BUOY_PORT ? "#e5383b" : side === BuoySide.BUOY_STARBOARD ? "#2bb673" : "#f5c518";
+    g.fill();
+    g.strokeStyle = "rgba(0,0,0,0.5)";
+    g.stroke();
+  }
+
+  private drawWind(g: CanvasRenderingContext2D, s: State, w: number): void {
+    const wind = s.environment?.wind;
+    const cx = w - 60, cy = 60, r = 38;
+    g.fillStyle = "rgba(0,0,0,0.35)";
+    g.beginPath();
+    g.arc(cx, cy, r + 8, 0, Math.PI * 2);
+    g.fill();
+    g.fillStyle = "#cfd8e3";
+    g.font = "11px system-ui, sans-serif";
+    g.textAlign = "center";
+    g.textBaseline = "middle";
+    g.fillText("N", cx, cy - r - 1);
+    if (!wind) return;
+    // The arrow flies downwind (from "from_deg" towards the opposite side).
+    const to = ((wind.fromDeg + 180) * Math.PI) / 180;
+    const len = r * Math.min(1, 0.35 + wind.speedMps / 25);
+    const dx = Math.sin(to), dy = -Math.cos(to);
+    g.strokeStyle = "#ffd166";
+    g.fillStyle = "#ffd166";
+    g.lineWidth = 3;
+    g.beginPath();
+    g.moveTo(cx - dx * len, cy - dy * len);
+    g.lineTo(cx + dx * len, cy + dy * len);
+    g.stroke();
+    g.beginPath();
+    const hx = cx + dx * len, hy = cy + dy * len;
+    g.moveTo(hx, hy);
+    g.lineTo(hx - dx * 10 - dy * 6, hy - dy * 10 + dx * 6);
+    g.lineTo(hx - dx * 10 + dy * 6, hy - dy * 10 - dx * 6);
+    g.closePath();
+    g.fill();
+    g.fillStyle = "#ffffff";
+    g.fillText(`${fmt(wind.speedMps * kMpsToKn, 0)} kn from ${fmt(wind.fromDeg, 0)}°`, cx - 20, cy + r + 20);
+  }
+
+  private drawScaleBar(g: CanvasRenderingContext2D, h: number): void {
+    const m = niceStep(120 / this.scale);
+    const px = m * this.scale;
+    g.strokeStyle = "#ffffff";
+    g.lineWidth = 2;
+    g.beginPath();
+    g.moveTo(16, h - 44);
+    g.lineTo(16, h - 38);
+    g.lineTo(16 + px, h - 38);
+    g.lineTo(16 + px, h - 44);
+    g.stroke();
+    g.fillStyle = "#ffffff";
+    g.font = "12px system-ui, sans-serif";
+    g.textAlign = "left";
+    g.fillText(m >= 1000 ? `${m / 1000} km` : `${m} m`, 20 + px, h - 40);
+  }
+}
+
+/// 1, 2 or 5 times a power of ten, at least `x`.
+function niceStep(x: number): number {
+  const p = Math.pow(10, Math.floor(Math.log10(x)));
+  for (const k of [1, 2, 5, 10]) if (k * p >= x) return k * p;
+  return 10 * p;
+}

@@ -1,0 +1,83 @@
+// Live video of any visual channel: the server's channel list, one channel
+// subscribed at a time (SubscribeVideo), each ChannelFrame's JPEG shown as an
+// image with its sim time, frame rate and delay.
+import type { ChannelFrame, ChannelList } from "../gen/coxswain_pb.ts";
+import type { Connection } from "../net/connection.ts";
+import { el, panel } from "./dom.ts";
+import { fmt } from "./format.ts";
+
+export class VideoPanel {
+  readonly root: HTMLElement;
+  private select: HTMLSelectElement;
+  private img: HTMLImageElement;
+  private info: HTMLElement;
+  private url = "";
+  private channel = "";
+  private frames: number[] = [];
+  private lastSeq = 0n;
+
+  constructor(private readonly conn: () => Connection | null) {
+    const [p, body] = panel("Channel video", "video");
+    this.root = p;
+    this.select = el("select", { "data-testid": "video-channel" }, el("option", { value: "" }, "— no channel —")) as HTMLSelectElement;
+    this.select.onchange = () => this.subscribe(this.select.value);
+    const refresh = el("button", { title: "Ask the server which channels are live" }, "Refresh") as HTMLButtonElement;
+    refresh.onclick = () => this.conn()?.send({ case: "listChannels", value: {} });
+    this.img = el("img", { class: "video", alt: "channel video", "data-testid": "video-image" }) as HTMLImageElement;
+    this.info = el("div", { class: "hint", "data-testid": "video-info" }, "No channel selected.");
+    body.append(el("div", { class: "actions" }, el("label", {}, "Channel ", this.select), refresh), this.img, this.info);
+    window.setInterval(() => this.conn()?.send({ case: "listChannels", value: {} }), 3000);
+  }
+
+  /// After a reconnect the server has forgotten the subscription.
+  resubscribe(): void {
+    if (this.channel) this.conn()?.send({ case: "subscribeVideo", value: { channel: this.channel } });
+  }
+
+  private subscribe(name: string): void {
+    const c = this.conn();
+    if (this.channel && c) c.send({ case: "subscribeVideo", value: { channel: this.channel, unsubscribe: true } });
+    this.channel = name;
+    this.frames = [];
+    if (name && c) c.send({ case: "subscribeVideo", value: { channel: name } });
+    if (!name) {
+      this.img.removeAttribute("src");
+      this.info.textContent = "No channel selected.";
+    } else {
+      this.info.textContent = `waiting for ${name}…`;
+    }
+  }
+
+  onList(l: ChannelList): void {
+    const names = l.channels.map((c) => c.channel);
+    const key = names.join(",");
+    if (this.select.dataset.key !== key) {
+      this.select.dataset.key = key;
+      this.select.replaceChildren(el("option", { value: "" }, "— no channel —"),
+        ...l.channels.map((c) => el("option", { value: c.channel },
+          `${c.channel} (${c.camera}, boat ${c.boatId}, ${c.width}×${c.height})`)));
+      if (this.channel && !names.includes(this.channel)) {
+        this.select.append(el("option", { value: this.channel }, `${this.channel} (not live)`));
+      }
+      this.select.value = this.channel;
+    }
+  }
+
+  onFrame(f: ChannelFrame): void {
+    if (f.channel !== this.channel) return;
+    if (f.sequence <= this.lastSeq && this.lastSeq - f.sequence < 1000n) return;
+    this.lastSeq = f.sequence;
+    const blob = new Blob([f.jpeg as Uint8Array<ArrayBuffer>], { type: "image/jpeg" });
+    const url = URL.createObjectURL(blob);
+    const old = this.url;
+    this.img.onload = () => { if (old) URL.revokeObjectURL(old); };
+    this.img.src = url;
+    this.url = url;
+    const now = performance.now();
+    this.frames.push(now);
+    while (this.frames.length && this.frames[0] < now - 2000) this.frames.shift();
+    const fps = this.frames.length / 2;
+    this.info.textContent = `${f.channel}: ${f.width}×${f.height}, sim ${fmt(f.simTimeS, 1)} s, ${fmt(fps, 1)} fps, frame ${f.sequence}`;
+    this.img.dataset.sequence = String(f.sequence);
+  }
+}
