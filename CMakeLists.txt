@@ -11,6 +11,9 @@ endif()
 
 option(COXSWAIN_WERROR "Treat compiler warnings as errors" OFF)
 option(COXSWAIN_BUILD_TESTS "Build tests and benchmarks" ON)
+option(COXSWAIN_BUILD_WEB "Build the web console (needs Node.js and npm)" ON)
+# Where the built web console goes; coxswain-server serves it from here by default.
+set(COXSWAIN_WEB_DIST ${CMAKE_BINARY_DIR}/web/dist)
 
 include(cmake/coxswain.cmake)
 
@@ -29,6 +32,9 @@ add_subdirectory(shared)
 add_subdirectory(protocol)
 add_subdirectory(server)
 add_subdirectory(client)
+if(COXSWAIN_BUILD_WEB)
+  add_subdirectory(web)
+endif()
 
 if(COXSWAIN_BUILD_TESTS)
   enable_testing()

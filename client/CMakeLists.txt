@@ -34,7 +34,7 @@ add_library(coxswain_channel STATIC ${cox_channel_srcs})
 target_include_directories(coxswain_channel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(coxswain_channel PRIVATE ${COXSWAIN_WARNINGS})
 target_link_libraries(coxswain_channel PUBLIC coxswain_sea coxswain_hull coxswain_boat
-  coxswain_protocol ${OpenCV_LIBS} ${COXSWAIN_OSMESA_LIBRARY} nlohmann_json::nlohmann_json
+  coxswain_protocol coxswain_course ${OpenCV_LIBS} ${COXSWAIN_OSMESA_LIBRARY} nlohmann_json::nlohmann_json
   spdlog::spdlog
   Threads::Threads)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/channel/main.cpp)

@@ -4,14 +4,15 @@
 #     and writes their track plots (PNG) and samples (CSV) to out/;
 #  2. runs a 40 s networked exercise on this machine: coxswain-server with two boats and a
 #     ferry, two autopilot trainees on the seed 000 corridor, and an instructor who raises
-#     the wind and the swell live; prints the world the instructor sees.
-# Environment: DEMO_PORT (default 7700), DEMO_SECONDS (default 40).
+#     the wind and the swell live; prints the world the instructor sees. Meanwhile the web
+#     console is at http://127.0.0.1:8080/ (token demo-token) to watch or change it live.
+# Environment: DEMO_PORT (default 7700), DEMO_WEB_PORT (8080), DEMO_SECONDS (default 40).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh
 cmake --preset release
 cmake --build --preset release --parallel 2 \
-  --target coxswain-sim coxswain-server coxswain-helm coxswain-instructor
+  --target coxswain-sim coxswain-server coxswain-helm coxswain-instructor coxswain_web
 bin=build/release
 mkdir -p out
 
@@ -22,11 +23,13 @@ done
 
 echo "== 2. networked exercise"
 port=${DEMO_PORT:-7700}
+web_port=${DEMO_WEB_PORT:-8080}
 seconds=${DEMO_SECONDS:-40}
 export COXSWAIN_TOKEN=${COXSWAIN_TOKEN:-demo-token}
 "$bin/server/coxswain-server" --port "$port" --listen 127.0.0.1 \
-  --scenario deploy/scenarios/two_boats.json --log-level warn &
+  --web-port "$web_port" --scenario deploy/scenarios/two_boats.json --log-level warn &
 server=$!
+echo "   web console: http://127.0.0.1:$web_port/ (instructor token: $COXSWAIN_TOKEN)"
 trap 'kill $server $red $blue 2>/dev/null || true' EXIT
 sleep 1
 instr() { "$bin/client/coxswain-instructor" --host 127.0.0.1 --port "$port" "$@"; }

@@ -19,6 +19,7 @@ endfunction()
 coxswain_tests(sea coxswain_sea)
 coxswain_tests(hull coxswain_hull)
 coxswain_tests(boat coxswain_boat)
+coxswain_tests(course coxswain_course)
 coxswain_tests(physics coxswain_physics)
 coxswain_tests(motion coxswain_motion coxswain_motion_udp)
 coxswain_tests(tools coxswain_physics nlohmann_json::nlohmann_json)
@@ -27,6 +28,21 @@ if(TARGET test_tools)
 endif()
 
 # --- networked server tests (issue 3) below this line ---
+
+# The web console in a real browser (Debian's chromium, playwright-core from
+# web/node_modules) against the real coxswain-server: tests/web/*.test.mjs,
+# one ctest per file, screenshots in <build>/test-output/web/.
+if(COXSWAIN_BUILD_WEB)
+  file(GLOB web_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/*.test.mjs)
+  foreach(t ${web_tests})
+    get_filename_component(stem ${t} NAME)
+    string(REPLACE ".test.mjs" "" stem ${stem})
+    add_test(NAME web_${stem} COMMAND ${COXSWAIN_NODE} --test --test-reporter=spec ${t})
+    set_tests_properties(web_${stem} PROPERTIES LABELS web TIMEOUT 400
+      RESOURCE_LOCK chromium  # one browser at a time: the machine has two cores
+      ENVIRONMENT "COXSWAIN_BIN_DIR=${PROJECT_BINARY_DIR};COXSWAIN_SOURCE_DIR=${PROJECT_SOURCE_DIR};COXSWAIN_TEST_OUTPUT=${PROJECT_BINARY_DIR}/test-output/web")
+  endforeach()
+endif()
 
 # Benchmarks: tests/bench/<name>_bench.cpp -> bench_<name> (Google Benchmark).
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)

@@ -187,6 +187,7 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
   };
   Encoder enc(eo, cam.width_px, cam.height_px);
   SeaCache seas;
+  CourseCache course(buoys);  // the server's course once it sends one, else --corridor
   cv::Mat img;
   long rendered = 0;
   int connects = 0;
@@ -226,7 +227,7 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
         last = st->tick();
         tick = st->tick();
         const uint64_t arrived = SteadyNowNs();
-        const Scene scene = SceneFromState(*st, &seas, buoys);
+        const Scene scene = SceneFromState(*st, &seas, course.Update(*st));
         renderer.Render(scene, cam, &img);
         ++rendered;
         enc.Submit({img.clone(), scene.sim_time_s, st->tick(), arrived});
@@ -288,7 +289,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--stats", o.stats_file, "write counters (frames, drops, connects) as JSON");
   app.add_option("--corridor", o.corridor,
-                 "buoy corridor entrance X Y (m) and heading (deg); seed 000 course")
+                 "buoy corridor entrance X Y (m) and heading (deg), seed 000 course; live, only "
+                 "until the server sends its scenario's course")
       ->expected(3);
   app.add_flag("--no-corridor", o.no_corridor, "no buoys");
   app.add_option("--max-frames", o.max_frames, "live: stop after N rendered frames");
@@ -352,7 +354,7 @@ int main(int argc, char** argv) {
     cd.x_m = o.corridor[0];
     cd.y_m = o.corridor[1];
     cd.heading_deg = o.corridor[2];
-    return RunLive(o, cam, renderer, o.no_corridor ? std::vector<Buoy>{} : CorridorBuoys(cd));
+    return RunLive(o, cam, renderer, o.no_corridor ? std::vector<Buoy>{} : CorridorSceneBuoys(cd));
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

@@ -378,11 +378,13 @@ void Renderer::Render(const Scene& scene, const CameraDef& cam, cv::Mat* bgr) {
     draw(g.hull, ModelMatrix(b.orientation.toRotationMatrix(), b.position_m - eye));
   }
   for (const Buoy& by : scene.buoys) {
-    // Port-hand red, starboard-hand green (IALA A lateral marks).
+    // Port-hand red, starboard-hand green (IALA A lateral marks), other marks yellow.
     if (by.side == BuoySide::kPort) {
       glUniform3f(u_paint, 0.85f, 0.10f, 0.08f);
-    } else {
+    } else if (by.side == BuoySide::kStarboard) {
       glUniform3f(u_paint, 0.05f, 0.60f, 0.15f);
+    } else {
+      glUniform3f(u_paint, 0.95f, 0.78f, 0.05f);
     }
     const double z = scene.sea->Height(by.position_m.x(), by.position_m.y(), t) - 0.5;
     draw(g.buoy, ModelMatrix(Eigen::Matrix3d::Identity(),

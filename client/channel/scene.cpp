@@ -19,23 +19,15 @@ double Get(const nlohmann::json& j, const char* key, double fallback, const std:
 
 }  // namespace
 
-std::vector<Buoy> CorridorBuoys(const CorridorDef& def) {
-  // Along- and across-corridor unit vectors (world east, north).
-  const double h = def.heading_deg * kDegToRad;
-  const Eigen::Vector2d along(std::sin(h), std::cos(h));
-  const Eigen::Vector2d starboard(along.y(), -along.x());
-  const Eigen::Vector2d start(def.x_m, def.y_m);
+std::vector<Buoy> ToSceneBuoys(const std::vector<course::Buoy>& buoys) {
   std::vector<Buoy> out;
-  out.reserve(2 * static_cast<size_t>(std::max(def.buoys_per_line, 0)));
-  for (BuoySide side : {BuoySide::kPort, BuoySide::kStarboard}) {
-    const double s = side == BuoySide::kPort ? -0.5 : 0.5;
-    for (int i = 0; i < def.buoys_per_line; ++i) {
-      const Eigen::Vector2d p =
-          start + along * (i * def.buoy_spacing_m) + starboard * (s * def.line_spacing_m);
-      out.push_back({p, side});
-    }
-  }
+  out.reserve(buoys.size());
+  for (const course::Buoy& b : buoys) out.push_back({Eigen::Vector2d(b.x_m, b.y_m), b.side});
   return out;
+}
+
+std::vector<Buoy> CorridorSceneBuoys(const CorridorDef& def) {
+  return ToSceneBuoys(course::CorridorBuoys(def));
 }
 
 const BoatPose* Scene::FindBoat(uint32_t id) const {
@@ -114,7 +106,7 @@ Scene ParseScene(const nlohmann::json& j, const std::string& source) {
     if (d.buoys_per_line < 0 || d.buoys_per_line > 1000) {
       throw std::invalid_argument(w + ".buoys_per_line: must be 0..1000");
     }
-    s.buoys = CorridorBuoys(d);
+    s.buoys = CorridorSceneBuoys(d);
   }
   return s;
 }

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "course/course.h"
+
 #include "sea/gerstner.h"
 
 namespace cox::channel {
@@ -29,24 +31,20 @@ struct TrafficBox {
   double length_m{60}, beam_m{12}, height_m{15};  ///< height above the waterline
 };
 
-enum class BuoySide : uint8_t { kPort = 0, kStarboard = 1 };
+using course::BuoySide;
 
 struct Buoy {
   Eigen::Vector2d position_m{0, 0};  ///< world east, north
-  BuoySide side{BuoySide::kPort};    ///< port buoys red, starboard green
+  BuoySide side{BuoySide::kPort};    ///< port red, starboard green, mark yellow
 };
 
-/// The seed 000 §4.2 test course: two parallel lines of buoys.
-struct CorridorDef {
-  double x_m{0.0}, y_m{40.0};   ///< centre of the corridor's entrance (world)
-  double heading_deg{0.0};      ///< direction along the corridor (nautical)
-  int buoys_per_line{20};       ///< seed 000: 20
-  double line_spacing_m{20.0};  ///< seed 000: the lines are 20 m apart
-  double buoy_spacing_m{30.0};  ///< seed 000: 30 m between buoys
-};
+/// The seed 000 §4.2 test course (shared/course/course.h).
+using course::CorridorDef;
 
 /// The 2 x buoys_per_line buoys of a corridor, port line first.
-std::vector<Buoy> CorridorBuoys(const CorridorDef& def);
+std::vector<Buoy> CorridorSceneBuoys(const CorridorDef& def);
+/// A course's buoys (from a scenario or the wire) as the renderer draws them.
+std::vector<Buoy> ToSceneBuoys(const std::vector<course::Buoy>& buoys);
 
 struct Scene {
   double sim_time_s{0.0};

@@ -1,5 +1,6 @@
 #include "channel/scene_wire.h"
 
+#include "wire/course_convert.h"
 #include "wire/sea_convert.h"
 
 namespace cox::channel {
@@ -19,6 +20,14 @@ std::shared_ptr<const sea::Sea> SeaCache::Get(const wire::SeaParams& params, std
     }
   }
   return sea_;
+}
+
+const std::vector<Buoy>& CourseCache::Update(const wire::State& state) {
+  if (state.has_course()) {
+    course_ = ToSceneBuoys(wire::FromWire(state.course()).buoys);
+    have_ = !course_.empty();
+  }
+  return have_ ? course_ : fallback_;
 }
 
 Scene SceneFromState(const wire::State& state, SeaCache* seas, const std::vector<Buoy>& buoys) {

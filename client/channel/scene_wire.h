@@ -28,7 +28,22 @@ class SeaCache {
 };
 
 /// Sim time, sea, boats and traffic of a State, plus the course's buoys
-/// (the protocol does not carry buoys; the channel is given them).
+/// (the State carries the course only once a second: see CourseCache).
 Scene SceneFromState(const wire::State& state, SeaCache* seas, const std::vector<Buoy>& buoys);
+
+/// The newest course the server sent (State.course comes once a second and
+/// after every change). Falls back to `fallback` (e.g. --corridor) while the
+/// server has sent no course or an empty one.
+class CourseCache {
+ public:
+  explicit CourseCache(std::vector<Buoy> fallback) : fallback_(std::move(fallback)) {}
+  /// The buoys to draw for this State.
+  const std::vector<Buoy>& Update(const wire::State& state);
+
+ private:
+  std::vector<Buoy> fallback_;
+  std::vector<Buoy> course_;
+  bool have_{false};
+};
 
 }  // namespace cox::channel

@@ -410,12 +410,15 @@ Outcome CommandProcessor::ApplyScenario(const std::string& who, const Scenario& 
   if (s.sea) world_.SetSea(*s.sea);
   if (s.shadow) world_.SetShadow(*s.shadow);
   if (s.time_scale) control_.time_scale = *s.time_scale;
+  control_.course = s.course;  // a scenario without a course clears the buoys
+  ++control_.course_revision;
   // Then replace boats and traffic.
   for (const auto& b : world_.Boats()) world_.RemoveBoat(b.id);
   for (const auto& t : world_.Traffic()) world_.RemoveTraffic(t.id);
   Outcome o = Changed("scenario", fmt::format("{} boats, {} traffic", old_boats, old_traffic),
-                      fmt::format("'{}': {} boats, {} traffic; wind {}; sea {}", s.name,
-                                  s.boats.size(), s.traffic.size(), Describe(world_.params().wind),
+                      fmt::format("'{}': {} boats, {} traffic, {} buoys; wind {}; sea {}", s.name,
+                                  s.boats.size(), s.traffic.size(), s.course.buoys.size(),
+                                  Describe(world_.params().wind),
                                   DescribeWaves(world_.params().sea)));
   std::vector<uint32_t> ids;
   for (const auto& b : s.boats) {

@@ -19,6 +19,8 @@ namespace cox::app {
 struct LoopControl {
   bool paused{false};
   double time_scale{1.0};   ///< sim seconds per wall second, kMinTimeScale..kMaxTimeScale
+  course::Course course;    ///< the scenario's buoys (State.course)
+  uint32_t course_revision{0};  ///< +1 whenever `course` is replaced
 };
 inline constexpr double kMinTimeScale = 0.01;
 inline constexpr double kMaxTimeScale = 100.0;

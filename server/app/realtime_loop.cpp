@@ -32,6 +32,7 @@ RealtimeLoop::RealtimeLoop(physics::World& world, CommandQueue& queue, net::Hub&
       processor_(world, control_, hub.claims()) {
   control_.paused = options.start_paused;
   control_.time_scale = options.time_scale;
+  course_every_ticks_ = static_cast<uint64_t>(std::max(1.0, std::round(options.state_rate_hz)));
   // Catch-up cap: a quarter second of physics by default. Why: long enough to
   // ride out a scheduler hiccup, short enough that a stalled machine drops
   // the lag instead of fast-forwarding through it.
@@ -244,8 +245,15 @@ void RealtimeLoop::Publish() {
   }
   // The state message, framed once and shared by every session.
   wire::State* st = state_msg_.mutable_state();
-  BuildState(world_, control_, hub_.claims(), st, motion_);
+  // The course after a change, then once a second (it is static and can be 40+ buoys).
+  const bool with_course = control_.course_revision != course_sent_revision_ ||
+                           tick_ - course_sent_tick_ >= course_every_ticks_;
+  BuildState(world_, control_, hub_.claims(), st, motion_, with_course);
   st->set_tick(++tick_);
+  if (with_course) {
+    course_sent_revision_ = control_.course_revision;
+    course_sent_tick_ = tick_;
+  }
   auto* loop = st->mutable_loop();
   loop->set_tick_jitter_p99_us(h.tick_jitter_p99_us);
   loop->set_tick_jitter_max_us(h.tick_jitter_max_us);

@@ -81,6 +81,11 @@ class RealtimeLoop {
   std::map<uint32_t, wire::Controls> controls_;
   wire::ServerMessage state_msg_;
   uint64_t tick_{0};
+  // State.course: the revision and tick it was last sent with; sent again
+  // after a change and every course_every_ticks_ (one second of states).
+  uint32_t course_sent_revision_{UINT32_MAX};
+  uint64_t course_sent_tick_{0};
+  uint64_t course_every_ticks_{60};
 
   // Health: the last kWindow wake-up latenesses and step costs.
   static constexpr size_t kWindow = 512;

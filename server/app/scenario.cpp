@@ -133,7 +133,7 @@ physics::TrafficDef ParseTraffic(const json& t, const std::string& src, const st
 }  // namespace
 
 Scenario ParseScenario(const json& j, const std::string& src, const std::string& base_dir) {
-  OnlyKeys(j, src, "", {"name", "environment", "boats", "traffic"});
+  OnlyKeys(j, src, "", {"name", "environment", "boats", "traffic", "course"});
   Scenario s;
   s.name = Text(j, src, "", "name", s.name);
   if (auto it = j.find("environment"); it != j.end()) ParseEnvironment(*it, src, &s);
@@ -148,6 +148,14 @@ Scenario ParseScenario(const json& j, const std::string& src, const std::string&
     for (size_t i = 0; i < it->size(); ++i) {
       s.traffic.push_back(ParseTraffic((*it)[i], src, "traffic[" + std::to_string(i) + "]"));
     }
+  }
+  if (auto it = j.find("course"); it != j.end()) {
+    try {
+      s.course = course::ParseCourse(*it, src, "course");
+    } catch (const course::CourseError& e) {
+      throw ScenarioError(e.what());
+    }
+    if (s.course.name.empty()) s.course.name = s.name;
   }
   return s;
 }

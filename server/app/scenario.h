@@ -9,7 +9,8 @@
 ///     "boats":   [ {"name", "boat_file" (relative to the scenario; "" = default boat),
 ///                   "spawn": {"x_m", "y_m", "heading_deg"}} ],
 ///     "traffic": [ {"name", "length_m", "beam_m", "height_m", "speed_mps", "loop",
-///                   "waypoints": [{"x_m", "y_m"}]} ] }
+///                   "waypoints": [{"x_m", "y_m"}]} ],
+///     "course": <shared/course/course.h: buoys and/or a corridor> }
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -17,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "course/course.h"
 #include "physics/world_types.h"
 
 namespace cox::app {
@@ -40,6 +42,7 @@ struct Scenario {
   std::optional<double> time_scale;
   std::vector<ScenarioBoat> boats;
   std::vector<physics::TrafficDef> traffic;
+  course::Course course;  ///< no buoys when the scenario has no "course"
 };
 
 /// Parses a scenario; boat files are loaded (relative to base_dir) and

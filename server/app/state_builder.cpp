@@ -1,5 +1,6 @@
 #include "app/state_builder.h"
 
+#include "wire/course_convert.h"
 #include "wire/sea_convert.h"
 
 namespace cox::app {
@@ -51,9 +52,12 @@ void ToWire(const PlatformSlot& p, wire::Platform* out) {
 }
 
 void BuildState(const physics::World& world, const LoopControl& control,
-                const net::ClaimRegistry& claims, wire::State* out, const MotionOutput* motion) {
+                const net::ClaimRegistry& claims, wire::State* out, const MotionOutput* motion,
+                bool with_course) {
   out->Clear();
   out->set_sim_time_s(world.time_s());
+  out->set_course_revision(control.course_revision);
+  if (with_course) wire::ToWire(control.course, out->mutable_course());
   // Environment: the full sea parameters, so clients regenerate the surface.
   const physics::WorldParams& p = world.params();
   auto* env = out->mutable_environment();

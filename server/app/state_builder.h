@@ -13,9 +13,11 @@ namespace cox::app {
 /// Fills *out (cleared first) from the world. Reuses out's allocations, so
 /// the loop keeps one State and rebuilds it each time.
 /// `motion` (may be null) adds BoatState.platform for boats with a platform.
+/// `with_course` adds State.course (the loop sends it after a change and once
+/// a second); State.course_revision is always set.
 void BuildState(const physics::World& world, const LoopControl& control,
                 const net::ClaimRegistry& claims, wire::State* out,
-                const MotionOutput* motion = nullptr);
+                const MotionOutput* motion = nullptr, bool with_course = false);
 
 /// One platform's newest command onto the wire (degrees for the angles).
 void ToWire(const PlatformSlot& p, wire::Platform* out);

@@ -80,7 +80,7 @@ void BM_RenderAndJpeg(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
   Renderer& r = RendererFor(w, h);
   const CameraDef cam = Camera(w, h);
-  const std::vector<Buoy> buoys = CorridorBuoys({});
+  const std::vector<Buoy> buoys = CorridorSceneBuoys({});
   SeaCache seas;
   cv::Mat img;
   std::vector<uint8_t> jpeg;
@@ -122,7 +122,7 @@ void BM_Pipeline(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
   Renderer& r = RendererFor(w, h);
   const CameraDef cam = Camera(w, h);
-  const std::vector<Buoy> buoys = CorridorBuoys({});
+  const std::vector<Buoy> buoys = CorridorSceneBuoys({});
   SeaCache seas;
   cv::Mat img;
   EncoderOptions eo;

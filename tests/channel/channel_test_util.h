@@ -45,7 +45,7 @@ inline Scene ReferenceScene() {
   s.boats = {LevelBoat(1, 0, 0, 0), LevelBoat(2, 8, 35, 20), LevelBoat(3, -12, 120, 180),
              LevelBoat(4, 30, 15, 300)};
   s.traffic.push_back({1, 400, 900, 270, 60, 12, 15});
-  s.buoys = CorridorBuoys({});
+  s.buoys = CorridorSceneBuoys({});
   return s;
 }
 

@@ -55,7 +55,7 @@ TEST(Scene, CorridorIsTheSeedCourse) {
   d.x_m = 10.0;
   d.y_m = 50.0;
   d.heading_deg = 0.0;
-  const std::vector<Buoy> b = CorridorBuoys(d);
+  const std::vector<Buoy> b = CorridorSceneBuoys(d);
   ASSERT_EQ(b.size(), 40u);
   EXPECT_EQ(b[0].side, BuoySide::kPort);
   EXPECT_EQ(b[20].side, BuoySide::kStarboard);

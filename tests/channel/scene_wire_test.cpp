@@ -52,7 +52,7 @@ TEST(SceneWire, RegeneratesTheServersSeaAndRebuildsOnlyOnChange) {
 
 TEST(SceneWire, CarriesTimePosesTrafficAndBuoys) {
   SeaCache cache;
-  const Scene s = SceneFromState(StateWithSwell(1.0), &cache, CorridorBuoys({}));
+  const Scene s = SceneFromState(StateWithSwell(1.0), &cache, CorridorSceneBuoys({}));
   EXPECT_DOUBLE_EQ(s.sim_time_s, 12.25);
   ASSERT_NE(s.FindBoat(3), nullptr);
   EXPECT_EQ(s.FindBoat(3)->position_m, Eigen::Vector3d(10, -4, -0.35));

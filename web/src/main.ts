@@ -128,7 +128,7 @@ function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
   });
   conn.start();
   // For tests and operators at the browser's devtools: the live objects.
-  (window as unknown as { coxswain: unknown }).coxswain = { store, connection: conn };
+  (window as unknown as { coxswain: unknown }).coxswain = { store, connection: conn, map };
 }
 
 loginForm.onsubmit = (e) => { e.preventDefault(); login(Role.INSTRUCTOR); };

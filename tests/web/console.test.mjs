@@ -1,0 +1,131 @@
+// The instructor console in a real browser against the real server: log in
+// with the token, see every boat on the map, change the wind in the page and
+// read it back with the instructor CLI (and see the boats drift), get the
+// server's reason for a refused value, and ride out a server restart.
+import assert from "node:assert/strict";
+import { after, before, test } from "node:test";
+import { TestServer, boatIn, kToken, launchBrowser, openConsole, screenshot } from "./harness.mjs";
+
+let server;
+let browser;
+let page;
+
+before(async () => {
+  server = await new TestServer("console").start();
+  browser = await launchBrowser();
+  page = await openConsole(browser, server, kToken);
+  await page.getByTestId("console").waitFor({ state: "visible", timeout: 20000 });
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.stop();
+});
+
+test("the instructor is logged in and the map shows every boat, the ferry and the buoys", async () => {
+  assert.match(await page.getByTestId("role").textContent(), /instructor ines/);
+  await page.locator(".map-label.boat", { hasText: "red" }).waitFor({ timeout: 20000 });
+  const map = await page.getByTestId("map").boundingBox();
+  for (const name of ["red", "blue"]) {
+    const label = page.locator(".map-label.boat", { hasText: name });
+    await label.waitFor();
+    const x = Number(await label.getAttribute("data-x"));
+    const y = Number(await label.getAttribute("data-y"));
+    assert.ok(x > 0 && x < map.width && y > 0 && y < map.height, `${name} at (${x}, ${y}) is outside the map ${map.width}x${map.height}`);
+  }
+  await page.locator(".map-label.traffic", { hasText: "ferry" }).waitFor();
+  // The corridor's 40 buoys arrived (they come once a second, not in every State).
+  await page.waitForFunction(() => window.coxswain.store.course?.buoys.length === 40, null, { timeout: 10000 });
+  // A port buoy is drawn red and a starboard one green where the map puts them.
+  const px = await page.evaluate(() => {
+    const { store, map } = window.coxswain;
+    const g = document.querySelector(".map-canvas").getContext("2d");
+    const dpr = window.devicePixelRatio || 1;
+    const at = (b) => {
+      const [x, y] = map.toScreen(b.xM, b.yM);
+      return [...g.getImageData(Math.round(x * dpr), Math.round(y * dpr), 1, 1).data];
+    };
+    return { port: at(store.course.buoys[0]), starboard: at(store.course.buoys[20]) };
+  });
+  assert.ok(px.port[0] > 180 && px.port[1] < 100, `port buoy pixel ${px.port}`);
+  assert.ok(px.starboard[1] > 130 && px.starboard[0] < 100, `starboard buoy pixel ${px.starboard}`);
+  assert.equal(await page.locator(".map-label.boat").count(), 2);
+  // Boats table lists both with telemetry.
+  const rows = await page.getByTestId("boats-table").locator("tbody tr").allTextContents();
+  assert.equal(rows.length, 2);
+  assert.ok(rows.some((r) => r.includes("red")) && rows.some((r) => r.includes("blue")), rows.join(" | "));
+  await screenshot(page, "console-instructor");
+});
+
+test("changing the wind in the page reaches the server and makes the boats drift", async () => {
+  // Calm air: the idle boats hardly move.
+  const s0 = await server.state();
+  const s1 = await server.afterSim(12);
+  const calm = Math.hypot(boatIn(s1, "red").position_m.x - boatIn(s0, "red").position_m.x,
+                          boatIn(s1, "red").position_m.y - boatIn(s0, "red").position_m.y);
+
+  await page.getByTestId("wind-speed").fill("30");
+  await page.getByTestId("wind-from").fill("90");
+  await page.getByTestId("wind-gust").fill("0");
+  await page.getByTestId("wind-apply").click();
+  await page.getByTestId("wind-status").filter({ hasText: "applied" }).waitFor({ timeout: 10000 });
+
+  const s2 = await server.state();
+  const wind = s2.environment.wind;
+  assert.ok(Math.abs(wind.speed_mps - 30 * 1852 / 3600) < 0.01, `server wind ${wind.speed_mps} m/s`);
+  assert.ok(Math.abs(wind.from_deg - 90) < 1e-6, `server wind from ${wind.from_deg}`);
+  const s3 = await server.afterSim(12);
+  const dx = boatIn(s3, "red").position_m.x - boatIn(s2, "red").position_m.x;
+  const dy = boatIn(s3, "red").position_m.y - boatIn(s2, "red").position_m.y;
+  const windy = Math.hypot(dx, dy);
+  // A 30 kn easterly pushes the boat west.
+  assert.ok(windy > calm + 1.0, `drift in 12 s: calm ${calm.toFixed(2)} m, windy ${windy.toFixed(2)} m`);
+  assert.ok(dx < -0.5, `drift east ${dx.toFixed(2)} m should be westward`);
+  // The page shows the new wind and the event.
+  await page.getByTestId("events-list").filter({ hasText: "wind" }).waitFor();
+  await screenshot(page, "console-after-wind");
+  console.log(`drift in 12 s of sim time: calm ${calm.toFixed(2)} m, 30 kn easterly ${windy.toFixed(2)} m (dx ${dx.toFixed(2)} m)`);
+});
+
+test("a value out of range is refused with the server's reason and nothing changes", async () => {
+  const before = (await server.state()).environment.time_scale;
+  await page.getByTestId("time-scale").fill("1000");
+  await page.getByTestId("time-apply").click();
+  const status = page.getByTestId("time-status");
+  await status.filter({ hasText: "out of range" }).waitFor({ timeout: 10000 });
+  assert.match(await status.textContent(), /100/);  // the allowed range is named
+  await page.getByTestId("toast-refused").first().waitFor();
+  assert.equal((await server.state()).environment.time_scale, before);
+  await screenshot(page, "console-refused");
+});
+
+test("the shadowing, current and waves controls apply live", async () => {
+  await page.getByTestId("shadow-enabled").check();
+  await page.getByTestId("shadow-reach").fill("220");
+  await page.getByTestId("shadow-apply").click();
+  await page.getByTestId("shadow-status").filter({ hasText: "applied" }).waitFor({ timeout: 10000 });
+  await page.getByTestId("current-speed").fill("1.5");
+  await page.getByTestId("current-toward").fill("180");
+  await page.getByTestId("current-apply").click();
+  await page.getByTestId("current-status").filter({ hasText: "applied" }).waitFor({ timeout: 10000 });
+  await page.getByTestId("sea-spectral").check();
+  await page.getByTestId("sea-wmo").selectOption("3");
+  await page.getByTestId("sea-apply").click();
+  await page.getByTestId("sea-status").filter({ hasText: "applied" }).waitFor({ timeout: 10000 });
+  const env = (await server.state()).environment;
+  assert.equal(env.shadow.enabled, true);
+  assert.equal(env.shadow.reach_m, 220);
+  assert.ok(Math.abs(env.sea.current_north_mps + 1.5 * 1852 / 3600) < 1e-6, JSON.stringify(env.sea));
+  assert.equal(env.sea.sea_state.wmo_code, 3);
+});
+
+test("the page reconnects by itself when the server restarts", async () => {
+  await server.restart();
+  await page.getByTestId("link-status").filter({ hasText: "live" }).waitFor({ timeout: 30000 });
+  // States flow again: the boats are back on the map from the restarted server.
+  await page.locator(".map-label.boat", { hasText: "blue" }).waitFor({ timeout: 20000 });
+  const t0 = await page.evaluate(() => window.coxswain.store.state.simTimeS);
+  await page.waitForFunction((t) => window.coxswain.store.state.simTimeS > t + 1, t0, { timeout: 20000 });
+  await screenshot(page, "console-reconnected");
+  assert.deepEqual(page.problems.filter((p) => !p.includes("WebSocket")), []);
+});

@@ -1,0 +1,163 @@
+// Browser-test harness: starts the REAL coxswain-server (its WebSocket and
+// HTTP port serve the built console), drives Debian's Chromium with
+// playwright-core, and reads the server's state back with the real
+// coxswain-instructor CLI. Every test gets its own temp dir and free ports.
+//
+// Environment (set by tests/CMakeLists.txt): COXSWAIN_BIN_DIR (the build
+// tree), COXSWAIN_SOURCE_DIR, COXSWAIN_TEST_OUTPUT (screenshots go here).
+import { spawn, execFile } from "node:child_process";
+import { mkdtempSync, mkdirSync, readFileSync, writeFileSync, existsSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { pathToFileURL } from "node:url";
+import { promisify } from "node:util";
+
+const run = promisify(execFile);
+export const source = process.env.COXSWAIN_SOURCE_DIR ?? join(import.meta.dirname, "..", "..");
+export const bin = process.env.COXSWAIN_BIN_DIR ?? join(source, "build", "release");
+export const output = process.env.COXSWAIN_TEST_OUTPUT ?? join(bin, "test-output", "web");
+export const kToken = "web-test-token";
+mkdirSync(output, { recursive: true });
+
+// playwright-core lives in web/node_modules (installed by the build's npm ci).
+const pw = await import(pathToFileURL(join(source, "web", "node_modules", "playwright-core", "index.mjs")).href);
+
+export const kChromiumFlags = [
+  "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+  "--disable-component-update", "--disable-sync", "--no-first-run",
+];
+
+export async function launchBrowser() {
+  return pw.chromium.launch({ executablePath: "/usr/bin/chromium", args: kChromiumFlags, headless: true });
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+/// A scenario for the tests: two boats idling in neutral on a flat sea in
+/// calm air (so any drift is the instructor's doing), a ferry, the corridor.
+export function testScenario(extra = {}) {
+  return {
+    name: "web test",
+    environment: {
+      wind: { speed_mps: 0.0, from_deg: 270.0, gust_mps: 0.0, gust_period_s: 10.0 },
+      sea: { swell: [] },
+      shadow: { enabled: false, reach_m: 150.0 },
+    },
+    boats: [
+      { name: "red", spawn: { x_m: 0.0, y_m: 0.0, heading_deg: 0.0 } },
+      { name: "blue", spawn: { x_m: 25.0, y_m: 0.0, heading_deg: 0.0 } },
+    ],
+    traffic: [
+      { name: "ferry", length_m: 80.0, beam_m: 14.0, height_m: 18.0, speed_mps: 4.0, loop: true,
+        waypoints: [{ x_m: -300.0, y_m: 200.0 }, { x_m: 300.0, y_m: 200.0 }] },
+    ],
+    course: { name: "seed 000 corridor", corridor: { x_m: 12.5, y_m: 40.0 } },
+    ...extra,
+  };
+}
+
+export class TestServer {
+  constructor(name, { scenario = testScenario(), timeScale = 4, config = {} } = {}) {
+    this.dir = mkdtempSync(join(tmpdir(), `cox-web-${name}-`));
+    this.log = join(output, `${name}-server.log`);
+    writeFileSync(join(this.dir, "scenario.json"), JSON.stringify(scenario, null, 2));
+    this.config = {
+      listen_address: "127.0.0.1", port: 0, web_port: 0, physics_rate_hz: 120, state_rate_hz: 30,
+      time_scale: timeScale, instructor_token: kToken, scenario: "scenario.json", log_level: "info", ...config,
+    };
+    this.proc = null;
+  }
+
+  /// Starts coxswain-server and waits for its ready file (both ports bound).
+  async start() {
+    const cfg = join(this.dir, "server.json");
+    writeFileSync(cfg, JSON.stringify(this.config, null, 2));
+    const ready = join(this.dir, "ready.json");
+    rmSync(ready, { force: true });
+    const { openSync } = await import("node:fs");
+    const out = openSync(this.log, "a");
+    this.proc = spawn(join(bin, "server", "coxswain-server"), ["--config", cfg, "--ready-file", ready],
+                      { stdio: ["ignore", out, out] });
+    const exited = new Promise((r) => this.proc.once("exit", (code) => r(code)));
+    for (let i = 0; i < 300; i++) {
+      if (existsSync(ready)) {
+        const r = JSON.parse(readFileSync(ready, "utf8"));
+        this.port = r.port;
+        this.webPort = r.web_port;
+        this.url = `http://127.0.0.1:${this.webPort}/`;
+        return this;
+      }
+      const code = await Promise.race([exited, sleep(100).then(() => undefined)]);
+      if (code !== undefined) throw new Error(`coxswain-server exited with ${code}; see ${this.log}`);
+    }
+    throw new Error(`coxswain-server wrote no ready file in 30 s; see ${this.log}`);
+  }
+
+  /// Stops it (SIGTERM) and waits.
+  async stop() {
+    if (!this.proc || this.proc.exitCode !== null) return;
+    const done = new Promise((r) => this.proc.once("exit", r));
+    this.proc.kill("SIGTERM");
+    await Promise.race([done, sleep(10000).then(() => this.proc.kill("SIGKILL"))]);
+  }
+
+  /// Restarts on the same two ports (a server restart as the browser sees it).
+  async restart() {
+    await this.stop();
+    this.config.port = this.port;
+    this.config.web_port = this.webPort;
+    await this.start();
+  }
+
+  /// `coxswain-instructor ARGS...` against this server; returns stdout.
+  async instructor(...args) {
+    const { stdout } = await run(join(bin, "client", "coxswain-instructor"),
+      ["--port", String(this.port), "--token", kToken, ...args], { timeout: 30000 });
+    return stdout;
+  }
+
+  /// The server's State as the instructor CLI prints it (`state --json`).
+  async state() {
+    return JSON.parse(await this.instructor("state", "--json"));
+  }
+
+  /// Waits until sim time has advanced by `simS` seconds; returns that state.
+  async afterSim(simS) {
+    const t0 = (await this.state()).sim_time_s;
+    for (;;) {
+      await sleep(250);
+      const s = await this.state();
+      if (s.sim_time_s >= t0 + simS) return s;
+    }
+  }
+}
+
+export function boatIn(state, name) {
+  const b = state.boats.find((x) => x.name === name);
+  if (!b) throw new Error(`no boat '${name}' in the server's state`);
+  return b;
+}
+
+/// Opens the console and logs in (token = null: as observer).
+export async function openConsole(browser, server, token, name = "ines") {
+  const page = await browser.newPage({ viewport: { width: 1600, height: 1000 } });
+  const problems = [];
+  page.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
+  page.on("console", (m) => { if (m.type() === "error") problems.push(`console error: ${m.text()}`); });
+  page.problems = problems;
+  await page.goto(server.url);
+  await page.getByTestId("login-name").fill(name);
+  if (token === null) {
+    await page.getByTestId("login-observer").click();
+  } else {
+    await page.getByTestId("login-token").fill(token);
+    await page.getByTestId("login-instructor").click();
+  }
+  return page;
+}
+
+export async function screenshot(page, name) {
+  const file = join(output, `${name}.png`);
+  await page.screenshot({ path: file });
+  return file;
+}
