@@ -11,6 +11,9 @@ coxswain_module(coxswain_motion_udp motion_udp coxswain_motion Boost::system Thr
 add_subdirectory(tools)
 # Sessions, hub and listener: sockets only, no physics ("net/session.h").
 coxswain_module(coxswain_net net coxswain_protocol Boost::system Threads::Threads spdlog::spdlog)
+# HTTP + WebSocket on the web port: the built console and the wire protocol
+# over WebSocket, on the same protocol sessions as TCP ("web/web_listener.h").
+coxswain_module(coxswain_web web coxswain_net)
 # The server proper: real-time loop, commands, scenarios, config ("app/server.h"),
 # as a library for the program and the in-process tests.
 file(GLOB cox_server_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
@@ -18,6 +21,10 @@ list(REMOVE_ITEM cox_server_srcs ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
 add_library(coxswain_server STATIC ${cox_server_srcs})
 target_include_directories(coxswain_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(coxswain_server PRIVATE ${COXSWAIN_WARNINGS})
-target_link_libraries(coxswain_server PUBLIC coxswain_net coxswain_physics coxswain_boat
+# Where the web console's npm build writes it (web/dist in the build tree):
+# the default web_root.
+target_compile_definitions(coxswain_server PRIVATE
+  COXSWAIN_WEB_ROOT="${CMAKE_BINARY_DIR}/web/dist")
+target_link_libraries(coxswain_server PUBLIC coxswain_web coxswain_net coxswain_physics coxswain_boat
   coxswain_motion coxswain_motion_udp nlohmann_json::nlohmann_json spdlog::spdlog)
 coxswain_program(coxswain-server SOURCES app/main.cpp LIBS coxswain_server CLI11::CLI11)

@@ -47,6 +47,13 @@ coxswain_tests(net coxswain_net coxswain_client_common)
 target_link_libraries(test_net PRIVATE coxswain_server coxswain_helm coxswain_instructor)
 # The CLI tests run the real programs.
 add_dependencies(test_net coxswain-instructor coxswain-helm coxswain-server)
+# HTTP + WebSocket on the web port, against the real in-process server and
+# the real program (tests/web_server); shares tests/net/test_server.h.
+coxswain_tests(web_server coxswain_server coxswain_web coxswain_client_common)
+if(TARGET test_web_server)
+  target_include_directories(test_web_server PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/net)
+  add_dependencies(test_web_server coxswain-server)
+endif()
 # bench_net (tests/bench/net_bench.cpp) is a harness with its own main: it
 # runs the real coxswain-server as a child and drives it over loopback.
 if(TARGET bench_net)

@@ -44,9 +44,18 @@ json MotionToJson(const ServerConfig& c) {
 
 }  // namespace
 
+std::string DefaultWebRoot() {
+#ifdef COXSWAIN_WEB_ROOT
+  return COXSWAIN_WEB_ROOT;
+#else
+  return "web/dist";
+#endif
+}
+
 ServerConfig ParseServerConfig(const json& j, const std::string& src) {
   if (!j.is_object()) Fail(src, "(root)", "must be a JSON object");
-  static const char* kKnown[] = {"listen_address", "port", "physics_rate_hz", "state_rate_hz",
+  static const char* kKnown[] = {"listen_address", "port", "web_port", "web_root",
+                                 "physics_rate_hz", "state_rate_hz",
                                  "max_catchup_steps", "time_scale", "start_paused",
                                  "instructor_token", "max_frame_bytes", "max_queue_bytes",
                                  "max_clients", "io_threads", "scenario", "log_level",
@@ -59,6 +68,8 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
   ServerConfig c;
   Get(j, src, "listen_address", &c.listen_address);
   Get(j, src, "port", &c.port);
+  Get(j, src, "web_port", &c.web_port);
+  Get(j, src, "web_root", &c.web_root);
   Get(j, src, "physics_rate_hz", &c.physics_rate_hz);
   Get(j, src, "state_rate_hz", &c.state_rate_hz);
   Get(j, src, "max_catchup_steps", &c.max_catchup_steps);
@@ -109,6 +120,10 @@ ServerConfig LoadServerConfig(const std::string& path) {
   if (!c.scenario.empty() && std::filesystem::path(c.scenario).is_relative()) {
     c.scenario = (std::filesystem::path(path).parent_path() / c.scenario).string();
   }
+  // The console likewise (an installed config next to its web/ folder).
+  if (j.contains("web_root") && std::filesystem::path(c.web_root).is_relative()) {
+    c.web_root = (std::filesystem::path(path).parent_path() / c.web_root).string();
+  }
   // The motion file likewise (deploy/server-with-platform.json -> deploy/motion/).
   if (!c.motion_file.empty()) {
     std::filesystem::path m(c.motion_file);
@@ -128,6 +143,11 @@ void LoadMotionInto(ServerConfig& c, const std::string& path) {
 }
 
 void ValidateServerConfig(const ServerConfig& c, const std::string& src) {
+  Range(src, "web_port", c.web_port, kWebDisabled, 65535);
+  if (c.web_port != kWebDisabled && c.web_port == c.port && c.port != 0) {
+    Fail(src, "web_port", "must differ from port (" + std::to_string(c.port) + ")");
+  }
+  if (c.web_port != kWebDisabled && c.web_root.empty()) Fail(src, "web_root", "must not be empty");
   Range(src, "physics_rate_hz", c.physics_rate_hz, 30, 5000);
   Range(src, "state_rate_hz", c.state_rate_hz, 1, 1000);
   Range(src, "max_catchup_steps", c.max_catchup_steps, 0, 100000);
@@ -147,6 +167,8 @@ void ValidateServerConfig(const ServerConfig& c, const std::string& src) {
 json ServerConfigToJson(const ServerConfig& c) {
   return json{{"listen_address", c.listen_address},
               {"port", c.port},
+              {"web_port", c.web_port},
+              {"web_root", c.web_root},
               {"physics_rate_hz", c.physics_rate_hz},
               {"state_rate_hz", c.state_rate_hz},
               {"max_catchup_steps", c.max_catchup_steps},

@@ -21,9 +21,19 @@ class ConfigFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The built web console's folder compiled in (COXSWAIN_WEB_ROOT: web/dist
+/// in the build tree, where the console's npm build writes it).
+std::string DefaultWebRoot();
+
+/// web_port value that turns the HTTP/WebSocket listener off.
+inline constexpr int kWebDisabled = -1;
+
 struct ServerConfig {
   std::string listen_address{"0.0.0.0"};  ///< IPv4/IPv6 address to bind
   uint16_t port{7700};                    ///< TCP port of the wire protocol (0 = any free)
+  int web_port{8080};                     ///< HTTP + WebSocket port, 0 = any free, -1 = off
+  /// The built web console's folder; in a config file, relative to that file.
+  std::string web_root{DefaultWebRoot()};
   double physics_rate_hz{240.0};          ///< World step rate, 30..5000
   double state_rate_hz{60.0};             ///< State frames per second, 1..1000
   int max_catchup_steps{0};               ///< 0 = a quarter second of steps

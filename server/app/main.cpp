@@ -3,6 +3,8 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
@@ -11,16 +13,50 @@
 #include "app/scenario.h"
 #include "app/server.h"
 
+namespace {
+
+/// Writes {"port": N, "web_port": M} to `path` atomically (PATH.tmp, then a
+/// rename), so whoever waits for the file never reads half of it.
+void WriteReadyFile(const std::string& path, const cox::app::Server& server) {
+  const nlohmann::json j{{"port", server.port()},
+                         {"web_port", server.web_port() < 0 ? nlohmann::json(nullptr)
+                                                            : nlohmann::json(server.web_port())}};
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << j.dump() << "\n";
+    if (!out.flush()) throw std::runtime_error("--ready-file: cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using cox::app::ServerConfig;
   CLI::App cli{"coxswain-server: authoritative speed-boat training simulator server.\n"
-               "Clients connect over TCP (default port 7700). Flags override the config file;\n"
-               "the instructor token comes from the config or COXSWAIN_TOKEN."};
+               "Clients connect over TCP (default port 7700); the web console and the same\n"
+               "protocol over WebSocket (ws://HOST:8080/ws) are on the web port (default 8080).\n"
+               "Flags override the config file; the instructor token comes from the config or\n"
+               "COXSWAIN_TOKEN."};
   std::string config_path;
   ServerConfig flags;
   cli.add_option("-c,--config", config_path, "JSON config file (deploy/server.json)");
   auto* o_addr = cli.add_option("--listen", flags.listen_address, "address to bind (default 0.0.0.0)");
   auto* o_port = cli.add_option("-p,--port", flags.port, "TCP port (default 7700, 0 = any free)");
+  auto* o_wport = cli.add_option("--web-port", flags.web_port,
+                                 "HTTP + WebSocket port: console and ws://HOST:PORT/ws "
+                                 "(default 8080, 0 = any free, -1 = off)");
+  bool no_web = false;
+  auto* o_noweb = cli.add_flag("--no-web", no_web, "no HTTP/WebSocket listener (web_port -1)");
+  o_noweb->excludes(o_wport);
+  auto* o_wroot = cli.add_option(
+      "--web-root", flags.web_root,
+      "folder of the built web console (default " + cox::app::DefaultWebRoot() + ")");
+  std::string ready_file;
+  cli.add_option("--ready-file", ready_file,
+                 "once both ports are bound, write {\"port\": N, \"web_port\": M} to this "
+                 "file (via FILE.tmp and a rename; web_port null when off)");
   auto* o_rate = cli.add_option("--physics-rate", flags.physics_rate_hz, "physics rate [Hz] (240)");
   auto* o_srate = cli.add_option("--state-rate", flags.state_rate_hz, "state frames per second (60)");
   auto* o_scale = cli.add_option("--time-scale", flags.time_scale, "sim seconds per wall second (1)");
@@ -43,6 +79,9 @@ int main(int argc, char** argv) {
     if (const char* t = std::getenv("COXSWAIN_TOKEN"); t && *t) cfg.instructor_token = t;
     if (o_addr->count()) cfg.listen_address = flags.listen_address;
     if (o_port->count()) cfg.port = flags.port;
+    if (o_wport->count()) cfg.web_port = flags.web_port;
+    if (no_web) cfg.web_port = cox::app::kWebDisabled;
+    if (o_wroot->count()) cfg.web_root = flags.web_root;
     if (o_rate->count()) cfg.physics_rate_hz = flags.physics_rate_hz;
     if (o_srate->count()) cfg.state_rate_hz = flags.state_rate_hz;
     if (o_scale->count()) cfg.time_scale = flags.time_scale;
@@ -65,6 +104,7 @@ int main(int argc, char** argv) {
   try {
     cox::app::Server server(cfg);
     server.Start();
+    if (!ready_file.empty()) WriteReadyFile(ready_file, server);
     // Block until SIGINT / SIGTERM, then shut down cleanly.
     boost::asio::io_context signals_ioc;
     boost::asio::signal_set signals(signals_ioc, SIGINT, SIGTERM);

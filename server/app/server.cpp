@@ -33,6 +33,17 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
   loop_ = std::make_unique<RealtimeLoop>(*world_, queue_, *hub_, lo, motion_.get());
   if (!config_.scenario.empty()) loop_->ApplyScenario(LoadScenarioFile(config_.scenario));
   listener_ = std::make_shared<net::Listener>(ioc_, *hub_, config_.listen_address, config_.port);
+  if (config_.web_port != kWebDisabled) {
+    web::WebOptions wo;
+    wo.web_root = config_.web_root;
+    web_ = std::make_shared<web::WebListener>(ioc_, *hub_, config_.listen_address,
+                                              static_cast<uint16_t>(config_.web_port), wo);
+    if (!web_->console_built()) {
+      spdlog::warn("the web console is not built: no index.html in {}; http://{}:{}/ answers 503 "
+                   "until it is (the WebSocket /ws works)",
+                   config_.web_root, config_.listen_address, web_->port());
+    }
+  }
   for (const auto& p : motion_->platforms()) {
     if (!p.config.boat.empty() && p.boat == physics::kNoBoat) {
       spdlog::warn("platform '{}': no boat named '{}' yet; it follows that boat once it is spawned",
@@ -49,12 +60,18 @@ Server::~Server() { Stop(); }
 
 void Server::Start() {
   listener_->Start();
+  if (web_) web_->Start();
   for (int i = 0; i < config_.io_threads; ++i) {
     io_threads_.emplace_back([this] { ioc_.run(); });
   }
   loop_->Start();
   spdlog::info("coxswain-server listening on {}:{} (TCP, protocol v1)", config_.listen_address,
                port());
+  if (web_) {
+    spdlog::info("console: http://{}:{}/ (WebSocket ws://{}:{}/ws, from {})",
+                 config_.listen_address, web_->port(), config_.listen_address, web_->port(),
+                 config_.web_root);
+  }
 }
 
 void Server::Stop() {
@@ -63,6 +80,7 @@ void Server::Stop() {
   // Loop first (nothing new is published), then the sessions, then io.
   loop_->Stop();
   listener_->Stop();
+  if (web_) web_->Stop();
   hub_->CloseAll();
   work_.reset();
   // Give the sessions' close handlers a moment to run, then stop hard.

@@ -1,6 +1,6 @@
 #pragma once
 /// The whole coxswain-server in one object: World, real-time loop, command
-/// queue, hub, listener and io threads. main() and the in-process tests
+/// queue, hub, listeners (TCP and web) and io threads. main() and the in-process tests
 /// build one of these; nothing here reads flags, files or signals.
 
 #include <boost/asio/executor_work_guard.hpp>
@@ -16,12 +16,13 @@
 #include "net/hub.h"
 #include "net/listener.h"
 #include "physics/world.h"
+#include "web/web_listener.h"
 
 namespace cox::app {
 
 class Server {
  public:
-  /// Builds the world (and the config's scenario) and binds the port.
+  /// Builds the world (and the config's scenario) and binds the ports.
   /// Throws ConfigFileError / ScenarioError / std::invalid_argument for bad
   /// input, boost::system::system_error if the port cannot be bound.
   explicit Server(const ServerConfig& config);
@@ -35,6 +36,8 @@ class Server {
   void Stop();
   /// The bound TCP port.
   uint16_t port() const { return listener_->port(); }
+  /// The bound HTTP/WebSocket port, or -1 if the web listener is off.
+  int web_port() const { return web_ ? web_->port() : -1; }
   LoopHealth health() const { return loop_->health(); }
 
  private:
@@ -47,6 +50,7 @@ class Server {
   std::unique_ptr<net::Hub> hub_;
   std::unique_ptr<RealtimeLoop> loop_;
   std::shared_ptr<net::Listener> listener_;
+  std::shared_ptr<web::WebListener> web_;  ///< null when web_port is -1
   std::vector<std::thread> io_threads_;
   bool stopped_{false};
 };

@@ -3,7 +3,7 @@
 #include <boost/asio/strand.hpp>
 #include <spdlog/spdlog.h>
 
-#include "net/session.h"
+#include "net/tcp_session.h"
 
 namespace cox::net {
 
@@ -40,7 +40,7 @@ void Listener::DoAccept() {
                              }
                              return;
                            }
-                           std::make_shared<Session>(std::move(s), self->hub_)->Start();
+                           std::make_shared<TcpSession>(std::move(s), self->hub_)->Start();
                            self->DoAccept();
                          });
 }

@@ -1,7 +1,6 @@
 #include "net/session.h"
 
 #include <boost/asio/post.hpp>
-#include <boost/asio/write.hpp>
 #include <cmath>
 #include <spdlog/spdlog.h>
 
@@ -10,28 +9,24 @@ namespace cox::net {
 namespace asio = boost::asio;
 using boost::system::error_code;
 
-Session::Session(asio::ip::tcp::socket socket, Hub& hub)
-    : socket_(std::move(socket)),
-      linger_(socket_.get_executor()),
-      hub_(hub),
+Session::Session(asio::any_io_executor executor, Hub& hub, std::string remote)
+    : hub_(hub),
       id_(hub.NextSessionId()),
-      decoder_(hub.options().max_frame_bytes) {
-  error_code ec;
-  const auto ep = socket_.remote_endpoint(ec);
-  remote_ = ec ? std::string("?") : ep.address().to_string() + ":" + std::to_string(ep.port());
-  socket_.set_option(asio::ip::tcp::no_delay(true), ec);
-}
+      remote_(std::move(remote)),
+      executor_(std::move(executor)),
+      linger_(executor_) {}
 
 Session::~Session() {
-  spdlog::debug("session {} ({}) gone: {} states sent, {} stale replaced; {} video frames sent, "
-                "{} replaced",
-                id_, remote_, states_sent_, states_replaced_, video_sent_, video_replaced_);
+  spdlog::debug(
+      "session {} ({}) gone: {} states sent, {} stale replaced; {} video frames sent, "
+      "{} replaced",
+      id_, remote_, states_sent_, states_replaced_, video_sent_, video_replaced_);
 }
 
 void Session::Start() {
   hub_.Join(id_, shared_from_this());
   spdlog::info("session {}: connected from {}", id_, remote_);
-  asio::post(socket_.get_executor(), [self = shared_from_this()] { self->DoRead(); });
+  asio::post(executor_, [self = shared_from_this()] { self->StartRead(); });
 }
 
 void Session::fail(error_code ec, const char* what) {
@@ -46,67 +41,39 @@ void Session::fail(error_code ec, const char* what) {
 
 // ---------------------------------------------------------------- reading
 
-void Session::DoRead() {
-  socket_.async_read_some(asio::buffer(rbuf_), [self = shared_from_this()](error_code ec, size_t n) {
-    self->OnRead(ec, n);
-  });
+void Session::RefuseOversized(const std::string& what) {
+  spdlog::warn("session {} ({}): oversized {}", id_, remote_, what);
+  SendAndClose(wire::MakeError(wire::ERROR_OVERSIZED_FRAME,
+                               what + " exceeds the maximum of " +
+                                   std::to_string(hub_.options().max_frame_bytes) +
+                                   " bytes; closing"));
 }
 
-void Session::OnRead(error_code ec, size_t n) {
-  if (phase_ != Phase::kHandshake && phase_ != Phase::kActive) return;
-  if (ec) {
-    // The stream ended inside a frame: say so (the peer may only have half-closed).
-    if (ec == asio::error::eof && decoder_.HasPartialFrame()) {
-      spdlog::warn("session {} ({}): truncated frame ({} bytes buffered) at end of stream", id_,
-                   remote_, decoder_.buffered());
-      SendAndClose(wire::MakeError(wire::ERROR_TRUNCATED_FRAME,
-                                   "the stream ended inside a frame (" +
-                                       std::to_string(decoder_.buffered()) +
-                                       " bytes of an unfinished frame); closing"));
-      return;
-    }
-    fail(ec, "read");
-    spdlog::info("session {} ({}): disconnected", id_, remote_);
-    CloseNow();
-    return;
-  }
-  // Hand every complete frame on, in order.
-  decoder_.Feed(rbuf_.data(), n);
-  for (;;) {
-    const auto status = decoder_.Next(&payload_);
-    if (status == wire::FrameDecoder::Status::kNeedMore) break;
-    if (status == wire::FrameDecoder::Status::kOversized) {
-      spdlog::warn("session {} ({}): oversized frame of {} bytes", id_, remote_,
-                   decoder_.oversized_length());
-      SendAndClose(wire::MakeError(
-          wire::ERROR_OVERSIZED_FRAME,
-          "frame of " + std::to_string(decoder_.oversized_length()) +
-              " bytes exceeds the maximum of " + std::to_string(decoder_.max_frame_bytes()) +
-              " bytes; closing"));
-      return;
-    }
-    HandlePayload(payload_);
-    if (phase_ != Phase::kHandshake && phase_ != Phase::kActive) return;
-  }
-  DoRead();
+void Session::OnReadEnd(error_code ec) {
+  if (!reading()) return;
+  fail(ec, "read");
+  spdlog::info("session {} ({}): disconnected", id_, remote_);
+  CloseNow();
 }
 
-void Session::HandlePayload(const std::string& payload) {
+bool Session::HandlePayload(std::string_view payload) {
+  if (!reading()) return false;
   wire::ClientMessage m;
   std::string why;
   if (!wire::ParseClientMessage(payload, &m, &why)) {
     spdlog::warn("session {} ({}): malformed frame: {}", id_, remote_, why);
-    SendAndClose(wire::MakeError(wire::ERROR_MALFORMED_FRAME, "malformed frame: " + why + "; closing"));
-    return;
+    SendAndClose(
+        wire::MakeError(wire::ERROR_MALFORMED_FRAME, "malformed frame: " + why + "; closing"));
+    return false;
   }
   if (phase_ == Phase::kHandshake) {
     if (m.body_case() != wire::ClientMessage::kHello) {
-      SendAndClose(wire::MakeError(wire::ERROR_UNEXPECTED,
-                                   "the first message must be a Hello; closing"));
-      return;
+      SendAndClose(
+          wire::MakeError(wire::ERROR_UNEXPECTED, "the first message must be a Hello; closing"));
+      return false;
     }
     HandleHello(m.hello());
-    return;
+    return reading();
   }
   switch (m.body_case()) {
     case wire::ClientMessage::kHello:
@@ -137,6 +104,7 @@ void Session::HandlePayload(const std::string& payload) {
     default:
       break;
   }
+  return reading();
 }
 
 void Session::HandleHello(const wire::Hello& hello) {
@@ -229,8 +197,9 @@ void Session::HandleSubscribe(const wire::SubscribeVideo& sub) {
     return;
   }
   if (sub.channel().empty() || sub.channel().size() > 64) {
-    Send(wire::MakeError(wire::ERROR_INVALID, "SubscribeVideo needs a channel name (1..64 "
-                                              "characters); nothing changed"));
+    Send(wire::MakeError(wire::ERROR_INVALID,
+                         "SubscribeVideo needs a channel name (1..64 "
+                         "characters); nothing changed"));
     return;
   }
   auto latest = hub_.Subscribe(id_, sub.channel(), sub.unsubscribe());
@@ -254,7 +223,7 @@ void Session::SendChannelList() {
 // ---------------------------------------------------------------- writing
 
 void Session::DeliverState(std::shared_ptr<const std::string> frame) {
-  asio::post(socket_.get_executor(), [self = shared_from_this(), f = std::move(frame)]() mutable {
+  asio::post(executor_, [self = shared_from_this(), f = std::move(frame)]() mutable {
     if (self->phase_ != Phase::kActive) return;
     // Replace, never queue: the newest state is the only one worth sending.
     if (self->pending_state_) ++self->states_replaced_;
@@ -264,26 +233,25 @@ void Session::DeliverState(std::shared_ptr<const std::string> frame) {
 }
 
 void Session::DeliverVideo(const std::string& channel, std::shared_ptr<const std::string> frame) {
-  asio::post(socket_.get_executor(),
-             [self = shared_from_this(), channel, f = std::move(frame)]() mutable {
-               if (self->phase_ != Phase::kActive) return;
-               // Replace, never queue: one waiting frame per channel bounds memory.
-               auto& slot = self->pending_video_[channel];
-               if (slot) ++self->video_replaced_;
-               slot = std::move(f);
-               self->MaybeWrite();
-             });
+  asio::post(executor_, [self = shared_from_this(), channel, f = std::move(frame)]() mutable {
+    if (self->phase_ != Phase::kActive) return;
+    // Replace, never queue: one waiting frame per channel bounds memory.
+    auto& slot = self->pending_video_[channel];
+    if (slot) ++self->video_replaced_;
+    slot = std::move(f);
+    self->MaybeWrite();
+  });
 }
 
 void Session::Deliver(std::shared_ptr<const std::string> frame) {
-  asio::post(socket_.get_executor(), [self = shared_from_this(), f = std::move(frame)]() mutable {
+  asio::post(executor_, [self = shared_from_this(), f = std::move(frame)]() mutable {
     if (self->phase_ != Phase::kActive) return;
     self->Enqueue(std::move(f));
   });
 }
 
 void Session::Close() {
-  asio::post(socket_.get_executor(), [self = shared_from_this()] { self->CloseNow(); });
+  asio::post(executor_, [self = shared_from_this()] { self->CloseNow(); });
 }
 
 void Session::Enqueue(std::shared_ptr<const std::string> frame) {
@@ -347,8 +315,7 @@ void Session::MaybeWrite() {
     return;
   }
   writing_ = true;
-  asio::async_write(socket_, asio::buffer(*in_flight_),
-                    [self = shared_from_this()](error_code ec, size_t) { self->OnWrite(ec); });
+  AsyncWriteFrame(*in_flight_);
 }
 
 void Session::OnWrite(error_code ec) {
@@ -362,32 +329,11 @@ void Session::OnWrite(error_code ec) {
   MaybeWrite();
 }
 
-void Session::BeginLinger() {
-  // Half-close, then read and discard until the peer closes: closing with
-  // unread input would send a RST that can destroy our last message.
-  error_code ec;
-  socket_.shutdown(asio::ip::tcp::socket::shutdown_send, ec);
-  Drain();
-}
-
-void Session::Drain() {
-  socket_.async_read_some(asio::buffer(rbuf_), [self = shared_from_this()](error_code ec, size_t) {
-    if (self->phase_ == Phase::kClosed) return;
-    if (ec) {
-      self->CloseNow();
-      return;
-    }
-    self->Drain();
-  });
-}
-
 void Session::CloseNow() {
   if (phase_ == Phase::kClosed) return;
   phase_ = Phase::kClosed;
-  error_code ec;
   linger_.cancel();
-  socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ec);
-  socket_.close(ec);
+  CloseTransport();
   queue_.clear();
   pending_state_.reset();
   pending_video_.clear();

@@ -1,19 +1,26 @@
 #pragma once
-/// One connected client (Boost.Beast chat-multi style): the session owns its
-/// socket, read buffer and write queue, with one write in flight, all on its
-/// own strand. Reliable messages (results, events, errors) are queued up to a
-/// byte cap; State frames are never queued: a newer one REPLACES the one
-/// waiting, so a client that stops reading costs one frame of memory and
-/// never stalls anyone. Video frames likewise: one waiting per subscribed
-/// channel. Handlers take error_code and never throw out.
+/// One connected client (Boost.Beast chat-multi style): the protocol state
+/// machine of a session — handshake, roles, controls, commands, video, the
+/// write queue with one write in flight — on the session's own strand.
+/// Reliable messages (results, events, errors) are queued up to a byte cap;
+/// State frames are never queued: a newer one REPLACES the one waiting, so a
+/// client that stops reading costs one frame of memory and never stalls
+/// anyone. Video frames likewise: one waiting per subscribed channel.
+/// Handlers take error_code and never throw out.
+///
+/// The transport is a small layer under this class: TcpSession
+/// (net/tcp_session.h: length-prefixed frames on a TCP stream) and
+/// web::WsSession (web/ws_session.h: one binary WebSocket message per
+/// protobuf message). Both speak exactly the same protocol.
 
-#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/steady_timer.hpp>
-#include <array>
+#include <boost/system/error_code.hpp>
 #include <deque>
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "coxswain.pb.h"
 #include "net/hub.h"
@@ -23,9 +30,9 @@ namespace cox::net {
 
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  /// `socket` must run on its own strand (accept with make_strand).
-  Session(boost::asio::ip::tcp::socket socket, Hub& hub);
-  ~Session();
+  virtual ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
 
   /// Joins the hub and starts reading. Call once.
   void Start();
@@ -41,12 +48,52 @@ class Session : public std::enable_shared_from_this<Session> {
 
   uint64_t id() const { return id_; }
 
+ protected:
+  /// `executor` is the session's strand (accept with make_strand); every
+  /// handler of the session and its transport runs on it. `remote` is
+  /// "address:port" for the logs.
+  Session(boost::asio::any_io_executor executor, Hub& hub, std::string remote);
+
+  // ---- The transport, implemented by the subclass (all on the strand).
+  /// Reads messages and hands each to HandlePayload() until that returns
+  /// false or the stream ends (then OnReadEnd()).
+  virtual void StartRead() = 0;
+  /// Writes one framed message (4-byte prefix + payload, as the hub shares
+  /// it); calls OnWrite() when done. Never called with a write in flight.
+  virtual void AsyncWriteFrame(const std::string& frame) = 0;
+  /// After the last message of a closing session went out: end the
+  /// connection gracefully so the peer reads that message, then CloseNow().
+  virtual void BeginLinger() = 0;
+  /// Closes the socket at once (idempotent).
+  virtual void CloseTransport() = 0;
+
+  // ---- What the transport calls.
+  /// One complete payload (a serialised ClientMessage). Returns whether the
+  /// session still wants input.
+  bool HandlePayload(std::string_view payload);
+  /// The peer sent a message above max_frame_bytes; `what` says how big
+  /// ("frame of 70000 bytes"). Sends ERROR_OVERSIZED_FRAME and closes.
+  void RefuseOversized(const std::string& what);
+  /// The read side ended (`ec`): logs unless expected, and closes.
+  void OnReadEnd(boost::system::error_code ec);
+  /// A write completed.
+  void OnWrite(boost::system::error_code ec);
+  /// Sends `m`, then shuts down gracefully (drains input so the peer reads it).
+  void SendAndClose(const wire::ServerMessage& m);
+  void CloseNow();
+  /// True while the session reads input (handshake or admitted).
+  bool reading() const { return phase_ == Phase::kHandshake || phase_ == Phase::kActive; }
+  bool closed() const { return phase_ == Phase::kClosed; }
+  /// Logs an error unless it is an expected close.
+  void fail(boost::system::error_code ec, const char* what);
+
+  Hub& hub_;
+  const uint64_t id_;
+  const std::string remote_;
+
  private:
   enum class Phase { kHandshake, kActive, kClosing, kClosed };
 
-  void DoRead();
-  void OnRead(boost::system::error_code ec, size_t n);
-  void HandlePayload(const std::string& payload);
   void HandleHello(const wire::Hello& hello);
   void HandleControls(const wire::Controls& controls);
   void HandleCommand(const wire::Command& command);
@@ -56,27 +103,11 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void Enqueue(std::shared_ptr<const std::string> frame);
   void Send(const wire::ServerMessage& m);
-  /// Sends `m`, then shuts down gracefully (drains input so the peer reads it).
-  void SendAndClose(const wire::ServerMessage& m);
   void MaybeWrite();
-  void OnWrite(boost::system::error_code ec);
-  void BeginLinger();
-  void Drain();
-  void CloseNow();
-  /// Logs an error unless it is an expected close.
-  void fail(boost::system::error_code ec, const char* what);
 
-  boost::asio::ip::tcp::socket socket_;
+  boost::asio::any_io_executor executor_;
   boost::asio::steady_timer linger_;
-  Hub& hub_;
-  uint64_t id_;
-  std::string remote_;
   Phase phase_{Phase::kHandshake};
-
-  // Read side.
-  std::array<char, 16 * 1024> rbuf_{};
-  wire::FrameDecoder decoder_;
-  std::string payload_;
 
   // Write side: one write in flight; reliable queue; one waiting State.
   std::deque<std::shared_ptr<const std::string>> queue_;

@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
     const std::string p = std::to_string(port), pr = std::to_string(o.physics_hz),
                       sr = std::to_string(o.state_hz);
     execl(o.server.c_str(), "coxswain-server", "--listen", "127.0.0.1", "--port", p.c_str(),
-          "--physics-rate", pr.c_str(), "--state-rate", sr.c_str(), "--scenario", scen.c_str(),
+          "--web-port", "0", "--physics-rate", pr.c_str(), "--state-rate", sr.c_str(), "--scenario", scen.c_str(),
           "--log-level", "warn", static_cast<char*>(nullptr));
     std::perror("exec coxswain-server");
     _exit(127);

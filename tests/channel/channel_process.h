@@ -1,13 +1,13 @@
 #pragma once
 // Running the real programs (coxswain-channel, coxswain-server) from tests.
 
-#include <signal.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <string>
 #include <vector>
+
+#include "../common/child_process.h"
 
 namespace cox::channel::testing {
 
@@ -28,42 +28,7 @@ inline std::string Run(const std::string& cmd, int* status = nullptr) {
   return out;
 }
 
-/// A child process started with execv; SIGTERM and reaped on destruction.
-class Child {
- public:
-  explicit Child(const std::vector<std::string>& argv, const std::string& log_path = "/dev/null") {
-    pid_ = fork();
-    if (pid_ == 0) {
-      if (FILE* f = std::fopen(log_path.c_str(), "w")) {
-        dup2(fileno(f), 1);
-        dup2(fileno(f), 2);
-      }
-      std::vector<char*> args;
-      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
-      execv(args[0], args.data());
-      _exit(127);
-    }
-  }
-  ~Child() { Stop(); }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-
-  /// SIGTERM, then waits; returns the exit code (-1 if killed by a signal).
-  int Stop() {
-    if (pid_ <= 0) return code_;
-    kill(pid_, SIGTERM);
-    int st = 0;
-    waitpid(pid_, &st, 0);
-    pid_ = -1;
-    code_ = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return code_;
-  }
-  bool running() const { return pid_ > 0; }
-
- private:
-  pid_t pid_{-1};
-  int code_{-1};
-};
+/// The programs run as children (tests/common/child_process.h).
+using ::cox::testing::Child;
 
 }  // namespace cox::channel::testing

@@ -60,7 +60,7 @@ bool WaitStats(const std::string& path, const std::function<bool(const nlohmann:
 std::unique_ptr<Child> StartServer(int port, const std::string& log) {
   return std::make_unique<Child>(
       std::vector<std::string>{testing::kServerBin, "--listen", "127.0.0.1", "--port",
-                               std::to_string(port), "--log-level", "warn"},
+                               std::to_string(port), "--web-port", "0", "--log-level", "warn"},
       log);
 }
 

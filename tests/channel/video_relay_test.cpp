@@ -57,7 +57,7 @@ TEST(ChannelVideo, ObserverReceivesTheChannelsJpegFramesThroughTheServer) {
   const int port = FreeVideoPort();
   const auto dir = TempDir();
   Child server({testing::kServerBin, "--listen", "127.0.0.1", "--port", std::to_string(port),
-                "--log-level", "warn"},
+                "--web-port", "0", "--log-level", "warn"},
                (dir / "server.log").string());
   client::ConnectOptions o;
   o.port = static_cast<uint16_t>(port);

@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <string>
@@ -38,6 +39,34 @@ inline RunResult Shell(const std::string& cmd) {
 }
 
 inline constexpr const char* kToken = "test-token";
+
+/// A channel's frame of `jpeg_bytes` stand-in bytes, sequence `seq`.
+inline wire::ClientMessage FrameMessage(const std::string& channel, uint64_t seq,
+                                        size_t jpeg_bytes) {
+  wire::ClientMessage m;
+  auto* f = m.mutable_channel_frame();
+  f->set_channel(channel);
+  f->set_boat_id(1);
+  f->set_camera("helm");
+  f->set_sim_time_s(0.1 * static_cast<double>(seq));
+  f->set_width(640);
+  f->set_height(480);
+  // Stand-in bytes (the decoding is checked with the real channel, tests/channel).
+  std::string jpeg(jpeg_bytes, static_cast<char>('A' + seq % 26));
+  f->set_jpeg(jpeg);
+  f->set_sequence(seq);
+  return m;
+}
+
+/// This process's resident memory [KiB] (server and clients in one process).
+inline long RssKiB() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
 
 /// Scenario JSON with boats given as {name, x, y, heading}.
 struct TestBoat {
@@ -68,6 +97,7 @@ class ServerTest : public ::testing::Test {
   void StartServer(app::ServerConfig c, double time_scale) {
     c.listen_address = "127.0.0.1";
     c.port = 0;
+    c.web_port = 0;
     c.physics_rate_hz = 120;
     c.state_rate_hz = 60;
     c.time_scale = time_scale;

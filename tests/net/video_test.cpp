@@ -10,7 +10,6 @@
 #include <array>
 #include <cstdio>
 #include <chrono>
-#include <fstream>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -23,31 +22,6 @@ namespace cox::testing {
 namespace {
 
 using namespace std::chrono_literals;
-
-wire::ClientMessage FrameMessage(const std::string& channel, uint64_t seq, size_t jpeg_bytes) {
-  wire::ClientMessage m;
-  auto* f = m.mutable_channel_frame();
-  f->set_channel(channel);
-  f->set_boat_id(1);
-  f->set_camera("helm");
-  f->set_sim_time_s(0.1 * static_cast<double>(seq));
-  f->set_width(640);
-  f->set_height(480);
-  // Stand-in bytes (the decoding is checked with the real channel, tests/channel).
-  std::string jpeg(jpeg_bytes, static_cast<char>('A' + seq % 26));
-  f->set_jpeg(jpeg);
-  f->set_sequence(seq);
-  return m;
-}
-
-long RssKiB() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-  }
-  return -1;
-}
 
 class VideoTest : public ServerTest {
  protected:

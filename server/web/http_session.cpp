@@ -1,0 +1,217 @@
+#include "web/http_session.h"
+
+#include <spdlog/spdlog.h>
+
+#include <boost/asio/dispatch.hpp>
+#include <boost/beast/core/error.hpp>
+#include <boost/beast/http/error.hpp>
+#include <boost/beast/http/file_body.hpp>
+#include <boost/beast/http/read.hpp>
+#include <boost/beast/http/write.hpp>
+#include <boost/beast/websocket/rfc6455.hpp>
+#include <chrono>
+#include <filesystem>
+
+#include "net/tcp_session.h"
+#include "web/static_files.h"
+#include "web/ws_session.h"
+
+namespace cox::web {
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace fs = std::filesystem;
+using boost::system::error_code;
+
+namespace {
+
+constexpr const char* kServerName = "coxswain-server";
+
+}  // namespace
+
+HttpSession::HttpSession(asio::ip::tcp::socket socket, net::Hub& hub,
+                         std::shared_ptr<const WebOptions> options)
+    : remote_(net::RemoteOf(socket)),
+      stream_(std::move(socket)),
+      hub_(hub),
+      options_(std::move(options)) {}
+
+void HttpSession::Start() {
+  asio::dispatch(stream_.get_executor(), [self = shared_from_this()] { self->DoRead(); });
+}
+
+void HttpSession::DoRead() {
+  // A fresh parser per request; only the header is read (GET and HEAD carry
+  // no body, and anything else is refused before its body).
+  parser_.emplace();
+  parser_->header_limit(static_cast<uint32_t>(options_->header_limit));
+  parser_->body_limit(options_->body_limit);
+  stream_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(options_->idle_timeout_s)));
+  http::async_read_header(stream_, buffer_, *parser_,
+                          [self = shared_from_this()](error_code ec, size_t) { self->OnRead(ec); });
+}
+
+void HttpSession::OnRead(error_code ec) {
+  if (ec == http::error::end_of_stream || ec == beast::error::timeout ||
+      ec == asio::error::connection_reset || ec == asio::error::eof ||
+      ec == asio::error::operation_aborted) {
+    CloseNow();
+    return;
+  }
+  if (ec == http::error::body_limit) {
+    SendText(413,
+             "request body larger than " + std::to_string(options_->body_limit) +
+                 " bytes; the console is served with GET and HEAD\n",
+             true);
+    return;
+  }
+  if (ec == http::error::header_limit) {
+    SendText(431,
+             "request headers larger than " + std::to_string(options_->header_limit) + " bytes\n",
+             true);
+    return;
+  }
+  if (ec) {
+    spdlog::debug("http {}: bad request: {}", remote_, ec.message());
+    SendText(400, "bad request: " + ec.message() + "\n", true);
+    return;
+  }
+  Handle();
+}
+
+void HttpSession::Handle() {
+  const auto& req = parser_->get();
+  spdlog::debug("http {}: {} {}", remote_, std::string(req.method_string()),
+                std::string(req.target()));
+  // Only GET and HEAD; the body of anything else is never read.
+  if (req.method() != http::verb::get && req.method() != http::verb::head) {
+    SendText(405,
+             "method " + std::string(req.method_string()) +
+                 " not allowed; the console is served with GET and HEAD\n",
+             true);
+    return;
+  }
+  if (!parser_->is_done()) {
+    SendText(400, "a GET or HEAD request carries no body\n", true);
+    return;
+  }
+  // The wire protocol over WebSocket.
+  const std::string_view target(req.target().data(), req.target().size());
+  const std::string_view path = target.substr(0, target.find_first_of("?#"));
+  if (path == "/ws") {
+    if (!beast::websocket::is_upgrade(req)) {
+      SendText(426,
+               "/ws is the coxswain wire protocol over WebSocket; connect with a "
+               "WebSocket client (ws://HOST:PORT/ws)\n");
+      return;
+    }
+    // The connection becomes a protocol session on the same strand.
+    stream_.expires_never();
+    std::make_shared<WsSession>(stream_.release_socket(), hub_)->Accept(parser_->release());
+    return;
+  }
+  if (beast::websocket::is_upgrade(req)) {
+    SendText(404, "no WebSocket at " + std::string(path) + "; the wire protocol is at /ws\n");
+    return;
+  }
+  ServeFile();
+}
+
+void HttpSession::ServeFile() {
+  const auto& req = parser_->get();
+  std::string why;
+  const auto file = FileForTarget(std::string_view(req.target().data(), req.target().size()), &why);
+  if (!file) {
+    spdlog::warn("http {}: refused target '{}': {}", remote_, std::string(req.target()), why);
+    SendText(400, "bad request: " + why + "\n");
+    return;
+  }
+  fs::path full = fs::path(options_->web_root) / *file;
+  std::error_code fec;
+  if (fs::is_directory(full, fec)) full /= "index.html";
+  const bool is_index = full.filename() == "index.html";
+  // Nothing built yet: say so, and where we looked.
+  if (!fs::is_regular_file(full, fec)) {
+    if (*file == "index.html") {
+      SendText(503, "the coxswain web console is not built: no index.html in " +
+                        options_->web_root +
+                        " (build it with npm in web/, or set web_root / --web-root); the "
+                        "WebSocket at /ws works without it\n");
+      return;
+    }
+    SendText(404, "not found: " + std::string(req.target()) + "\n");
+    return;
+  }
+  http::file_body::value_type body;
+  beast::error_code bec;
+  body.open(full.c_str(), beast::file_mode::scan, bec);
+  if (bec) {
+    SendText(404, "not found: " + std::string(req.target()) + "\n");
+    return;
+  }
+  const auto size = body.size();
+  const auto set_headers = [&](auto& res) {
+    res.set(http::field::server, kServerName);
+    res.set(http::field::content_type, std::string(MimeType(full.filename().string())));
+    res.set("X-Content-Type-Options", "nosniff");
+    // The page must be revalidated so that a rebuilt console is picked up.
+    if (is_index) res.set(http::field::cache_control, "no-cache");
+    res.content_length(size);
+    res.keep_alive(req.keep_alive());
+  };
+  if (req.method() == http::verb::head) {
+    http::response<http::empty_body> res{http::status::ok, req.version()};
+    set_headers(res);
+    Write(std::move(res));
+    return;
+  }
+  http::response<http::file_body> res{std::piecewise_construct, std::make_tuple(std::move(body)),
+                                      std::make_tuple(http::status::ok, req.version())};
+  set_headers(res);
+  Write(std::move(res));
+}
+
+void HttpSession::SendText(unsigned status, std::string text, bool close) {
+  const auto& req = parser_->get();
+  http::response<http::string_body> res{static_cast<http::status>(status), req.version()};
+  res.set(http::field::server, kServerName);
+  res.set(http::field::content_type, "text/plain; charset=utf-8");
+  if (status == 405) res.set(http::field::allow, "GET, HEAD");
+  res.keep_alive(!close && req.keep_alive());
+  // HEAD gets the headers only.
+  const bool head = req.method() == http::verb::head;
+  res.body() = std::move(text);
+  res.prepare_payload();
+  if (head) res.body().clear();
+  Write(std::move(res));
+}
+
+template <class Response>
+void HttpSession::Write(Response&& response) {
+  // The response lives until its write completes.
+  auto sp = std::make_shared<std::decay_t<Response>>(std::forward<Response>(response));
+  const bool close = sp->need_eof();
+  response_ = sp;
+  http::async_write(stream_, *sp, [self = shared_from_this(), close](error_code ec, size_t) {
+    self->OnWrite(ec, close);
+  });
+}
+
+void HttpSession::OnWrite(error_code ec, bool close) {
+  response_.reset();
+  if (ec || close) {
+    CloseNow();
+    return;
+  }
+  DoRead();
+}
+
+void HttpSession::CloseNow() {
+  // Half-close: the peer reads the whole answer before the connection ends.
+  error_code ec;
+  stream_.socket().shutdown(asio::ip::tcp::socket::shutdown_send, ec);
+}
+
+}  // namespace cox::web

@@ -1,0 +1,57 @@
+#pragma once
+/// One HTTP connection on the web port (Beast "advanced server" style): reads
+/// requests (headers only, limited), serves the built console's static files
+/// from web_root with GET and HEAD, and hands a WebSocket upgrade of /ws over
+/// to a WsSession that speaks the wire protocol. Keep-alive; an idle
+/// connection is closed after a timeout.
+
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core/flat_buffer.hpp>
+#include <boost/beast/core/tcp_stream.hpp>
+#include <boost/beast/http/parser.hpp>
+#include <boost/beast/http/string_body.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "net/hub.h"
+
+namespace cox::web {
+
+struct WebOptions {
+  std::string web_root;            ///< the built console (index.html and its assets)
+  size_t header_limit{16 * 1024};  ///< request line + headers [bytes]; above: 431
+  size_t body_limit{64 * 1024};    ///< announced request body [bytes]; above: 413 (never read)
+  double idle_timeout_s{30.0};     ///< a connection with no complete request is closed
+};
+
+class HttpSession : public std::enable_shared_from_this<HttpSession> {
+ public:
+  /// `socket` must run on its own strand (accept with make_strand).
+  HttpSession(boost::asio::ip::tcp::socket socket, net::Hub& hub,
+              std::shared_ptr<const WebOptions> options);
+
+  void Start();
+
+ private:
+  void DoRead();
+  void OnRead(boost::system::error_code ec);
+  void Handle();
+  /// A plain-text answer: `status` and a short body saying why.
+  void SendText(unsigned status, std::string body, bool close = false);
+  void ServeFile();
+  template <class Response>
+  void Write(Response&& response);
+  void OnWrite(boost::system::error_code ec, bool close);
+  void CloseNow();
+
+  std::string remote_;  // before stream_: taken from the socket it gets
+  boost::beast::tcp_stream stream_;
+  boost::beast::flat_buffer buffer_;
+  net::Hub& hub_;
+  std::shared_ptr<const WebOptions> options_;
+  std::optional<boost::beast::http::request_parser<boost::beast::http::string_body>> parser_;
+  std::shared_ptr<void> response_;  ///< the response being written
+};
+
+}  // namespace cox::web

@@ -1,0 +1,101 @@
+#include "web/static_files.h"
+
+#include <array>
+#include <utility>
+
+namespace cox::web {
+
+namespace {
+
+int HexValue(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+bool EndsWith(std::string_view s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
+}
+
+}  // namespace
+
+std::optional<std::string> FileForTarget(std::string_view target, std::string* why) {
+  // The path only: the query and fragment name no file.
+  target = target.substr(0, target.find_first_of("?#"));
+  if (target.empty() || target.front() != '/') {
+    *why = "the request target must be a path starting with '/'";
+    return std::nullopt;
+  }
+  // Percent-decoding first, so that %2e%2e and %2f are checked like '..' and '/'.
+  std::string path;
+  path.reserve(target.size());
+  for (size_t i = 0; i < target.size(); ++i) {
+    if (target[i] != '%') {
+      path.push_back(target[i]);
+      continue;
+    }
+    const int hi = i + 2 < target.size() ? HexValue(target[i + 1]) : -1;
+    const int lo = hi >= 0 ? HexValue(target[i + 2]) : -1;
+    if (lo < 0) {
+      *why = "bad %-escape in the path";
+      return std::nullopt;
+    }
+    path.push_back(static_cast<char>(hi * 16 + lo));
+    i += 2;
+  }
+  if (path.find('\0') != std::string::npos) {
+    *why = "NUL in the path";
+    return std::nullopt;
+  }
+  if (path.find('\\') != std::string::npos) {
+    *why = "backslash in the path";
+    return std::nullopt;
+  }
+  // No segment may climb out of web_root; empty and "." segments are dropped.
+  std::string out;
+  size_t pos = 1;
+  while (pos <= path.size()) {
+    const size_t end = std::min(path.find('/', pos), path.size());
+    const std::string_view seg = std::string_view(path).substr(pos, end - pos);
+    if (seg == "..") {
+      *why = "'..' in the path";
+      return std::nullopt;
+    }
+    if (!seg.empty() && seg != ".") {
+      if (!out.empty()) out.push_back('/');
+      out.append(seg);
+    }
+    pos = end + 1;
+  }
+  // A directory means its index.html.
+  if (out.empty() || path.back() == '/') out.append(out.empty() ? "index.html" : "/index.html");
+  return out;
+}
+
+std::string_view MimeType(std::string_view path) {
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 16> kTypes{{
+      {".html", "text/html; charset=utf-8"},
+      {".htm", "text/html; charset=utf-8"},
+      {".js", "text/javascript; charset=utf-8"},
+      {".mjs", "text/javascript; charset=utf-8"},
+      {".css", "text/css; charset=utf-8"},
+      {".svg", "image/svg+xml"},
+      {".png", "image/png"},
+      {".jpg", "image/jpeg"},
+      {".json", "application/json"},
+      {".map", "application/json"},
+      {".wasm", "application/wasm"},
+      {".ico", "image/x-icon"},
+      {".woff2", "font/woff2"},
+      {".woff", "font/woff"},
+      {".txt", "text/plain; charset=utf-8"},
+      {".webmanifest", "application/manifest+json"},
+  }};
+  for (const auto& [ext, type] : kTypes) {
+    if (EndsWith(path, ext)) return type;
+  }
+  return "application/octet-stream";
+}
+
+}  // namespace cox::web

@@ -1,0 +1,24 @@
+#pragma once
+/// The pure part of serving the built web console: what a request target
+/// names inside web_root, and its Content-Type. No sockets, no files.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace cox::web {
+
+/// The file a request target names, relative to web_root: the path of the
+/// target without query or fragment, percent-decoded, "/" -> "index.html"
+/// (likewise a target ending in "/"). Returns nullopt with the reason in
+/// *why for a target that could escape web_root or is not a path: one not
+/// starting with "/", a ".." segment (also as %2e%2e), a NUL, a backslash,
+/// a bad %-escape.
+std::optional<std::string> FileForTarget(std::string_view target, std::string* why);
+
+/// Content-Type for a file name by its extension (.html .js .mjs .css .svg
+/// .png .json .map .wasm .ico .woff2 .txt ...); application/octet-stream
+/// for anything else.
+std::string_view MimeType(std::string_view path);
+
+}  // namespace cox::web
