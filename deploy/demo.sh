@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh
 cmake --preset release
 cmake --build --preset release --parallel 2 \
-  --target coxswain-sim coxswain-server coxswain-helm coxswain-instructor coxswain_web
+  --target coxswain-sim coxswain-server coxswain-helm coxswain-instructor coxswain_console
 bin=build/release
 mkdir -p out
 

@@ -24,7 +24,7 @@ target_compile_options(coxswain_server PRIVATE ${COXSWAIN_WARNINGS})
 # Where the web console's npm build writes it (web/dist in the build tree):
 # the default web_root.
 target_compile_definitions(coxswain_server PRIVATE
-  COXSWAIN_WEB_ROOT="${CMAKE_BINARY_DIR}/web/dist")
+  COXSWAIN_WEB_ROOT="${COXSWAIN_WEB_DIST}")
 target_link_libraries(coxswain_server PUBLIC coxswain_web coxswain_net coxswain_physics coxswain_boat
   coxswain_motion coxswain_motion_udp nlohmann_json::nlohmann_json spdlog::spdlog)
 coxswain_program(coxswain-server SOURCES app/main.cpp LIBS coxswain_server CLI11::CLI11)

@@ -28,4 +28,4 @@ add_custom_command(
           ${PROJECT_SOURCE_DIR}/protocol/wire/framing.h
   COMMENT "web: build the console into ${COXSWAIN_WEB_DIST}"
   VERBATIM)
-add_custom_target(coxswain_web ALL DEPENDS ${COXSWAIN_WEB_DIST}/index.html)
+add_custom_target(coxswain_console ALL DEPENDS ${COXSWAIN_WEB_DIST}/index.html)

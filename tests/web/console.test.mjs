@@ -58,11 +58,11 @@ test("the instructor is logged in and the map shows every boat, the ferry and th
 });
 
 test("changing the wind in the page reaches the server and makes the boats drift", async () => {
-  // Calm air: the idle boats hardly move.
+  // Calm air: the idle boats (forward gear, idle: they creep ahead, north) do not
+  // move east or west.
   const s0 = await server.state();
   const s1 = await server.afterSim(12);
-  const calm = Math.hypot(boatIn(s1, "red").position_m.x - boatIn(s0, "red").position_m.x,
-                          boatIn(s1, "red").position_m.y - boatIn(s0, "red").position_m.y);
+  const calmDx = boatIn(s1, "red").position_m.x - boatIn(s0, "red").position_m.x;
 
   await page.getByTestId("wind-speed").fill("30");
   await page.getByTestId("wind-from").fill("90");
@@ -77,14 +77,13 @@ test("changing the wind in the page reaches the server and makes the boats drift
   const s3 = await server.afterSim(12);
   const dx = boatIn(s3, "red").position_m.x - boatIn(s2, "red").position_m.x;
   const dy = boatIn(s3, "red").position_m.y - boatIn(s2, "red").position_m.y;
-  const windy = Math.hypot(dx, dy);
   // A 30 kn easterly pushes the boat west.
-  assert.ok(windy > calm + 1.0, `drift in 12 s: calm ${calm.toFixed(2)} m, windy ${windy.toFixed(2)} m`);
-  assert.ok(dx < -0.5, `drift east ${dx.toFixed(2)} m should be westward`);
+  assert.ok(Math.abs(calmDx) < 1.0, `calm air: drift east ${calmDx.toFixed(2)} m in 12 s`);
+  assert.ok(dx < calmDx - 2.0, `30 kn easterly: drift east ${dx.toFixed(2)} m in 12 s (calm ${calmDx.toFixed(2)} m)`);
   // The page shows the new wind and the event.
   await page.getByTestId("events-list").filter({ hasText: "wind" }).waitFor();
   await screenshot(page, "console-after-wind");
-  console.log(`drift in 12 s of sim time: calm ${calm.toFixed(2)} m, 30 kn easterly ${windy.toFixed(2)} m (dx ${dx.toFixed(2)} m)`);
+  console.log(`westward drift in 12 s of sim time: calm ${(-calmDx).toFixed(2)} m, 30 kn easterly ${(-dx).toFixed(2)} m (north ${dy.toFixed(2)} m)`);
 });
 
 test("a value out of range is refused with the server's reason and nothing changes", async () => {

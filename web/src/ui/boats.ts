@@ -135,7 +135,8 @@ export class BoatsPanel {
     let i0 = 0;
     while (i0 < tel.t.length && tel.t[i0] < tEnd - minutes * 60) i0++;
     const t = tel.t.slice(i0);
-    const width = Math.max(260, this.plotBox.clientWidth - 8);
+    // Two plots a row (.plots is a two-column grid with a 6 px gap).
+    const width = Math.max(220, Math.floor((this.plotBox.clientWidth - 6) / 2));
     if (rebuild || this.plots.length !== kPlots.length || this.plotBox.dataset.width !== String(width)) {
       for (const p of this.plots) p.destroy();
       this.plots = [];
@@ -155,7 +156,7 @@ export class BoatsPanel {
           ],
           series: [{ label: "t" }, ...def.series.map((s) => ({ label: s.label, stroke: s.colour, width: 1.5 }))],
         };
-        const data: uPlot.AlignedData = [t, ...def.series.map((s) => tel[s.key].slice(i0))];
+        const data: uPlot.AlignedData = [t, ...def.series.map((s) => series(tel[s.key].slice(i0), s.key))];
         const div = el("div", { class: "plot" });
         this.plotBox.append(div);
         this.plots.push(new uPlot(opts, data, div));
@@ -163,7 +164,14 @@ export class BoatsPanel {
       return;
     }
     kPlots.forEach((def, k) => {
-      this.plots[k].setData([t, ...def.series.map((s) => tel[s.key].slice(i0))]);
+      this.plots[k].setData([t, ...def.series.map((s) => series(tel[s.key].slice(i0), s.key))]);
     });
   }
+}
+
+/// A plot's values; the heading line breaks where it wraps through north
+/// instead of drawing a spike across the plot.
+function series(v: number[], key: string): (number | null)[] {
+  if (key !== "headingDeg") return v;
+  return v.map((x, i) => (i > 0 && Math.abs(x - v[i - 1]) > 180 ? null : x));
 }

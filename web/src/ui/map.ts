@@ -27,6 +27,8 @@ export class MapView {
   private scale = 2;  // px per metre
   private follow = 0;  // boat id, 0 = none
   private fitted = false;
+  private touched = false;  // the instructor zoomed or panned: never refit by itself
+  private fittedWithCourse = false;
   private drag: { x: number; y: number; cx: number; cy: number } | null = null;
   private labelEls = new Map<string, HTMLElement>();
   selected = 0;
@@ -63,11 +65,13 @@ export class MapView {
     const c = this.canvas;
     c.addEventListener("wheel", (e) => {
       e.preventDefault();
+      this.touched = true;
       const r = c.getBoundingClientRect();
       this.zoomAt(Math.exp(-e.deltaY * 0.0015), e.clientX - r.left, e.clientY - r.top);
     }, { passive: false });
     c.addEventListener("pointerdown", (e) => {
       this.drag = { x: e.clientX, y: e.clientY, cx: this.cx, cy: this.cy };
+      this.touched = true;
       c.setPointerCapture(e.pointerId);
     });
     c.addEventListener("pointermove", (e) => {
@@ -167,7 +171,12 @@ export class MapView {
       this.placeLabels([]);
       return;
     }
-    if (!this.fitted) this.fitAll();
+    // Frame everything at first sight, and once more when the course (sent
+    // once a second) arrives, unless the instructor has moved the view.
+    if (!this.fitted || (!this.touched && !this.fittedWithCourse && this.store.course?.buoys.length)) {
+      this.fitAll();
+      this.fittedWithCourse = !!this.store.course?.buoys.length;
+    }
     this.syncFollowOptions(s.boats);
     if (this.follow) {
       const b = s.boats.find((x) => x.id === this.follow);
@@ -358,6 +367,11 @@ export class MapView {
     g.textBaseline = "middle";
     g.fillText("N", cx, cy - r - 1);
     if (!wind) return;
+    if (wind.speedMps < 0.05) {
+      g.fillStyle = "#ffffff";
+      g.fillText("calm", cx, cy);
+      return;
+    }
     // The arrow flies downwind (from "from_deg" towards the opposite side).
     const to = ((wind.fromDeg + 180) * Math.PI) / 180;
     const len = r * Math.min(1, 0.35 + wind.speedMps / 25);

@@ -43,7 +43,8 @@ export class PlatformPanel {
       return;
     }
     this.root.classList.remove("empty");
-    this.head.textContent = `${p.name} (id ${p.platformId}) on ${b.name} · stroke used ${fmt(p.strokeFraction * 100, 0)} % of the cue`;
+    const scaled = p.strokeFraction < 0.999 ? `cue scaled to ${fmt(p.strokeFraction * 100, 0)} % to fit the stroke` : "cue not scaled";
+    this.head.textContent = `${p.name} (id ${p.platformId}) on ${b.name} · ${scaled}`;
     const f = p.feltSpecificForceMps2;
     const rows: [string, string][] = [
       ["surge", `${fmt(p.xM * 1000, 1)} mm`], ["sway", `${fmt(p.yM * 1000, 1)} mm`], ["heave", `${fmt(p.zM * 1000, 1)} mm`],
