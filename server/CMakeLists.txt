@@ -8,6 +8,9 @@ coxswain_module(coxswain_motion motion coxswain_math nlohmann_json::nlohmann_jso
 coxswain_module(coxswain_motion_udp motion_udp coxswain_motion Boost::system Threads::Threads)
 
 # --- networked server (issue 3) below this line ---
+# Recording files: format, writer thread, reader, summaries ("recording/reader.h"); no sockets.
+coxswain_module(coxswain_recording recording coxswain_protocol nlohmann_json::nlohmann_json
+  spdlog::spdlog Boost::system Threads::Threads)
 add_subdirectory(tools)
 # Sessions, hub and listener: sockets only, no physics ("net/session.h").
 coxswain_module(coxswain_net net coxswain_protocol Boost::system Threads::Threads spdlog::spdlog)
@@ -18,6 +21,6 @@ list(REMOVE_ITEM cox_server_srcs ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
 add_library(coxswain_server STATIC ${cox_server_srcs})
 target_include_directories(coxswain_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(coxswain_server PRIVATE ${COXSWAIN_WARNINGS})
-target_link_libraries(coxswain_server PUBLIC coxswain_net coxswain_physics coxswain_boat
+target_link_libraries(coxswain_server PUBLIC coxswain_net coxswain_recording coxswain_physics coxswain_boat
   coxswain_motion coxswain_motion_udp nlohmann_json::nlohmann_json spdlog::spdlog)
 coxswain_program(coxswain-server SOURCES app/main.cpp LIBS coxswain_server CLI11::CLI11)

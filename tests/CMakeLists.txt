@@ -68,3 +68,6 @@ endif()
 if(TARGET bench_channel)
   target_link_libraries(bench_channel PRIVATE coxswain_channel coxswain_boat)
 endif()
+
+# --- recording (issue 6) ---
+coxswain_tests(recording coxswain_recording)
