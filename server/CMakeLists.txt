@@ -21,6 +21,7 @@ list(REMOVE_ITEM cox_server_srcs ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
 add_library(coxswain_server STATIC ${cox_server_srcs})
 target_include_directories(coxswain_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(coxswain_server PRIVATE ${COXSWAIN_WARNINGS})
+target_compile_definitions(coxswain_server PRIVATE COXSWAIN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(coxswain_server PUBLIC coxswain_net coxswain_recording coxswain_physics coxswain_boat
   coxswain_motion coxswain_motion_udp nlohmann_json::nlohmann_json spdlog::spdlog)
 coxswain_program(coxswain-server SOURCES app/main.cpp LIBS coxswain_server CLI11::CLI11)

@@ -70,4 +70,6 @@ if(TARGET bench_channel)
 endif()
 
 # --- recording (issue 6) ---
-coxswain_tests(recording coxswain_recording)
+coxswain_tests(recording coxswain_recording coxswain_server coxswain_client_common)
+# The crash and CLI tests run the real programs.
+add_dependencies(test_recording coxswain-server coxswain-instructor coxswain-recording)

@@ -189,22 +189,32 @@ bool Connection::SubscribeVideo(const std::string& channel, bool unsubscribe) {
   return Send(m);
 }
 
-std::optional<wire::ChannelList> Connection::ListChannels(double timeout_s) {
+bool Connection::Ask(const wire::ClientMessage& m, const uint64_t* answers, double timeout_s) {
   uint64_t before = 0;
   {
     std::lock_guard lock(mu_);
-    before = lists_received_;
+    before = *answers;
   }
+  if (!Send(m)) return false;
+  std::unique_lock lock(mu_);
+  cv_.wait_until(lock, Deadline(timeout_s), [&] { return *answers > before || closed_; });
+  return *answers > before;
+}
+
+std::optional<wire::ChannelList> Connection::ListChannels(double timeout_s) {
   wire::ClientMessage m;
   m.mutable_list_channels();
-  if (!Send(m)) return std::nullopt;
-  std::unique_lock lock(mu_);
-  if (!cv_.wait_until(lock, Deadline(timeout_s),
-                      [&] { return lists_received_ > before || closed_; }) ||
-      lists_received_ == before) {
-    return std::nullopt;
-  }
+  if (!Ask(m, &lists_received_, timeout_s)) return std::nullopt;
+  std::lock_guard lock(mu_);
   return channel_list_;
+}
+
+std::optional<wire::RecordingList> Connection::ListRecordings(double timeout_s) {
+  wire::ClientMessage m;
+  m.mutable_list_recordings();
+  if (!Ask(m, &recording_lists_received_, timeout_s)) return std::nullopt;
+  std::lock_guard lock(mu_);
+  return recording_list_;
 }
 
 std::shared_ptr<const wire::ChannelFrame> Connection::LatestVideo(const std::string& channel) const {
@@ -291,6 +301,10 @@ void Connection::Dispatch(wire::ServerMessage& m, uint64_t received_ns) {
     case wire::ServerMessage::kChannelList:
       channel_list_ = m.channel_list();
       ++lists_received_;
+      break;
+    case wire::ServerMessage::kRecordingList:
+      recording_list_ = m.recording_list();
+      ++recording_lists_received_;
       break;
     case wire::ServerMessage::kEvent:
       // Bounded: a client that never takes events keeps the newest 1000.

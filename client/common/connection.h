@@ -96,6 +96,9 @@ class Connection {
   bool SubscribeVideo(const std::string& channel, bool unsubscribe = false);
   /// Asks for the live channels and waits for the answer. nullopt on timeout.
   std::optional<wire::ChannelList> ListChannels(double timeout_s = 5.0);
+  /// Instructor / observer: asks for the server's recordings and waits for
+  /// the list. nullopt on timeout (or for a role that may not list).
+  std::optional<wire::RecordingList> ListRecordings(double timeout_s = 5.0);
   /// Newest frame received of `channel` (nullptr before the first).
   std::shared_ptr<const wire::ChannelFrame> LatestVideo(const std::string& channel) const;
   /// Waits for a frame of `channel` with sequence > after. nullptr on timeout or close.
@@ -113,6 +116,8 @@ class Connection {
 
  private:
   void ReadLoop();
+  /// Sends `m` and waits until `*answers` (guarded by mu_) grows. False on timeout or close.
+  bool Ask(const wire::ClientMessage& m, const uint64_t* answers, double timeout_s);
   void Dispatch(wire::ServerMessage& m, uint64_t received_ns);
 
   boost::asio::io_context ioc_;
@@ -135,6 +140,8 @@ class Connection {
   uint64_t video_received_{0};
   uint64_t lists_received_{0};
   std::optional<wire::ChannelList> channel_list_;
+  uint64_t recording_lists_received_{0};
+  std::optional<wire::RecordingList> recording_list_;
   uint64_t next_request_{1};
   std::thread reader_;
 };

@@ -75,6 +75,7 @@ std::string CommandHelp() {
          "  traffic-add NAME --waypoints x,y:x,y [--speed M/S] [--length M] [--beam M] [--height M] [--no-loop]\n"
          "  traffic-move ID --waypoints x,y:x,y [same options]      traffic-remove ID\n"
          "  scenario FILE [--server-path]      (default: send the local file's contents)\n"
+         "  record start [--name NAME]      record stop      recordings [--json]\n"
          "  state [--json]      events [SECONDS]      wait SECONDS      help\n"
          "BOAT is an id or a name.\n";
 }
@@ -177,7 +178,10 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
   } else if (verb == "scenario") {
     app.add_option("file", file)->required();
     app.add_flag("--server-path", server_path, "the path is on the server");
-  } else if (verb == "state") {
+  } else if (verb == "record") {
+    app.add_option("action", onoff, "start|stop")->required();
+    app.add_option("--name", name, "file name ([A-Za-z0-9._-]; default: date + scenario)");
+  } else if (verb == "state" || verb == "recordings") {
     app.add_flag("--json", p.json);
   } else if (verb == "events" || verb == "wait") {
     app.add_option("seconds", p.seconds, "s");
@@ -286,6 +290,16 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
       ss << in.rdbuf();
       cmd.mutable_load_scenario()->set_json(ss.str());
     }
+  } else if (verb == "record") {
+    if (onoff == "start") {
+      cmd.mutable_start_recording()->set_name(name);
+    } else if (onoff == "stop" && name.empty()) {
+      cmd.mutable_stop_recording();
+    } else {
+      throw std::invalid_argument("record: say start [--name NAME] or stop\n" + CommandHelp());
+    }
+  } else if (verb == "recordings") {
+    p.kind = Parsed::Kind::kRecordings;
   } else if (verb == "state") {
     p.kind = Parsed::Kind::kState;
   } else if (verb == "events") {

@@ -15,11 +15,12 @@ namespace cox::instructor {
 /// What a line asks for.
 struct Parsed {
   enum class Kind {
-    kCommand,  ///< send `command` and wait for its result
-    kState,    ///< print the world (json = as JSON)
-    kEvents,   ///< print events for `seconds`
-    kWait,     ///< sleep `seconds` (scripts)
-    kHelp,     ///< `help_text` was printed into `output`
+    kCommand,     ///< send `command` and wait for its result
+    kState,       ///< print the world (json = as JSON)
+    kEvents,      ///< print events for `seconds`
+    kWait,        ///< sleep `seconds` (scripts)
+    kHelp,        ///< `help_text` was printed into `output`
+    kRecordings,  ///< list the server's recordings (json = as JSON)
   };
   Kind kind{Kind::kCommand};
   wire::Command command;

@@ -19,20 +19,26 @@ namespace {
 
 using namespace cox;
 
+/// Every field, proto field names, as the JSON of docs/protocol.md.
+void PrintJson(const google::protobuf::Message& m) {
+  std::string out;
+  google::protobuf::util::JsonPrintOptions o;
+  o.add_whitespace = true;
+  o.always_print_primitive_fields = true;
+  o.preserve_proto_field_names = true;
+  google::protobuf::util::MessageToJsonString(m, &out, o);
+  std::cout << out << std::flush;
+}
+
 void PrintState(const wire::State& s, bool json) {
   if (json) {
-    std::string out;
-    google::protobuf::util::JsonPrintOptions o;
-    o.add_whitespace = true;
-    o.always_print_primitive_fields = true;
-    o.preserve_proto_field_names = true;
-    google::protobuf::util::MessageToJsonString(s, &out, o);
-    std::cout << out << std::flush;
+    PrintJson(s);
     return;
   }
   const auto& e = s.environment();
-  std::printf("sim time %.2f s%s, time scale %gx\n", s.sim_time_s(), e.paused() ? " (paused)" : "",
-              e.time_scale());
+  std::printf("sim time %.2f s%s, time scale %gx%s%s\n", s.sim_time_s(),
+              e.paused() ? " (paused)" : "", e.time_scale(), s.recording().empty() ? "" : ", REC ",
+              s.recording().c_str());
   std::printf("wind %.1f m/s (%.1f kn) from %.0f deg, gusts %.1f m/s; shadowing %s, reach %g m\n",
               e.wind().speed_mps(), e.wind().speed_mps() * 3600 / 1852, e.wind().from_deg(),
               e.wind().gust_mps(), e.shadow().enabled() ? "on" : "off", e.shadow().reach_m());
@@ -64,6 +70,25 @@ void PrintState(const wire::State& s, bool json) {
                 t.name().c_str(), t.length_m(), t.beam_m(), t.pose().x_m(), t.pose().y_m(),
                 t.pose().heading_deg(), t.speed_mps());
   }
+  std::fflush(stdout);
+}
+
+void PrintRecordings(const wire::RecordingList& list, bool json) {
+  if (json) {
+    PrintJson(list);
+    return;
+  }
+  std::printf("%-40s %10s %9s %-8s %s\n", "name", "size", "duration", "status", "boats");
+  for (const auto& r : list.recordings()) {
+    std::string boats;
+    for (const auto& b : r.boats()) boats += (boats.empty() ? "" : ",") + b;
+    const char* status = r.active() ? "active" : r.complete() ? "complete" : "partial";
+    if (!r.problem().empty() && r.states() + r.events() == 0) status = "unread";
+    std::printf("%-40s %8.1f K %8.1f s %-8s %s\n", r.name().c_str(),
+                static_cast<double>(r.size_bytes()) / 1024.0, r.duration_s(), status,
+                boats.empty() ? "-" : boats.c_str());
+  }
+  if (list.recordings().empty()) std::printf("(no recordings)\n");
   std::fflush(stdout);
 }
 
@@ -101,6 +126,15 @@ int Run(client::Connection& c, instructor::Parsed p, bool quiet) {
       PrintState(*s, p.json);
       return 0;
     }
+    case instructor::Parsed::Kind::kRecordings: {
+      const auto list = c.ListRecordings(10.0);
+      if (!list) {
+        std::cerr << "coxswain-instructor: no recordings list from the server\n";
+        return 1;
+      }
+      PrintRecordings(*list, p.json);
+      return 0;
+    }
     case instructor::Parsed::Kind::kCommand:
       break;
   }
@@ -130,6 +164,7 @@ int Run(client::Connection& c, instructor::Parsed p, bool quiet) {
     std::string ids;
     for (auto id : r.boat_ids()) ids += " boat " + std::to_string(id);
     for (auto id : r.traffic_ids()) ids += " traffic " + std::to_string(id);
+    if (!r.recording().empty()) ids += " recording " + r.recording();
     std::cout << "ok" << ids << "\n" << std::flush;
   }
   return 0;

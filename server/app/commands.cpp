@@ -4,6 +4,7 @@
 #include <spdlog/fmt/fmt.h>
 #include <stdexcept>
 
+#include "app/recording_control.h"
 #include "boat/boat_config.h"
 #include "sea/gerstner.h"
 #include "wire/sea_convert.h"
@@ -151,7 +152,7 @@ Outcome CommandProcessor::Changed(const std::string& what, const std::string& ol
   return o;
 }
 
-Outcome CommandProcessor::Apply(const std::string& who, const wire::Command& c) {
+Outcome CommandProcessor::Apply(const std::string& who, const wire::Command& c, uint64_t session) {
   who_ = who;
   Outcome o;
   try {
@@ -170,6 +171,12 @@ Outcome CommandProcessor::Apply(const std::string& who, const wire::Command& c) 
       case wire::Command::kMoveTraffic: o = MoveTraffic(c.move_traffic()); break;
       case wire::Command::kRemoveTraffic: o = RemoveTraffic(c.remove_traffic()); break;
       case wire::Command::kLoadScenario: o = Load(c.load_scenario()); break;
+      case wire::Command::kStartRecording:
+        o = StartRecording(c.start_recording(), session, c.request_id());
+        break;
+      case wire::Command::kStopRecording:
+        o = StopRecording(session, c.request_id());
+        break;
       default: o = Refusal(wire::ERROR_INVALID, "empty or unknown command (newer client?)");
     }
   } catch (const Refused& r) {
@@ -425,6 +432,7 @@ Outcome CommandProcessor::ApplyScenario(const std::string& who, const Scenario& 
   for (const auto& t : s.traffic) o.result.add_traffic_ids(world_.AddTraffic(t));
   world_.TakeEvents();
   claims_.RetainOnly(ids);
+  scenario_ = s.name;
   o.boats_changed = true;
   return o;
 }
@@ -442,6 +450,74 @@ std::vector<wire::Event> CommandProcessor::WorldEvents() {
     e.set_new_value(w.message);
     e.set_boat_id(w.boat);
     out.push_back(std::move(e));
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------- recording
+
+Outcome CommandProcessor::StartRecording(const wire::StartRecording& c, uint64_t session,
+                                         uint64_t request) {
+  if (!recording_) throw Refused{wire::ERROR_INVALID, "this server does not record"};
+  // Checked here; the file is created on the writer thread, the result follows.
+  const std::string why = recording_->Start(who_, session, request, c.name(), world_.time_s(),
+                                            control_.time_scale, scenario_);
+  if (!why.empty()) throw Refused{wire::ERROR_INVALID, why};
+  Outcome o;
+  o.result.set_ok(true);  // accepted so far
+  o.deferred = true;
+  return o;
+}
+
+Outcome CommandProcessor::StopRecording(uint64_t session, uint64_t request) {
+  if (!recording_) throw Refused{wire::ERROR_INVALID, "this server does not record"};
+  if (const std::string why = recording_->CanStop(); !why.empty()) {
+    throw Refused{wire::ERROR_INVALID, why};
+  }
+  // The event first, so it is the file's last record before the end marker.
+  const std::string name = recording_->active();
+  Outcome o = Changed("recording stopped", name, name);
+  recording_->Stop(who_, session, request, o.events.front());
+  o.deferred = true;
+  return o;
+}
+
+Outcome CommandProcessor::StopRecordingAtShutdown() {
+  who_ = "server (shutdown)";
+  if (!recording_ || recording_->active().empty()) return Outcome{};
+  return StopRecording(0, 0);
+}
+
+std::vector<std::pair<Outcome, uint64_t>> CommandProcessor::RecordingNews() {
+  std::vector<std::pair<Outcome, uint64_t>> out;
+  if (!recording_) return out;
+  for (const auto& n : recording_->TakeNews()) {
+    who_ = n.who;
+    Outcome o;
+    switch (n.kind) {
+      case RecordingNews::Kind::kStarted:
+        o = Changed("recording started", "", n.name);
+        break;
+      case RecordingNews::Kind::kStartRefused:
+        o = Refusal(n.code, n.reason);
+        break;
+      case RecordingNews::Kind::kStopped:
+        o.result.set_ok(true);
+        break;
+      case RecordingNews::Kind::kFailed:
+        // A disk error: everyone hears it; a pending stop is answered with it.
+        who_ = "server";
+        o = Refusal(n.code, n.reason);
+        o.events = Changed("recording failed", n.name, n.reason).events;
+        break;
+    }
+    // A disk error creating the file is announced too (a taken name is not).
+    if (n.kind == RecordingNews::Kind::kStartRefused && n.code == wire::ERROR_INTERNAL) {
+      o.events = Changed("recording failed", n.name, n.reason).events;
+    }
+    o.result.set_request_id(n.request);
+    o.result.set_recording(n.name);
+    out.emplace_back(std::move(o), n.session);
   }
   return out;
 }

@@ -15,6 +15,8 @@
 
 namespace cox::app {
 
+class RecordingControl;
+
 /// What the loop owns and commands may change besides the World.
 struct LoopControl {
   bool paused{false};
@@ -30,19 +32,28 @@ struct Outcome {
   wire::CommandResult result;        ///< to the sender
   std::vector<wire::Event> events;   ///< to everyone
   bool boats_changed{false};         ///< publish a fresh snapshot before replying
+  bool deferred{false};              ///< no result yet: it follows (recording start/stop)
 };
 
 class CommandProcessor {
  public:
   CommandProcessor(physics::World& world, LoopControl& control, net::ClaimRegistry& claims);
 
-  /// Validates and applies one command. Never throws.
-  Outcome Apply(const std::string& who, const wire::Command& command);
+  /// Validates and applies one command from `session`. Never throws.
+  Outcome Apply(const std::string& who, const wire::Command& command, uint64_t session = 0);
   /// Applies a scenario (server start or LoadScenario). Throws ScenarioError
   /// before changing anything if a value is out of range.
   Outcome ApplyScenario(const std::string& who, const Scenario& scenario);
   /// Turns the World's own events (resets for bad numbers, ...) into wire events.
   std::vector<wire::Event> WorldEvents();
+
+  /// Recording (null = none): StartRecording / StopRecording go there.
+  void SetRecording(RecordingControl* recording) { recording_ = recording; }
+  /// Results and events for recording starts, stops and failures the
+  /// writer finished, with the session each result is for (0 = nobody).
+  std::vector<std::pair<Outcome, uint64_t>> RecordingNews();
+  /// Server shutdown: stops an active recording (its event is in the outcome).
+  Outcome StopRecordingAtShutdown();
 
  private:
   Outcome Wind(const wire::SetWind& c);
@@ -58,6 +69,8 @@ class CommandProcessor {
   Outcome MoveTraffic(const wire::MoveTraffic& c);
   Outcome RemoveTraffic(const wire::RemoveTraffic& c);
   Outcome Load(const wire::LoadScenario& c);
+  Outcome StartRecording(const wire::StartRecording& c, uint64_t session, uint64_t request);
+  Outcome StopRecording(uint64_t session, uint64_t request);
 
   /// A successful outcome with one event.
   Outcome Changed(const std::string& what, const std::string& old_value,
@@ -66,7 +79,9 @@ class CommandProcessor {
   physics::World& world_;
   LoopControl& control_;
   net::ClaimRegistry& claims_;
+  RecordingControl* recording_{nullptr};
   std::string who_;   ///< sender of the command being applied
+  std::string scenario_;  ///< name of the scenario loaded last (recording headers)
   uint64_t seq_{0};
 };
 

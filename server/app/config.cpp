@@ -50,7 +50,8 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
                                  "max_catchup_steps", "time_scale", "start_paused",
                                  "instructor_token", "max_frame_bytes", "max_queue_bytes",
                                  "max_clients", "io_threads", "scenario", "log_level",
-                                 "motion"};
+                                 "motion", "recordings_dir", "record_on_start",
+                                 "record_state_rate_hz"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = false;
     for (const char* k : kKnown) ok = ok || it.key() == k;
@@ -71,6 +72,9 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
   Get(j, src, "io_threads", &c.io_threads);
   Get(j, src, "scenario", &c.scenario);
   Get(j, src, "log_level", &c.log_level);
+  Get(j, src, "recordings_dir", &c.recordings_dir);
+  Get(j, src, "record_on_start", &c.record_on_start);
+  Get(j, src, "record_state_rate_hz", &c.record_state_rate_hz);
   // Motion platforms: a file name (resolved and loaded by LoadServerConfig)
   // or the motion config inline; its errors read "SOURCE: motion: FIELD: REASON".
   if (auto it = j.find("motion"); it != j.end()) {
@@ -109,6 +113,10 @@ ServerConfig LoadServerConfig(const std::string& path) {
   if (!c.scenario.empty() && std::filesystem::path(c.scenario).is_relative()) {
     c.scenario = (std::filesystem::path(path).parent_path() / c.scenario).string();
   }
+  // Recordings likewise: a config and its recordings folder move together.
+  if (std::filesystem::path(c.recordings_dir).is_relative()) {
+    c.recordings_dir = (std::filesystem::path(path).parent_path() / c.recordings_dir).string();
+  }
   // The motion file likewise (deploy/server-with-platform.json -> deploy/motion/).
   if (!c.motion_file.empty()) {
     std::filesystem::path m(c.motion_file);
@@ -137,6 +145,8 @@ void ValidateServerConfig(const ServerConfig& c, const std::string& src) {
         1024.0 * 1024 * 1024);
   Range(src, "max_clients", static_cast<double>(c.max_clients), 1, 10000);
   Range(src, "io_threads", c.io_threads, 1, 16);
+  Range(src, "record_state_rate_hz", c.record_state_rate_hz, 1, 1000);
+  if (c.recordings_dir.empty()) Fail(src, "recordings_dir", "must not be empty");
   static const char* kLevels[] = {"trace", "debug", "info", "warn", "error", "critical", "off"};
   bool ok = false;
   for (const char* l : kLevels) ok = ok || c.log_level == l;
@@ -159,7 +169,10 @@ json ServerConfigToJson(const ServerConfig& c) {
               {"io_threads", c.io_threads},
               {"scenario", c.scenario},
               {"log_level", c.log_level},
-              {"motion", MotionToJson(c)}};
+              {"motion", MotionToJson(c)},
+              {"recordings_dir", c.recordings_dir},
+              {"record_on_start", c.record_on_start},
+              {"record_state_rate_hz", c.record_state_rate_hz}};
 }
 
 }  // namespace cox::app

@@ -42,6 +42,12 @@ struct ServerConfig {
   /// object) or --motion FILE; empty = no platforms.
   std::vector<motion::MotionConfig> motion;
   std::string motion_file;                ///< where `motion` came from ("" = inline or none)
+  /// Recordings (docs/recording.md): the folder (created if missing; in a
+  /// config file relative to that file, else to the working directory).
+  std::string recordings_dir{"recordings"};
+  bool record_on_start{false};        ///< start recording when the server starts
+  double record_state_rate_hz{30.0};  ///< States per sim second in a recording, 1..1000
+                                      ///< (at most the state rate: capped to it)
 };
 
 /// Loads a motion config file into c (c.motion, c.motion_file). Throws

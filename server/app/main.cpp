@@ -32,6 +32,12 @@ int main(int argc, char** argv) {
   std::string motion_path;
   auto* o_motion = cli.add_option("--motion", motion_path,
                                   "motion-platform config (docs/motion.md); replaces the config's");
+  auto* o_recdir = cli.add_option("--recordings-dir", flags.recordings_dir,
+                                  "recordings folder (default recordings, created if missing)");
+  auto* o_record = cli.add_flag("--record", flags.record_on_start,
+                                "start recording when the server starts (docs/recording.md)");
+  auto* o_recrate = cli.add_option("--record-rate", flags.record_state_rate_hz,
+                                   "States per sim second recorded (30, at most the state rate)");
   bool print_config = false;
   cli.add_flag("--print-config", print_config, "print the effective config and exit");
   CLI11_PARSE(cli, argc, argv);
@@ -51,6 +57,9 @@ int main(int argc, char** argv) {
     if (o_log->count()) cfg.log_level = flags.log_level;
     if (o_io->count()) cfg.io_threads = flags.io_threads;
     if (o_motion->count()) cox::app::LoadMotionInto(cfg, motion_path);
+    if (o_recdir->count()) cfg.recordings_dir = flags.recordings_dir;
+    if (o_record->count()) cfg.record_on_start = flags.record_on_start;
+    if (o_recrate->count()) cfg.record_state_rate_hz = flags.record_state_rate_hz;
     cox::app::ValidateServerConfig(cfg, config_path.empty() ? "flags" : config_path);
   } catch (const std::exception& e) {
     std::cerr << "coxswain-server: " << e.what() << "\n";

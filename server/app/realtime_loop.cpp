@@ -23,13 +23,15 @@ Clock::duration Dur(double s) {
 }  // namespace
 
 RealtimeLoop::RealtimeLoop(physics::World& world, CommandQueue& queue, net::Hub& hub,
-                           LoopOptions options, MotionOutput* motion)
+                           LoopOptions options, MotionOutput* motion, RecordingControl* recording)
     : world_(world),
       queue_(queue),
       hub_(hub),
       options_(options),
       motion_(motion),
+      recording_(recording),
       processor_(world, control_, hub.claims()) {
+  processor_.SetRecording(recording);
   control_.paused = options.start_paused;
   control_.time_scale = options.time_scale;
   // Catch-up cap: a quarter second of physics by default. Why: long enough to
@@ -52,6 +54,13 @@ void RealtimeLoop::ApplyScenario(const Scenario& s) {
 void RealtimeLoop::Start() {
   if (motion_) motion_->SyncBoats(world_);
   Publish();  // a first snapshot, so clients can claim boats at once
+  // --record: the file is created on the writer thread; the loop announces it.
+  if (options_.record_on_start && recording_) {
+    wire::Command c;
+    c.mutable_start_recording();
+    const Outcome o = processor_.Apply("server (record on start)", c);
+    if (!o.result.ok()) spdlog::error("recording at start: {}", o.result.reason());
+  }
   thread_ = std::thread([this] { Run(); });
 }
 
@@ -137,11 +146,9 @@ void RealtimeLoop::Run() {
           last_behind_report = wall0;
         }
       }
-      for (auto& e : processor_.WorldEvents()) {
+      for (const auto& e : processor_.WorldEvents()) {
         spdlog::warn("physics: {} (boat {})", e.new_value(), e.boat_id());
-        wire::ServerMessage m;
-        *m.mutable_event() = std::move(e);
-        hub_.Broadcast(std::make_shared<const std::string>(wire::EncodeMessage(m)));
+        BroadcastEvent(e);
       }
     }
 
@@ -161,6 +168,13 @@ void RealtimeLoop::Run() {
       next_step = std::max(next_step, now + std::chrono::milliseconds(1));
     }
     scheduled = std::min(next_step, next_state);
+  }
+  // A recording still running ends with the loop (its end marker follows on
+  // the writer thread).
+  const Outcome last = processor_.StopRecordingAtShutdown();
+  for (const auto& e : last.events) {
+    spdlog::info("{}: {}: {}", e.who(), e.what(), e.new_value());
+    BroadcastEvent(e);
   }
   spdlog::info("real-time loop stopped at sim time {:.3f} s after {} steps", world_.time_s(), steps_);
 }
@@ -183,7 +197,7 @@ void RealtimeLoop::ApplyInbound() {
   bool boats_changed = false;
   std::vector<std::pair<Outcome, uint64_t>> done;
   for (const auto& in : commands_) {
-    Outcome o = processor_.Apply(in.who, in.command);
+    Outcome o = processor_.Apply(in.who, in.command, in.session);
     if (o.result.ok()) {
       for (const auto& e : o.events) {
         spdlog::info("{}: {}: {} -> {}", e.who(), e.what(), e.old_value(), e.new_value());
@@ -198,20 +212,38 @@ void RealtimeLoop::ApplyInbound() {
     boats_changed = boats_changed || o.boats_changed;
     done.emplace_back(std::move(o), in.session);
   }
+  // Recording starts, stops and failures the writer thread finished.
+  for (auto& [o, session] : processor_.RecordingNews()) {
+    for (const auto& e : o.events) {
+      const auto level = e.what() == "recording failed" ? spdlog::level::err : spdlog::level::info;
+      spdlog::log(level, "{}: {}: {} -> {}", e.who(), e.what(), e.old_value(), e.new_value());
+    }
+    if (!o.result.ok() && o.events.empty()) {
+      spdlog::info("recording refused: {}", o.result.reason());
+    }
+    done.emplace_back(std::move(o), session);
+  }
   if (boats_changed && motion_) motion_->SyncBoats(world_);
   if (boats_changed) Publish();
   for (const auto& [o, session] : done) Send(o, session);
 }
 
 void RealtimeLoop::Send(const Outcome& o, uint64_t session) {
-  wire::ServerMessage r;
-  *r.mutable_result() = o.result;
-  hub_.SendTo(session, std::make_shared<const std::string>(wire::EncodeMessage(r)));
-  for (const auto& e : o.events) {
-    wire::ServerMessage m;
-    *m.mutable_event() = e;
-    hub_.Broadcast(std::make_shared<const std::string>(wire::EncodeMessage(m)));
+  // A deferred result (recording start/stop) comes with the writer's news.
+  if (!o.deferred && session != 0) {
+    wire::ServerMessage r;
+    *r.mutable_result() = o.result;
+    hub_.SendTo(session, std::make_shared<const std::string>(wire::EncodeMessage(r)));
   }
+  for (const auto& e : o.events) BroadcastEvent(e);
+}
+
+void RealtimeLoop::BroadcastEvent(const wire::Event& e) {
+  wire::ServerMessage m;
+  *m.mutable_event() = e;
+  auto frame = std::make_shared<const std::string>(wire::EncodeMessage(m));
+  if (recording_) recording_->OfferEvent(frame, e.sim_time_s());
+  hub_.Broadcast(std::move(frame));
 }
 
 void RealtimeLoop::RecordLateness(double late_us) {
@@ -246,6 +278,7 @@ void RealtimeLoop::Publish() {
   wire::State* st = state_msg_.mutable_state();
   BuildState(world_, control_, hub_.claims(), st, motion_);
   st->set_tick(++tick_);
+  if (recording_) st->set_recording(recording_->active());
   auto* loop = st->mutable_loop();
   loop->set_tick_jitter_p99_us(h.tick_jitter_p99_us);
   loop->set_tick_jitter_max_us(h.tick_jitter_max_us);
@@ -262,6 +295,8 @@ void RealtimeLoop::Publish() {
   snap->server_stamp_ns = net::SteadyNowNs();
   st->set_server_stamp_ns(snap->server_stamp_ns);
   snap->frame = std::make_shared<const std::string>(wire::EncodeMessage(state_msg_));
+  // The recording shares the very frame the sessions get.
+  if (recording_) recording_->OfferState(snap->frame, snap->sim_time_s);
   hub_.PublishSnapshot(std::move(snap));
   // Step-cost window restarts every ~2 s so the mean stays current.
   if (step_cost_n_ > 2000) {

@@ -15,6 +15,7 @@
 #include "app/command_queue.h"
 #include "app/commands.h"
 #include "app/motion_output.h"
+#include "app/recording_control.h"
 #include "net/hub.h"
 #include "physics/world.h"
 
@@ -27,6 +28,7 @@ struct LoopOptions {
   int max_catchup_steps{0};
   double time_scale{1.0};
   bool start_paused{false};
+  bool record_on_start{false};  ///< start a recording (automatic name) with the loop
 };
 
 /// Loop health, for logs and the State's LoopStats.
@@ -43,8 +45,10 @@ class RealtimeLoop {
  public:
   /// `motion` (may be null = no platforms) is stepped after every physics
   /// step and read by the state builder; the loop thread owns it once started.
+  /// `recording` (may be null = no recording) gets every published State and
+  /// broadcast Event; its loop-thread half is called from the loop only.
   RealtimeLoop(physics::World& world, CommandQueue& queue, net::Hub& hub, LoopOptions options,
-               MotionOutput* motion = nullptr);
+               MotionOutput* motion = nullptr, RecordingControl* recording = nullptr);
   ~RealtimeLoop();
 
   /// Applies a scenario before the loop starts. Throws ScenarioError.
@@ -60,6 +64,8 @@ class RealtimeLoop {
   void ApplyInbound();
   void Publish();
   void Send(const Outcome& o, uint64_t session);
+  /// An event to every client, and into the recording.
+  void BroadcastEvent(const wire::Event& e);
   void RecordLateness(double late_us);
 
   physics::World& world_;
@@ -67,6 +73,7 @@ class RealtimeLoop {
   net::Hub& hub_;
   LoopOptions options_;
   MotionOutput* motion_{nullptr};
+  RecordingControl* recording_{nullptr};
   LoopControl control_;
   CommandProcessor processor_;
   int catchup_cap_{60};

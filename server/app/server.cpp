@@ -1,5 +1,6 @@
 #include "app/server.h"
 
+#include <filesystem>
 #include <spdlog/spdlog.h>
 
 #include "app/scenario.h"
@@ -30,7 +31,21 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
     LoadMotionInto(config_, config_.motion_file);
   }
   motion_ = std::make_unique<MotionOutput>(ioc_, config_.motion);
-  loop_ = std::make_unique<RealtimeLoop>(*world_, queue_, *hub_, lo, motion_.get());
+  // Recordings: the folder now (a problem is logged; starting a recording then says why).
+  RecordingOptions ro;
+  ro.dir = config_.recordings_dir;
+  ro.record_state_rate_hz = std::min(config_.record_state_rate_hz, config_.state_rate_hz);
+  ro.base.server = "coxswain-server " COXSWAIN_VERSION;
+  ro.base.physics_rate_hz = config_.physics_rate_hz;
+  ro.base.state_rate_hz = config_.state_rate_hz;
+  std::error_code ec;
+  std::filesystem::create_directories(ro.dir, ec);
+  if (ec) spdlog::error("recordings folder {}: {}", ro.dir, ec.message());
+  recording_ = std::make_unique<RecordingControl>(ro);
+  hub_->SetRecordingLister(recording_.get());
+  lo.record_on_start = config_.record_on_start;
+  loop_ =
+      std::make_unique<RealtimeLoop>(*world_, queue_, *hub_, lo, motion_.get(), recording_.get());
   if (!config_.scenario.empty()) loop_->ApplyScenario(LoadScenarioFile(config_.scenario));
   listener_ = std::make_shared<net::Listener>(ioc_, *hub_, config_.listen_address, config_.port);
   for (const auto& p : motion_->platforms()) {
@@ -60,8 +75,10 @@ void Server::Start() {
 void Server::Stop() {
   if (stopped_) return;
   stopped_ = true;
-  // Loop first (nothing new is published), then the sessions, then io.
+  // Loop first (nothing new is published; it stops a running recording),
+  // then the recording's end marker, then the sessions, then io.
   loop_->Stop();
+  recording_->Shutdown();
   listener_->Stop();
   hub_->CloseAll();
   work_.reset();

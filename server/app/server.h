@@ -13,6 +13,7 @@
 #include "app/config.h"
 #include "app/motion_output.h"
 #include "app/realtime_loop.h"
+#include "app/recording_control.h"
 #include "net/hub.h"
 #include "net/listener.h"
 #include "physics/world.h"
@@ -45,6 +46,7 @@ class Server {
   std::unique_ptr<physics::World> world_;
   std::unique_ptr<MotionOutput> motion_;  ///< used by the loop thread only once started
   std::unique_ptr<net::Hub> hub_;
+  std::unique_ptr<RecordingControl> recording_;
   std::unique_ptr<RealtimeLoop> loop_;
   std::shared_ptr<net::Listener> listener_;
   std::vector<std::thread> io_threads_;

@@ -305,6 +305,18 @@ wire::ChannelList Hub::Channels(uint64_t session) const {
   return list;
 }
 
+wire::ServerMessage Hub::ListRecordings(wire::Role role) {
+  // Those who run or watch the exercise: instructors and observers (the web console).
+  if (role != wire::ROLE_INSTRUCTOR && role != wire::ROLE_OBSERVER) {
+    return wire::MakeError(wire::ERROR_UNAUTHORISED,
+                           std::string("the recordings list is for instructors and observers; a ") +
+                               wire::RoleName(role) + " may not ask for it");
+  }
+  wire::ServerMessage m;
+  *m.mutable_recording_list() = recordings_ ? recordings_->ListRecordings() : wire::RecordingList{};
+  return m;
+}
+
 void Hub::CloseAll() {
   std::vector<std::shared_ptr<Session>> live;
   {

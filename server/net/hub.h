@@ -34,6 +34,14 @@ class CommandSink {
   virtual void PushControls(uint32_t boat, const wire::Controls& controls) = 0;
 };
 
+/// Answers ListRecordings (the server's recording control). Thread-safe:
+/// called on the io threads, never on the real-time loop.
+class RecordingLister {
+ public:
+  virtual ~RecordingLister() = default;
+  virtual wire::RecordingList ListRecordings() = 0;
+};
+
 struct HubOptions {
   std::string instructor_token;          ///< "" = instructors refused
   size_t max_frame_bytes{1u << 20};      ///< largest accepted client frame [bytes]
@@ -91,12 +99,19 @@ class Hub {
   /// The live channels, and what `session` is subscribed to.
   wire::ChannelList Channels(uint64_t session) const;
 
+  /// Set before sessions start; null = no recordings (an empty list).
+  void SetRecordingLister(RecordingLister* lister) { recordings_ = lister; }
+  /// The answer to a ListRecordings from a session of `role`: a
+  /// RecordingList, or Error{ERROR_UNAUTHORISED} for a trainee or channel.
+  wire::ServerMessage ListRecordings(wire::Role role);
+
  private:
   Admission AdmitTrainee(const wire::Hello& hello, uint64_t session);
 
   boost::asio::io_context& ioc_;
   HubOptions options_;
   CommandSink* sink_;
+  RecordingLister* recordings_{nullptr};
   ClaimRegistry claims_;
   std::atomic<uint64_t> next_session_{1};
 

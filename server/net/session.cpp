@@ -127,6 +127,9 @@ void Session::HandlePayload(const std::string& payload) {
     case wire::ClientMessage::kListChannels:
       SendChannelList();
       break;
+    case wire::ClientMessage::kListRecordings:
+      Send(hub_.ListRecordings(role_));
+      break;
     case wire::ClientMessage::kPing: {
       wire::ServerMessage pong;
       pong.mutable_pong()->set_client_stamp_ns(m.ping().client_stamp_ns());

@@ -34,7 +34,9 @@ RecordingWriter::RecordingWriter(ReportFn report, WriterOptions options)
   thread_ = std::thread([this] { Run(); });
 }
 
-RecordingWriter::~RecordingWriter() {
+RecordingWriter::~RecordingWriter() { Shutdown(); }
+
+void RecordingWriter::Shutdown() {
   {
     std::lock_guard lock(mu_);
     stop_ = true;
@@ -46,6 +48,7 @@ RecordingWriter::~RecordingWriter() {
 void RecordingWriter::Push(Item item, bool wake) {
   {
     std::lock_guard lock(mu_);
+    if (stop_) return;
     queue_.push_back(std::move(item));
     control_ = control_ || wake;
   }
@@ -67,6 +70,7 @@ void RecordingWriter::Open(std::string dir, std::string file_name, RecordingHead
 bool RecordingWriter::PushState(std::shared_ptr<const std::string> frame, double sim_time_s) {
   // States are what a slow disk may lose: beyond the cap they are dropped here.
   std::lock_guard lock(mu_);
+  if (stop_) return false;
   if (queued_state_bytes_ + frame->size() > options_.max_queued_state_bytes) {
     ++dropped_;
     return false;

@@ -47,7 +47,7 @@ class RecordingWriter {
   /// `report` is called on the writer thread.
   using ReportFn = std::function<void(WriterReport)>;
   explicit RecordingWriter(ReportFn report, WriterOptions options = {});
-  /// Closes an open file with its end marker and joins the thread.
+  /// Shutdown().
   ~RecordingWriter();
   RecordingWriter(const RecordingWriter&) = delete;
   RecordingWriter& operator=(const RecordingWriter&) = delete;
@@ -64,6 +64,10 @@ class RecordingWriter {
   void PushEvent(std::shared_ptr<const std::string> frame, double sim_time_s);
   /// Writes the end marker, syncs and closes the file.
   void Close(uint64_t tag);
+  /// Writes what is queued, closes an open file with its end marker and
+  /// joins the thread (idempotent; this one waits for the disk). Later
+  /// pushes are ignored.
+  void Shutdown();
 
   /// The file being written and its summary as of the last batch.
   std::optional<RecordingSummary> Live() const;

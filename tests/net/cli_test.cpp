@@ -15,11 +15,7 @@ namespace {
 class Cli : public ServerTest {
  protected:
   std::string Instructor(const std::string& args, const std::string& token = kToken) {
-    // Built with append: GCC 12 warns falsely (-Wrestrict) on chained operator+.
-    std::string cmd = "COXSWAIN_TOKEN=";
-    cmd.append(token).append(" ").append(COXSWAIN_BINARY_DIR "/client/coxswain-instructor -p ");
-    cmd.append(std::to_string(server_->port())).append(" ").append(args).append(" 2>/dev/null");
-    return cmd;
+    return InstructorCommand(server_->port(), args, token);
   }
   std::string Helm(const std::string& args) {
     std::string cmd = COXSWAIN_BINARY_DIR "/client/coxswain-helm -q -p ";

@@ -39,6 +39,17 @@ inline RunResult Shell(const std::string& cmd) {
 
 inline constexpr const char* kToken = "test-token";
 
+/// The shell command running the real coxswain-instructor against `port`
+/// (stderr dropped), for Shell().
+inline std::string InstructorCommand(uint16_t port, const std::string& args,
+                                     const std::string& token = kToken) {
+  // Built with append: GCC 12 warns falsely (-Wrestrict) on chained operator+.
+  std::string cmd = "COXSWAIN_TOKEN=";
+  cmd.append(token).append(" ").append(COXSWAIN_BINARY_DIR "/client/coxswain-instructor -p ");
+  cmd.append(std::to_string(port)).append(" ").append(args).append(" 2>/dev/null");
+  return cmd;
+}
+
 /// Scenario JSON with boats given as {name, x, y, heading}.
 struct TestBoat {
   std::string name;
