@@ -189,32 +189,31 @@ bool Connection::SubscribeVideo(const std::string& channel, bool unsubscribe) {
   return Send(m);
 }
 
-bool Connection::Ask(const wire::ClientMessage& m, const uint64_t* answers, double timeout_s) {
+template <typename T>
+std::optional<T> Connection::Ask(const wire::ClientMessage& m, const uint64_t* answers,
+                                 const std::optional<T>* slot, double timeout_s) {
   uint64_t before = 0;
   {
     std::lock_guard lock(mu_);
     before = *answers;
   }
-  if (!Send(m)) return false;
+  if (!Send(m)) return std::nullopt;
   std::unique_lock lock(mu_);
   cv_.wait_until(lock, Deadline(timeout_s), [&] { return *answers > before || closed_; });
-  return *answers > before;
+  if (*answers == before) return std::nullopt;
+  return *slot;
 }
 
 std::optional<wire::ChannelList> Connection::ListChannels(double timeout_s) {
   wire::ClientMessage m;
   m.mutable_list_channels();
-  if (!Ask(m, &lists_received_, timeout_s)) return std::nullopt;
-  std::lock_guard lock(mu_);
-  return channel_list_;
+  return Ask(m, &lists_received_, &channel_list_, timeout_s);
 }
 
 std::optional<wire::RecordingList> Connection::ListRecordings(double timeout_s) {
   wire::ClientMessage m;
   m.mutable_list_recordings();
-  if (!Ask(m, &recording_lists_received_, timeout_s)) return std::nullopt;
-  std::lock_guard lock(mu_);
-  return recording_list_;
+  return Ask(m, &recording_lists_received_, &recording_list_, timeout_s);
 }
 
 std::shared_ptr<const wire::ChannelFrame> Connection::LatestVideo(const std::string& channel) const {

@@ -116,8 +116,11 @@ class Connection {
 
  private:
   void ReadLoop();
-  /// Sends `m` and waits until `*answers` (guarded by mu_) grows. False on timeout or close.
-  bool Ask(const wire::ClientMessage& m, const uint64_t* answers, double timeout_s);
+  /// Sends `m`, waits until `*answers` (guarded by mu_) grows, and returns
+  /// `*slot` then. nullopt on timeout or close.
+  template <typename T>
+  std::optional<T> Ask(const wire::ClientMessage& m, const uint64_t* answers,
+                       const std::optional<T>* slot, double timeout_s);
   void Dispatch(wire::ServerMessage& m, uint64_t received_ns);
 
   boost::asio::io_context ioc_;

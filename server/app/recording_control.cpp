@@ -142,7 +142,8 @@ std::vector<RecordingNews> RecordingControl::TakeNews() {
         n.kind = RecordingNews::Kind::kFailed;
         n.code = wire::ERROR_INTERNAL;
         n.reason = r.error;
-        if (phase_ != Phase::kStopping) n.session = n.request = 0;
+        // It answers a start or stop still waiting; mid-recording nobody asked.
+        if (phase_ == Phase::kActive) n.session = n.request = 0;
         phase_ = Phase::kIdle;
         active_.clear();
         break;

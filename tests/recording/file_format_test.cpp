@@ -98,6 +98,14 @@ std::string FileBytes(int n, bool end_marker, std::vector<uint64_t>* starts = nu
   return bytes;
 }
 
+/// Reads to the end; the number of State/Event records.
+int CountRecords(RecordingReader& r) {
+  Record rec;
+  int n = 0;
+  while (r.Next(&rec)) ++n;
+  return n;
+}
+
 TEST(RecordingFile, WriterThenReaderGiveBackEveryFrameInOrder) {
   TempDir dir;
   Reports reports;
@@ -172,6 +180,33 @@ TEST(RecordingFile, NeverReplacesAFileAndNumbersAutomaticNames) {
   EXPECT_EQ(reports.Wait(recording::WriterReport::Kind::kOpened).path, dir.File("taken-2.coxrec"));
 }
 
+TEST(RecordingFile, ADiskThatLagsLosesStatesButNeverEvents) {
+  TempDir dir;
+  Reports reports;
+  // A queue of ~10 States: a burst far faster than the writer drains overflows it.
+  recording::WriterOptions o;
+  o.max_queued_state_bytes = 10 * StateFrame(0, {"red"})->size();
+  recording::RecordingWriter w(reports.Fn(), o);
+  w.Open(dir.path().string(), "burst", Header(), false, 1);
+  ASSERT_EQ(reports.Wait(recording::WriterReport::Kind::kOpened).tag, 1u);
+  uint64_t accepted = 0;
+  for (int i = 0; i < 1000; ++i) {
+    accepted += w.PushState(StateFrame(i / 30.0, {"red"}), i / 30.0);
+    if (i % 10 == 0) w.PushEvent(EventFrame(i / 30.0, "wind"), i / 30.0);
+  }
+  w.Close(2);
+  const auto closed = reports.Wait(recording::WriterReport::Kind::kClosed);
+  EXPECT_EQ(closed.summary.events, 100u);
+  EXPECT_EQ(closed.summary.states, accepted);
+  EXPECT_EQ(closed.summary.dropped_states, 1000 - accepted);
+  EXPECT_GT(closed.summary.dropped_states, 900u);
+  EXPECT_EQ(w.dropped_states(), 1000 - accepted);
+  // The file says so too.
+  const auto s = recording::Summarise(dir.File("burst.coxrec"));
+  EXPECT_EQ(s.events, 100u);
+  EXPECT_EQ(s.dropped_states, 1000 - accepted);
+}
+
 TEST(RecordingFile, TornTailAtEveryByteOfTheLastRecordKeepsEveryEarlierRecord) {
   TempDir dir;
   std::vector<uint64_t> starts;
@@ -181,10 +216,7 @@ TEST(RecordingFile, TornTailAtEveryByteOfTheLastRecordKeepsEveryEarlierRecord) {
   for (uint64_t cut = last; cut < whole.size(); ++cut) {
     WriteFileBytes(path, whole.substr(0, cut));
     RecordingReader r(path);
-    Record rec;
-    int n = 0;
-    while (r.Next(&rec)) ++n;
-    ASSERT_EQ(n, 11) << "cut at " << cut;
+    ASSERT_EQ(CountRecords(r), 11) << "cut at " << cut;
     EXPECT_FALSE(r.complete());
     EXPECT_EQ(r.problem(), path + ": truncated at byte " + std::to_string(last) +
                                " after 11 records (sim time 0.333 s); the rest is readable");
@@ -196,10 +228,7 @@ TEST(RecordingFile, TornTailAtEveryByteOfTheLastRecordKeepsEveryEarlierRecord) {
   // Cut exactly after the last record: all 12 are there, but no end marker.
   WriteFileBytes(path, whole);
   RecordingReader r(path);
-  Record rec;
-  int n = 0;
-  while (r.Next(&rec)) ++n;
-  EXPECT_EQ(n, 12);
+  EXPECT_EQ(CountRecords(r), 12);
   EXPECT_NE(r.problem().find("truncated at byte " + std::to_string(whole.size())),
             std::string::npos)
       << r.problem();
@@ -213,10 +242,7 @@ TEST(RecordingFile, AFlippedBitEndsTheReadablePartAtTheRecordBeforeIt) {
   const std::string path = dir.File("flipped.coxrec");
   WriteFileBytes(path, bytes);
   RecordingReader r(path);
-  Record rec;
-  int n = 0;
-  while (r.Next(&rec)) ++n;
-  EXPECT_EQ(n, 5);
+  EXPECT_EQ(CountRecords(r), 5);
   EXPECT_EQ(r.cause(), "record checksum mismatch (damage)");
   EXPECT_NE(r.problem().find("truncated at byte " + std::to_string(starts[5]) + " after 5 records"),
             std::string::npos);

@@ -2,6 +2,7 @@
 // boats move and the wind changes; who may do what; names; a clean shutdown;
 // kill -9 of a real coxswain-server loses at most the last second.
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -205,6 +206,61 @@ TEST_F(ServerRecording, RecordOnStartAndACleanShutdownEndWithTheEndMarker) {
   EXPECT_EQ(f.events.front().what(), "recording started");
   EXPECT_EQ(f.events.back().what(), "recording stopped");
   EXPECT_EQ(f.events.back().who(), "server (shutdown)");
+}
+
+TEST_F(ServerRecording, ADiskErrorIsAnEventAndTheServerGoesOn) {
+  // A folder that cannot be created (below a plain file): refused, and said.
+  WriteFileBytes(dir_.File("plain"), "x");
+  app::ServerConfig c;
+  c.recordings_dir = dir_.File("plain") + "/recordings";
+  StartServer(c, 4.0);
+  const auto r = Run(StartCmd("x"));
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.code(), wire::ERROR_INTERNAL);
+  EXPECT_NE(r.reason().find("cannot create"), std::string::npos) << r.reason();
+  AfterSim(0.2);
+  bool announced = false;
+  for (const auto& e : instructor_->TakeEvents()) announced |= e.what() == "recording failed";
+  EXPECT_TRUE(announced);
+  EXPECT_EQ(AfterSim(0.5)->recording(), "");
+}
+
+TEST_F(ServerRecording, AFullDiskEndsTheRecordingReadablyAndTheServerGoesOn) {
+  // The process may write files of 40 KB at most (EFBIG beyond; SIGXFSZ ignored).
+  struct rlimit old {};
+  getrlimit(RLIMIT_FSIZE, &old);
+  const auto old_handler = signal(SIGXFSZ, SIG_IGN);
+  struct rlimit small = old;
+  small.rlim_cur = 40 * 1024;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  Start();
+  Load(ScenarioJson({{"red", 0, 0, 0}, {"blue", 30, 0, 0}}));
+  ASSERT_TRUE(Run(StartCmd("full")).ok());
+  const auto during =
+      instructor_->WaitFor([](const wire::State& s) { return s.recording() == "full.coxrec"; }, 10);
+  const auto after =
+      instructor_->WaitFor([](const wire::State& s) { return s.recording().empty(); }, 20);
+  setrlimit(RLIMIT_FSIZE, &old);
+  signal(SIGXFSZ, old_handler);
+  ASSERT_TRUE(during);
+  ASSERT_TRUE(after) << "the recording did not stop";
+  bool failed = false;
+  for (const auto& e : instructor_->TakeEvents()) {
+    if (e.what() == "recording failed") {
+      failed = true;
+      EXPECT_NE(e.new_value().find("full.coxrec"), std::string::npos) << e.new_value();
+    }
+  }
+  EXPECT_TRUE(failed);
+  // Still running, and a new recording works once there is room.
+  EXPECT_TRUE(AfterSim(0.5));
+  ASSERT_TRUE(Run(StartCmd("again")).ok());
+  ASSERT_TRUE(Run(StopCmd()).ok());
+  // What was written up to the failure reads back.
+  const FileContents f = ReadAll(dir_.File("full.coxrec"));
+  EXPECT_FALSE(f.complete);
+  EXPECT_GT(f.states.size(), 10u);
+  EXPECT_LE(std::filesystem::file_size(dir_.File("full.coxrec")), 40u * 1024);
 }
 
 TEST(RecordingCrash, KillNineOfARealServerLosesAtMostTheLastSecond) {
