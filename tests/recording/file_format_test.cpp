@@ -4,6 +4,7 @@
 
 #include <condition_variable>
 #include <mutex>
+#include <random>
 #include <vector>
 
 #include "recording/reader.h"
@@ -283,6 +284,64 @@ TEST(RecordingFile, OtherFilesAreRefusedClearly) {
   Record rec;
   EXPECT_FALSE(r.Next(&rec));
   EXPECT_NE(r.problem().find("after 0 records"), std::string::npos);
+}
+
+TEST(RecordingFile, FuzzedFilesNeverThrowPastTheHeaderNorReadAnythingNotWritten) {
+  // Mutations of a good file (flipped bytes, cuts, spliced garbage, huge
+  // lengths): the reader either refuses the header or reads a prefix of the
+  // records that were written, byte for byte, and stops with a message.
+  TempDir dir;
+  std::vector<uint64_t> starts;
+  const std::string good = FileBytes(20, true, &starts);
+  std::vector<Record> original;
+  {
+    const std::string path = dir.File("good.coxrec");
+    WriteFileBytes(path, good);
+    RecordingReader r(path);
+    Record rec;
+    while (r.Next(&rec)) original.push_back(rec);
+  }
+  std::mt19937 rng(4242);
+  const std::string path = dir.File("fuzz.coxrec");
+  for (int round = 0; round < 1500; ++round) {
+    std::string bytes = good;
+    std::uniform_int_distribution<size_t> at(0, bytes.size() - 1);
+    switch (round % 4) {
+      case 0:  // a few flipped bytes anywhere
+        for (int i = 0; i < 1 + round % 5; ++i)
+          bytes[at(rng)] ^= static_cast<char>(1 + rng() % 255);
+        break;
+      case 1:  // cut anywhere
+        bytes.resize(at(rng));
+        break;
+      case 2: {  // garbage spliced in at a record boundary
+        const size_t b = starts[rng() % starts.size()];
+        std::string junk(rng() % 64, '\0');
+        for (auto& c : junk) c = static_cast<char>(rng());
+        bytes.insert(b, junk);
+        break;
+      }
+      default: {  // an absurd length at a record boundary
+        const size_t b = starts[rng() % starts.size()];
+        bytes[b] = static_cast<char>(0x7f);
+      }
+    }
+    WriteFileBytes(path, bytes);
+    try {
+      RecordingReader r(path);
+      Record rec;
+      size_t n = 0;
+      while (r.Next(&rec)) {
+        ASSERT_LT(n, original.size()) << "round " << round;
+        // A damaged record that still passes its CRC is (almost) impossible.
+        EXPECT_EQ(rec.frame, original[n].frame) << "round " << round << " record " << n;
+        ++n;
+      }
+      EXPECT_TRUE(r.complete() || !r.problem().empty()) << "round " << round;
+    } catch (const recording::RecordingError& e) {
+      EXPECT_NE(std::string(e.what()).find("fuzz.coxrec: "), std::string::npos);
+    }
+  }
 }
 
 TEST(RecordingFile, SeekReturnsToARecordSeenBefore) {
