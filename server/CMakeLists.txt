@@ -8,6 +8,9 @@ coxswain_module(coxswain_motion motion coxswain_math nlohmann_json::nlohmann_jso
 coxswain_module(coxswain_motion_udp motion_udp coxswain_motion Boost::system Threads::Threads)
 
 # --- networked server (issue 3) below this line ---
+# Recording files: format, writer thread, reader, summaries ("recording/reader.h"); no sockets.
+coxswain_module(coxswain_recording recording coxswain_protocol nlohmann_json::nlohmann_json
+  spdlog::spdlog Boost::system Threads::Threads)
 add_subdirectory(tools)
 # Sessions, hub and listener: sockets only, no physics ("net/session.h").
 coxswain_module(coxswain_net net coxswain_protocol Boost::system Threads::Threads spdlog::spdlog)
@@ -24,7 +27,7 @@ target_compile_options(coxswain_server PRIVATE ${COXSWAIN_WARNINGS})
 # Where the web console's npm build writes it (web/dist in the build tree):
 # the default web_root.
 target_compile_definitions(coxswain_server PRIVATE
-  COXSWAIN_WEB_ROOT="${COXSWAIN_WEB_DIST}")
-target_link_libraries(coxswain_server PUBLIC coxswain_web coxswain_net coxswain_physics coxswain_boat
+  COXSWAIN_WEB_ROOT="${COXSWAIN_WEB_DIST}" COXSWAIN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(coxswain_server PUBLIC coxswain_web coxswain_net coxswain_recording coxswain_physics coxswain_boat
   coxswain_motion coxswain_motion_udp nlohmann_json::nlohmann_json spdlog::spdlog)
 coxswain_program(coxswain-server SOURCES app/main.cpp LIBS coxswain_server CLI11::CLI11)

@@ -91,3 +91,8 @@ endif()
 if(TARGET bench_channel)
   target_link_libraries(bench_channel PRIVATE coxswain_channel coxswain_boat)
 endif()
+
+# --- recording (issue 6) ---
+coxswain_tests(recording coxswain_recording coxswain_server coxswain_client_common)
+# The crash and CLI tests run the real programs.
+add_dependencies(test_recording coxswain-server coxswain-instructor coxswain-recording)

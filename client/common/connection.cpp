@@ -189,22 +189,31 @@ bool Connection::SubscribeVideo(const std::string& channel, bool unsubscribe) {
   return Send(m);
 }
 
-std::optional<wire::ChannelList> Connection::ListChannels(double timeout_s) {
+template <typename T>
+std::optional<T> Connection::Ask(const wire::ClientMessage& m, const uint64_t* answers,
+                                 const std::optional<T>* slot, double timeout_s) {
   uint64_t before = 0;
   {
     std::lock_guard lock(mu_);
-    before = lists_received_;
+    before = *answers;
   }
-  wire::ClientMessage m;
-  m.mutable_list_channels();
   if (!Send(m)) return std::nullopt;
   std::unique_lock lock(mu_);
-  if (!cv_.wait_until(lock, Deadline(timeout_s),
-                      [&] { return lists_received_ > before || closed_; }) ||
-      lists_received_ == before) {
-    return std::nullopt;
-  }
-  return channel_list_;
+  cv_.wait_until(lock, Deadline(timeout_s), [&] { return *answers > before || closed_; });
+  if (*answers == before) return std::nullopt;
+  return *slot;
+}
+
+std::optional<wire::ChannelList> Connection::ListChannels(double timeout_s) {
+  wire::ClientMessage m;
+  m.mutable_list_channels();
+  return Ask(m, &lists_received_, &channel_list_, timeout_s);
+}
+
+std::optional<wire::RecordingList> Connection::ListRecordings(double timeout_s) {
+  wire::ClientMessage m;
+  m.mutable_list_recordings();
+  return Ask(m, &recording_lists_received_, &recording_list_, timeout_s);
 }
 
 std::shared_ptr<const wire::ChannelFrame> Connection::LatestVideo(const std::string& channel) const {
@@ -291,6 +300,10 @@ void Connection::Dispatch(wire::ServerMessage& m, uint64_t received_ns) {
     case wire::ServerMessage::kChannelList:
       channel_list_ = m.channel_list();
       ++lists_received_;
+      break;
+    case wire::ServerMessage::kRecordingList:
+      recording_list_ = m.recording_list();
+      ++recording_lists_received_;
       break;
     case wire::ServerMessage::kEvent:
       // Bounded: a client that never takes events keeps the newest 1000.
