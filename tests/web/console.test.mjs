@@ -118,6 +118,29 @@ test("the shadowing, current and waves controls apply live", async () => {
   assert.equal(env.sea.sea_state.wmo_code, 3);
 });
 
+test("recording starts and stops from the page and the recording is listed", async () => {
+  await page.getByTestId("record-name").fill("web-drill");
+  await page.getByTestId("record-start").click();
+  await page.getByTestId("record-status").filter({ hasText: "applied" }).waitFor({ timeout: 10000 });
+  await page.getByTestId("rec-indicator").filter({ hasText: "web-drill.coxrec" }).waitFor({ timeout: 10000 });
+  let list = JSON.parse(await server.instructor("recordings", "--json"));
+  let rec = (list.recordings ?? []).find((r) => r.name === "web-drill.coxrec");
+  assert.ok(rec && rec.active, `server lists ${JSON.stringify(list)}`);
+  await server.afterSim(4);
+  await page.getByTestId("record-stop").click();
+  await page.getByTestId("record-status").filter({ hasText: "stop recording applied" }).waitFor({ timeout: 10000 });
+  await page.getByTestId("rec-indicator").waitFor({ state: "hidden", timeout: 10000 });
+  // The page's list shows it complete, as does the server.
+  await page.getByTestId("recordings-table").locator("tr[data-name='web-drill.coxrec']", { hasText: "complete" })
+    .waitFor({ timeout: 15000 });
+  list = JSON.parse(await server.instructor("recordings", "--json"));
+  rec = list.recordings.find((r) => r.name === "web-drill.coxrec");
+  assert.equal(rec.complete, true);
+  assert.ok(rec.duration_s >= 4, `recorded ${rec.duration_s} s of sim time`);
+  assert.deepEqual([...rec.boats].sort(), ["blue", "red"]);
+  await screenshot(page, "console-recordings");
+});
+
 test("the page reconnects by itself when the server restarts", async () => {
   await server.restart();
   await page.getByTestId("link-status").filter({ hasText: "live" }).waitFor({ timeout: 30000 });

@@ -26,7 +26,8 @@ test("an observer sees the boats but every control is disabled", async () => {
   await page.getByTestId("observer-note").waitFor({ state: "visible" });
   for (const name of ["red", "blue"]) await page.locator(".map-label.boat", { hasText: name }).waitFor({ timeout: 20000 });
   for (const id of ["wind-apply", "sea-apply", "shadow-apply", "current-apply", "time-apply", "spawn-apply",
-                    "traffic-apply", "scenario-apply", "session-pause", "boat-reset", "boat-remove"]) {
+                    "traffic-apply", "scenario-apply", "session-pause", "boat-reset", "boat-remove",
+                    "record-start", "record-stop"]) {
     assert.equal(await page.getByTestId(id).isDisabled(), true, `${id} should be disabled for an observer`);
   }
   assert.equal(await page.getByTestId("wind-speed").isDisabled(), true);

@@ -5,7 +5,7 @@
 import "uplot/dist/uPlot.min.css";
 import "./style.css";
 import { Role } from "./gen/coxswain_pb.ts";
-import { Store } from "./model/store.ts";
+import { Store, stats } from "./model/store.ts";
 import { Connection, type LinkStatus } from "./net/connection.ts";
 import { BoatsPanel } from "./ui/boats.ts";
 import { el } from "./ui/dom.ts";
@@ -15,6 +15,7 @@ import { Feedback, refusalText } from "./ui/feedback.ts";
 import { clock, fmt } from "./ui/format.ts";
 import { MapView } from "./ui/map.ts";
 import { PlatformPanel } from "./ui/platform.ts";
+import { RecordingsPanel } from "./ui/recordings.ts";
 import { SessionPanel } from "./ui/session.ts";
 import { VideoPanel } from "./ui/video.ts";
 
@@ -28,9 +29,10 @@ const status = el("span", { class: "link", "data-testid": "link-status" }, "not 
 const roleBadge = el("span", { class: "role", "data-testid": "role" }, "");
 const simClock = el("span", { class: "simclock", "data-testid": "sim-clock" }, "");
 const health = el("span", { class: "health", "data-testid": "loop-health" }, "");
+const recordings = new RecordingsPanel(getConn, fb);
 const logout = el("button", { "data-testid": "logout", title: "Leave and log in again" }, "Log out") as HTMLButtonElement;
 const header = el("header", {}, el("h1", {}, "coxswain"), el("span", { class: "sub" }, "instructor console"),
-  roleBadge, status, simClock, health, logout);
+  roleBadge, status, simClock, health, recordings.indicator, logout);
 
 const map = new MapView(store);
 const boats = new BoatsPanel(store, getConn, fb);
@@ -56,7 +58,7 @@ const app = el("div", { class: "app", hidden: true, "data-testid": "console" },
   el("main", {},
     el("div", { class: "col left" }, observerNote, env.root, session.root),
     el("div", { class: "col centre" }, map.root, boats.root),
-    el("div", { class: "col right" }, platform.root, video.root, events.root)));
+    el("div", { class: "col right" }, platform.root, video.root, recordings.root, events.root)));
 document.body.append(app);
 
 // ---------------------------------------------------------------- login
@@ -83,6 +85,7 @@ function setEnabled(on: boolean): void {
   env.setEnabled(on);
   session.setEnabled(on);
   boats.setEnabled(on);
+  recordings.setEnabled(on);
   observerNote.hidden = on;
 }
 
@@ -121,6 +124,7 @@ function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
     event: (e) => store.onEvent(e),
     channelList: (l) => { store.channels = l; video.onList(l); },
     channelFrame: (f) => video.onFrame(f),
+    recordingList: (l) => recordings.onList(l),
     error: (code, reason) => {
       fb.toast(`server: ${refusalText({ code, reason })}`, "refused");
       store.log({ simTime: store.state?.simTimeS ?? 0, who: "server", what: "error", oldValue: "", newValue: reason, kind: "error" });
@@ -128,7 +132,7 @@ function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
   });
   conn.start();
   // For tests and operators at the browser's devtools: the live objects.
-  (window as unknown as { coxswain: unknown }).coxswain = { store, connection: conn, map };
+  (window as unknown as { coxswain: unknown }).coxswain = { store, connection: conn, map, stats };
 }
 
 loginForm.onsubmit = (e) => { e.preventDefault(); login(Role.INSTRUCTOR); };
@@ -149,6 +153,7 @@ store.subscribe(() => {
   if (now - lastUi < 100) return;
   lastUi = now;
   const s = store.state!;
+  const t0 = performance.now();
   simClock.textContent = `sim ${clock(s.simTimeS)}${s.environment?.paused ? " (paused)" : ""} · ${fmt(s.environment?.timeScale, 2)}×`;
   const l = s.loop;
   health.textContent = l ? `step ${fmt(l.stepCostUs, 0)} µs · jitter p99 ${fmt(l.tickJitterP99Us, 0)} µs · ${l.clients} clients` : "";
@@ -157,6 +162,8 @@ store.subscribe(() => {
   if (!store.boat(map.selected) && s.boats.length) select(s.boats[0].id);
   platform.update(store.boat(map.selected));
   session.update(s, conn?.role === Role.INSTRUCTOR);
+  recordings.update(s);
+  stats.panels.add(performance.now() - t0);
 });
 
 // Reload keeps the login of this tab (sessionStorage), ?observer watches at once.

@@ -64,6 +64,26 @@ export interface LoggedEvent {
   kind: "event" | "refused" | "error" | "info";
 }
 
+/// The last kStatWindow samples of a cost [ms], for the benchmark and devtools.
+export class CostWindow {
+  private v: number[] = [];
+  add(ms: number): void {
+    this.v.push(ms);
+    if (this.v.length > kStatWindow) this.v.shift();
+  }
+  /// mean, p99 and max [ms] over the window, and the sample count.
+  summary(): { mean: number; p99: number; max: number; n: number } {
+    const s = [...this.v].sort((a, b) => a - b);
+    const n = s.length;
+    if (!n) return { mean: 0, p99: 0, max: 0, n: 0 };
+    return { mean: s.reduce((a, b) => a + b, 0) / n, p99: s[Math.min(n - 1, Math.floor(n * 0.99))], max: s[n - 1], n };
+  }
+}
+const kStatWindow = 2000;
+
+/// What the console costs the browser: decoding States, the store, drawing the map.
+export const stats = { decode: new CostWindow(), store: new CostWindow(), map: new CostWindow(), panels: new CostWindow() };
+
 export class Store {
   state: State | null = null;
   /// Wall time (performance.now) the newest State arrived.
@@ -82,6 +102,13 @@ export class Store {
   private eventListeners = new Set<(e: LoggedEvent) => void>();
 
   onState(s: State): void {
+    const t0 = performance.now();
+    this.ingest(s);
+    stats.store.add(performance.now() - t0);
+    for (const l of this.listeners) l();
+  }
+
+  private ingest(s: State): void {
     const t = s.simTimeS;
     if (this.state && t + 1e-6 < this.state.simTimeS) {
       // Time went backwards: a new server or a reloaded scenario. Old tracks lie.
@@ -129,7 +156,6 @@ export class Store {
         this.lastTelemetryT.delete(id);
       }
     }
-    for (const l of this.listeners) l();
   }
 
   boat(id: number): BoatState | undefined {

@@ -17,12 +17,14 @@ import {
   type ChannelList,
   type Command,
   type CommandResult,
+  type RecordingList,
   type Event as WireEvent,
   type Refused,
   type State,
   type Welcome,
 } from "../gen/coxswain_pb.ts";
 import { kProtocolVersion } from "../gen/version.ts";
+import { stats } from "../model/store.ts";
 
 export type LinkStatus = "connecting" | "open" | "reconnecting" | "refused" | "stopped";
 
@@ -40,6 +42,7 @@ export interface Handlers {
   event(e: WireEvent): void;
   channelList(l: ChannelList): void;
   channelFrame(f: ChannelFrame): void;
+  recordingList(l: RecordingList): void;
   /// An Error the server sent that answers no command (or a refused one).
   error(code: ErrorCode, reason: string): void;
 }
@@ -142,8 +145,10 @@ export class Connection {
     ws.onmessage = (ev: MessageEvent) => {
       if (!(ev.data instanceof ArrayBuffer)) return;
       let m;
+      const t0 = performance.now();
       try {
         m = fromBinary(ServerMessageSchema, new Uint8Array(ev.data));
+        if (m.body.case === "state") stats.decode.add(performance.now() - t0);
       } catch (e) {
         this.on.error(ErrorCode.ERROR_MALFORMED_FRAME, `the server sent a message this console cannot read: ${e}`);
         return;
@@ -172,6 +177,7 @@ export class Connection {
         this.on.welcome(body.value);
         this.on.status("open", body.value.server);
         this.send({ case: "listChannels", value: {} });
+        this.send({ case: "listRecordings", value: {} });
         break;
       case "refused": {
         const r = body.value;
@@ -204,6 +210,9 @@ export class Connection {
         break;
       case "channelFrame":
         this.on.channelFrame(body.value);
+        break;
+      case "recordingList":
+        this.on.recordingList(body.value);
         break;
       default:
         break;

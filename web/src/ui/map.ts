@@ -7,7 +7,7 @@
 // browser test can find every boat by its label).
 import type { BoatState, State, TrafficState } from "../gen/coxswain_pb.ts";
 import { BuoySide } from "../gen/coxswain_pb.ts";
-import type { Store } from "../model/store.ts";
+import { stats, type Store } from "../model/store.ts";
 import { el } from "./dom.ts";
 import { boatColour, fmt, kMpsToKn } from "./format.ts";
 
@@ -50,7 +50,9 @@ export class MapView {
     this.root = el("div", { class: "map", "data-testid": "map" }, this.canvas, this.labels, bar);
     this.hookInput();
     const loop = () => {
+      const t0 = performance.now();
       this.draw();
+      stats.map.add(performance.now() - t0);
       requestAnimationFrame(loop);
     };
     requestAnimationFrame(loop);
