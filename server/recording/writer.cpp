@@ -59,10 +59,11 @@ void RecordingWriter::Open(std::string dir, std::string file_name, RecordingHead
                            bool unique, uint64_t tag) {
   Item i;
   i.kind = Item::Kind::kOpen;
-  i.dir = std::move(dir);
-  i.file_name = WithExtension(file_name);
-  i.header = std::move(header);
-  i.unique = unique;
+  i.open = std::make_unique<OpenArgs>();
+  i.open->dir = std::move(dir);
+  i.open->file_name = WithExtension(file_name);
+  i.open->header = std::move(header);
+  i.open->unique = unique;
   i.tag = tag;
   Push(std::move(i), true);
 }
@@ -171,20 +172,21 @@ void RecordingWriter::Handle(Item& item) {
 
 void RecordingWriter::DoOpen(Item& item) {
   if (fd_ >= 0) DoClose(0);
+  OpenArgs& a = *item.open;
   WriterReport r;
   r.tag = item.tag;
   r.kind = WriterReport::Kind::kOpenFailed;
   std::error_code ec;
-  std::filesystem::create_directories(item.dir, ec);
+  std::filesystem::create_directories(a.dir, ec);
   // O_EXCL: a recording is never overwritten.
   int err = 0;
-  for (int attempt = 1; attempt <= (item.unique ? 1000 : 1); ++attempt) {
-    const std::string name = Numbered(item.file_name, attempt);
-    r.path = (std::filesystem::path(item.dir) / name).string();
+  for (int attempt = 1; attempt <= (a.unique ? 1000 : 1); ++attempt) {
+    const std::string name = Numbered(a.file_name, attempt);
+    r.path = (std::filesystem::path(a.dir) / name).string();
     fd_ = ::open(r.path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     err = errno;
     if (fd_ >= 0) {
-      item.header.name = name;
+      a.header.name = name;
       break;
     }
     if (err != EEXIST) break;
@@ -196,7 +198,7 @@ void RecordingWriter::DoOpen(Item& item) {
     return;
   }
   path_ = r.path;
-  header_ = item.header;
+  header_ = a.header;
   builder_ = SummaryBuilder();
   written_bytes_ = 0;
   dirty_ = false;

@@ -75,15 +75,19 @@ class RecordingWriter {
   uint64_t dropped_states() const;
 
  private:
+  struct OpenArgs {
+    std::string dir, file_name;
+    RecordingHeader header;
+    bool unique{false};
+  };
+  /// Small: a State's hand-over is a pointer, a time and a tag.
   struct Item {
     enum class Kind { kOpen, kRecord, kClose } kind{Kind::kRecord};
     RecordType type{RecordType::kState};
     std::shared_ptr<const std::string> frame;
     double sim_time_s{0};
     uint64_t tag{0};
-    std::string dir, file_name;
-    RecordingHeader header;
-    bool unique{false};
+    std::unique_ptr<OpenArgs> open;  ///< kOpen only
   };
 
   void Push(Item item, bool wake);
