@@ -1,6 +1,6 @@
 #include "app/server.h"
 
-#include <filesystem>
+#include <algorithm>
 #include <spdlog/spdlog.h>
 
 #include "app/scenario.h"
@@ -31,16 +31,14 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
     LoadMotionInto(config_, config_.motion_file);
   }
   motion_ = std::make_unique<MotionOutput>(ioc_, config_.motion);
-  // Recordings: the folder now (a problem is logged; starting a recording then says why).
+  // Recordings: the folder is created by the first recording (a problem is then its answer),
+  // so a server that never records leaves no folder behind.
   RecordingOptions ro;
   ro.dir = config_.recordings_dir;
   ro.record_state_rate_hz = std::min(config_.record_state_rate_hz, config_.state_rate_hz);
   ro.base.server = "coxswain-server " COXSWAIN_VERSION;
   ro.base.physics_rate_hz = config_.physics_rate_hz;
   ro.base.state_rate_hz = config_.state_rate_hz;
-  std::error_code ec;
-  std::filesystem::create_directories(ro.dir, ec);
-  if (ec) spdlog::error("recordings folder {}: {}", ro.dir, ec.message());
   recording_ = std::make_unique<RecordingControl>(ro);
   hub_->SetRecordingLister(recording_.get());
   lo.record_on_start = config_.record_on_start;
