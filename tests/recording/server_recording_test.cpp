@@ -310,6 +310,8 @@ TEST(RecordingCrash, KillNineOfARealServerLosesAtMostTheLastSecond) {
   EXPECT_GT(states, 60u);
   const auto s = recording::Summarise(path);
   EXPECT_EQ(s.boats, (std::vector<std::string>{"red", "blue"}));
+  // 60 Hz live, 30 States per sim second recorded (the default).
+  EXPECT_NEAR(static_cast<double>(s.states) / s.duration_s(), 30.0, 2.0);
   std::printf(
       "kill -9 after %.2f s of sim time: last State %.3f s before the kill; %llu States, "
       "%.0f bytes per sim second (2 boats + 1 traffic, 30 Hz)\n",
