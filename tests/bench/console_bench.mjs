@@ -2,8 +2,9 @@
 // against the real server (a harness, not a ctest; docs/console.md keeps
 // the latest figures):
 //   node tests/bench/console_bench.mjs [--seconds 20] [--boats 2,16]
-// For each boat count: States received per second (the server sends 60),
-// and per State the protobuf decode and the store update; per animation
+// For each boat count: the State's size and its protobuf decode timed over
+// 2,000 decodes (Chromium's clock is coarse), States received per second
+// (the server sends 60), and per State the decode and the store update; per animation
 // frame the map draw; per 10 Hz UI tick the panels and plots. 2 boats is the
 // baseline of the same run.
 import { boatIn, kToken, launchBrowser, openConsole, TestServer, testScenario } from "../web/harness.mjs";
@@ -46,6 +47,8 @@ for (const n of counts) {
     return {
       statesPerS: (window.coxswain.store.statesReceived - b.n) / ((now - b.t) / 1000),
       decode: s.decode.summary(), store: s.store.summary(), map: s.map.summary(), panels: s.panels.summary(),
+      stateBytes: s.lastStateBytes ? s.lastStateBytes.length : 0,
+      decodeLoopMs: s.decodeLoop(2000),
       heapMiB: performance.memory ? performance.memory.usedJSHeapSize / 1048576 : -1,
     };
   }, before);
@@ -56,9 +59,9 @@ for (const n of counts) {
   await server.stop();
 }
 
-console.log("\nboats | States/s | decode mean / p99 [ms] | store mean / p99 [ms] | map draw mean / p99 [ms] | panels mean / p99 [ms] | JS heap [MiB]");
-console.log("---|---|---|---|---|---|---");
+console.log("\nboats | State bytes | decode (2,000 in a loop) [ms] | States/s | decode mean / p99 [ms] | store mean / p99 [ms] | map draw mean / p99 [ms] | panels mean / p99 [ms] | JS heap [MiB]");
+console.log("---|---|---|---|---|---|---|---|---");
 for (const r of rows) {
-  console.log(`${r.n} | ${r.statesPerS.toFixed(1)} | ${fmt(r.decode.mean)} / ${fmt(r.decode.p99)} | ${fmt(r.store.mean)} / ${fmt(r.store.p99)} | ` +
+  console.log(`${r.n} | ${r.stateBytes} | ${fmt(r.decodeLoopMs)} | ${r.statesPerS.toFixed(1)} | ${fmt(r.decode.mean)} / ${fmt(r.decode.p99)} | ${fmt(r.store.mean)} / ${fmt(r.store.p99)} | ` +
               `${fmt(r.map.mean)} / ${fmt(r.map.p99)} | ${fmt(r.panels.mean)} / ${fmt(r.panels.p99)} | ${r.heapMiB.toFixed(1)}`);
 }

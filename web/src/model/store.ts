@@ -82,7 +82,13 @@ export class CostWindow {
 const kStatWindow = 2000;
 
 /// What the console costs the browser: decoding States, the store, drawing the map.
-export const stats = { decode: new CostWindow(), store: new CostWindow(), map: new CostWindow(), panels: new CostWindow() };
+export const stats = {
+  decode: new CostWindow(), store: new CostWindow(), map: new CostWindow(), panels: new CostWindow(),
+  /// The newest State message as it came off the socket, and its size.
+  lastStateBytes: null as Uint8Array | null,
+  /// Decodes lastStateBytes n times; mean ms per decode (set by the connection).
+  decodeLoop: (_n: number): number => NaN,
+};
 
 export class Store {
   state: State | null = null;

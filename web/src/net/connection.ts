@@ -148,7 +148,10 @@ export class Connection {
       const t0 = performance.now();
       try {
         m = fromBinary(ServerMessageSchema, new Uint8Array(ev.data));
-        if (m.body.case === "state") stats.decode.add(performance.now() - t0);
+        if (m.body.case === "state") {
+          stats.decode.add(performance.now() - t0);
+          stats.lastStateBytes = new Uint8Array(ev.data);
+        }
       } catch (e) {
         this.on.error(ErrorCode.ERROR_MALFORMED_FRAME, `the server sent a message this console cannot read: ${e}`);
         return;
@@ -236,5 +239,14 @@ export class Connection {
     this.pending.clear();
   }
 }
+
+// Timer-resolution-proof decode cost for the benchmark: many decodes in one timing.
+stats.decodeLoop = (n: number): number => {
+  const b = stats.lastStateBytes;
+  if (!b) return NaN;
+  const t0 = performance.now();
+  for (let i = 0; i < n; i++) fromBinary(ServerMessageSchema, b);
+  return (performance.now() - t0) / n;
+};
 
 export type { Command };
