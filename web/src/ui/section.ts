@@ -37,7 +37,9 @@ export class Section {
 
   /// Fills the fields from the server's state unless the instructor is editing them.
   fill(fn: () => void): void {
-    if (this.dirty || this.root.contains(document.activeElement)) return;
+    const a = document.activeElement;
+    const editing = !!a && this.root.contains(a) && (a.tagName === "INPUT" || a.tagName === "SELECT");
+    if (this.dirty || editing) return;
     fn();
   }
 
