@@ -1,10 +1,11 @@
 #pragma once
-/// Framing of the wire protocol, shared by TCP and (later) WebSocket.
+/// Framing of the wire protocol on TCP.
 ///
 /// A frame is a 4-byte big-endian unsigned payload length followed by the
 /// payload: one serialised cox::wire::ClientMessage or ServerMessage
 /// (protocol/coxswain.proto). Over TCP frames follow each other on the
-/// stream; over WebSocket each binary message carries exactly one frame.
+/// stream. Over WebSocket each binary message is one payload WITHOUT the
+/// length prefix (the server sends a frame from byte kFrameHeaderBytes).
 /// A length above the maximum is refused before any payload is buffered, so a
 /// peer cannot make the receiver allocate more than max_frame_bytes.
 

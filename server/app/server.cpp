@@ -36,7 +36,7 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
   if (config_.web_port != kWebDisabled) {
     web::WebOptions wo;
     wo.web_root = config_.web_root;
-    web_ = std::make_shared<web::WebListener>(ioc_, *hub_, config_.listen_address,
+    web_ = std::make_unique<web::WebListener>(ioc_, *hub_, config_.listen_address,
                                               static_cast<uint16_t>(config_.web_port), wo);
     if (!web_->console_built()) {
       spdlog::warn("the web console is not built: no index.html in {}; http://{}:{}/ answers 503 "
@@ -68,9 +68,12 @@ void Server::Start() {
   spdlog::info("coxswain-server listening on {}:{} (TCP, protocol v1)", config_.listen_address,
                port());
   if (web_) {
-    spdlog::info("console: http://{}:{}/ (WebSocket ws://{}:{}/ws, from {})",
-                 config_.listen_address, web_->port(), config_.listen_address, web_->port(),
-                 config_.web_root);
+    // An IPv6 address goes in brackets in a URL.
+    const std::string host = config_.listen_address.find(':') == std::string::npos
+                                 ? config_.listen_address
+                                 : "[" + config_.listen_address + "]";
+    spdlog::info("console: http://{}:{}/ (WebSocket ws://{}:{}/ws, files from {})", host,
+                 web_->port(), host, web_->port(), config_.web_root);
   }
 }
 

@@ -50,7 +50,7 @@ class Server {
   std::unique_ptr<net::Hub> hub_;
   std::unique_ptr<RealtimeLoop> loop_;
   std::shared_ptr<net::Listener> listener_;
-  std::shared_ptr<web::WebListener> web_;  ///< null when web_port is -1
+  std::unique_ptr<web::WebListener> web_;  ///< null when web_port is -1
   std::vector<std::thread> io_threads_;
   bool stopped_{false};
 };

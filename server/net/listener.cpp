@@ -11,7 +11,13 @@ namespace asio = boost::asio;
 using asio::ip::tcp;
 
 Listener::Listener(asio::io_context& ioc, Hub& hub, const std::string& address, uint16_t port)
-    : ioc_(ioc), acceptor_(ioc), hub_(hub) {
+    : Listener(ioc, address, port, [&hub](tcp::socket s) {
+        std::make_shared<TcpSession>(std::move(s), hub)->Start();
+      }) {}
+
+Listener::Listener(asio::io_context& ioc, const std::string& address, uint16_t port,
+                   OnAccept on_accept)
+    : ioc_(ioc), acceptor_(ioc), on_accept_(std::move(on_accept)) {
   const tcp::endpoint ep(asio::ip::make_address(address), port);
   acceptor_.open(ep.protocol());
   acceptor_.set_option(asio::socket_base::reuse_address(true));
@@ -40,7 +46,7 @@ void Listener::DoAccept() {
                              }
                              return;
                            }
-                           std::make_shared<TcpSession>(std::move(s), self->hub_)->Start();
+                           self->on_accept_(std::move(s));
                            self->DoAccept();
                          });
 }

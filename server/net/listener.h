@@ -1,9 +1,11 @@
 #pragma once
-/// Accepts TCP connections and starts one Session per client, each on its
-/// own strand.
+/// Accepts TCP connections, each on its own strand, and hands each to a
+/// callback: by default one TcpSession per client (the wire protocol port);
+/// the web port starts an HTTP session instead (web/web_listener.h).
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -13,9 +15,16 @@ namespace cox::net {
 
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
-  /// Binds and listens on address:port (port 0 = any free port).
+  /// Called on the connection's strand with each accepted socket.
+  using OnAccept = std::function<void(boost::asio::ip::tcp::socket)>;
+
+  /// Binds and listens on address:port (port 0 = any free port); starts a
+  /// TcpSession on `hub` per connection.
   /// Throws boost::system::system_error if the address cannot be bound.
   Listener(boost::asio::io_context& ioc, Hub& hub, const std::string& address, uint16_t port);
+  /// The same, handing each connection to `on_accept`.
+  Listener(boost::asio::io_context& ioc, const std::string& address, uint16_t port,
+           OnAccept on_accept);
 
   void Start();
   void Stop();
@@ -27,7 +36,7 @@ class Listener : public std::enable_shared_from_this<Listener> {
 
   boost::asio::io_context& ioc_;
   boost::asio::ip::tcp::acceptor acceptor_;
-  Hub& hub_;
+  OnAccept on_accept_;
   uint16_t port_{0};
 };
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "../common/child_process.h"
@@ -49,7 +50,7 @@ class ReadyFile : public ::testing::Test {
 TEST_F(ReadyFile, TellsBothPortsAndTheServerAnswersOnThem) {
   const fs::path ready = dir_ / "ready.json";
   Child server({kServerBin, "--listen", "127.0.0.1", "--port", "0", "--web-port", "0", "--web-root",
-                (dir_ / "dist").string(), "--ready-file", ready.string(), "--log-level", "warn"},
+                (dir_ / "dist").string(), "--ready-file", ready.string(), "--log-level", "info"},
                (dir_ / "server.log").string());
   const auto j = WaitReady(ready, 20.0);
   ASSERT_TRUE(j.is_object()) << "no ready file; server log:\n"
@@ -74,8 +75,13 @@ TEST_F(ReadyFile, TellsBothPortsAndTheServerAnswersOnThem) {
   auto welcome = ws.Hello(wire::ROLE_OBSERVER, "browser");
   ASSERT_TRUE(welcome && welcome->has_welcome());
   EXPECT_TRUE(ws.ReadUntil([](const wire::ServerMessage& m) { return m.has_state(); }));
-  // SIGTERM: a clean stop.
+  // SIGTERM: a clean stop; the log said where the console is.
   EXPECT_EQ(server.Stop(), 0);
+  std::stringstream log;
+  log << std::ifstream(dir_ / "server.log").rdbuf();
+  EXPECT_NE(log.str().find("console: http://127.0.0.1:" + std::to_string(web_port) + "/"),
+            std::string::npos)
+      << log.str();
 }
 
 TEST_F(ReadyFile, NoWebMeansNoWebPort) {
