@@ -178,6 +178,8 @@ void HttpSession::SendText(unsigned status, std::string text, bool close) {
   http::response<http::string_body> res{static_cast<http::status>(status), req.version()};
   res.set(http::field::server, kServerName);
   res.set(http::field::content_type, "text/plain; charset=utf-8");
+  // The text may quote the target: never let a browser sniff it as HTML.
+  res.set("X-Content-Type-Options", "nosniff");
   if (status == 405) res.set(http::field::allow, "GET, HEAD");
   res.keep_alive(!close && req.keep_alive());
   // HEAD gets the headers only.

@@ -56,7 +56,7 @@ void WsSession::Accept(http::request<http::string_body> req) {
       CloseTransport();
       return;
     }
-    spdlog::info("session {}: WebSocket from {}", id_, remote_);
+    spdlog::debug("session {}: WebSocket upgrade from {}", id_, remote_);
     Start();
   });
 }
