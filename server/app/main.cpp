@@ -102,12 +102,14 @@ int main(int argc, char** argv) {
   spdlog::set_level(spdlog::level::from_str(cfg.log_level));
 
   try {
+    // SIGINT / SIGTERM are caught from before the start, so that whoever
+    // saw the ready file can stop the server cleanly at once.
+    boost::asio::io_context signals_ioc;
+    boost::asio::signal_set signals(signals_ioc, SIGINT, SIGTERM);
     cox::app::Server server(cfg);
     server.Start();
     if (!ready_file.empty()) WriteReadyFile(ready_file, server);
     // Block until SIGINT / SIGTERM, then shut down cleanly.
-    boost::asio::io_context signals_ioc;
-    boost::asio::signal_set signals(signals_ioc, SIGINT, SIGTERM);
     signals.async_wait([](const boost::system::error_code& ec, int sig) {
       if (!ec) spdlog::info("signal {}: shutting down", sig);
     });
