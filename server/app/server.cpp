@@ -49,6 +49,7 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
   if (config_.web_port != kWebDisabled) {
     web::WebOptions wo;
     wo.web_root = config_.web_root;
+    wo.recordings_dir = config_.recordings_dir;
     web_ = std::make_unique<web::WebListener>(ioc_, *hub_, config_.listen_address,
                                               static_cast<uint16_t>(config_.web_port), wo);
     if (!web_->console_built()) {

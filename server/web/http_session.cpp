@@ -116,6 +116,11 @@ void HttpSession::Handle() {
     SendText(404, "no WebSocket at " + std::string(path) + "; the wire protocol is at /ws\n");
     return;
   }
+  constexpr std::string_view kRecordings = "/recordings/";
+  if (path.substr(0, kRecordings.size()) == kRecordings) {
+    ServeRecording(path.substr(kRecordings.size()));
+    return;
+  }
   ServeFile();
 }
 
@@ -144,6 +149,34 @@ void HttpSession::ServeFile() {
     SendText(404, "not found: " + std::string(req.target()) + "\n");
     return;
   }
+  SendFile(full.string(), is_index, "");
+}
+
+void HttpSession::ServeRecording(std::string_view name) {
+  const auto& req = parser_->get();
+  if (options_->recordings_dir.empty()) {
+    SendText(404, "this server serves no recordings\n");
+    return;
+  }
+  if (!IsRecordingName(name)) {
+    spdlog::warn("http {}: refused recording target '{}'", remote_, std::string(req.target()));
+    SendText(400, "bad request: a recording is /recordings/NAME.coxrec with NAME of letters, "
+                  "digits, '.', '_' and '-'\n");
+    return;
+  }
+  const fs::path full = fs::path(options_->recordings_dir) / std::string(name);
+  std::error_code fec;
+  if (!fs::is_regular_file(full, fec)) {
+    SendText(404, "no recording " + std::string(name) + " in the recordings folder\n");
+    return;
+  }
+  // One being written is sent as far as it is on disk: the reader stops at
+  // its last whole record (docs/recording.md).
+  SendFile(full.string(), true, std::string(name));
+}
+
+void HttpSession::SendFile(const std::string& full, bool no_cache, const std::string& attachment) {
+  const auto& req = parser_->get();
   http::file_body::value_type body;
   beast::error_code bec;
   body.open(full.c_str(), beast::file_mode::scan, bec);
@@ -152,12 +185,17 @@ void HttpSession::ServeFile() {
     return;
   }
   const auto size = body.size();
+  const std::string type(attachment.empty() ? MimeType(fs::path(full).filename().string())
+                                            : std::string_view("application/octet-stream"));
   const auto set_headers = [&](auto& res) {
     res.set(http::field::server, kServerName);
-    res.set(http::field::content_type, std::string(MimeType(full.filename().string())));
+    res.set(http::field::content_type, type);
     res.set("X-Content-Type-Options", "nosniff");
     // The page must be revalidated so that a rebuilt console is picked up.
-    if (is_index) res.set(http::field::cache_control, "no-cache");
+    if (no_cache) res.set(http::field::cache_control, "no-cache");
+    if (!attachment.empty()) {
+      res.set(http::field::content_disposition, "attachment; filename=\"" + attachment + "\"");
+    }
     res.content_length(size);
     res.keep_alive(req.keep_alive());
   };

@@ -2,7 +2,8 @@
 /// One HTTP connection on the web port (Beast "advanced server" style): reads
 /// requests (headers only, limited), serves the built console's static files
 /// from web_root with GET and HEAD, and hands a WebSocket upgrade of /ws over
-/// to a WsSession that speaks the wire protocol. Keep-alive; an idle
+/// to a WsSession that speaks the wire protocol; GET /recordings/NAME.coxrec
+/// downloads a recording from recordings_dir. Keep-alive; an idle
 /// connection is closed after a timeout.
 
 #include <boost/asio/ip/tcp.hpp>
@@ -20,6 +21,7 @@ namespace cox::web {
 
 struct WebOptions {
   std::string web_root;            ///< the built console (index.html and its assets)
+  std::string recordings_dir;      ///< served under /recordings/ ("" = not served)
   size_t header_limit{16 * 1024};  ///< request line + headers [bytes]; above: 431
   size_t body_limit{64 * 1024};    ///< announced request body [bytes]; above: 413 (never read)
   double idle_timeout_s{30.0};     ///< a connection with no complete request is closed
@@ -40,6 +42,11 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   /// A plain-text answer: `status` and a short body saying why.
   void SendText(unsigned status, std::string body, bool close = false);
   void ServeFile();
+  /// GET /recordings/NAME: the recording file, as a download.
+  void ServeRecording(std::string_view name);
+  /// Sends a regular file (GET) or its headers (HEAD); `attachment` names the
+  /// download, `no_cache` makes the browser revalidate.
+  void SendFile(const std::string& full, bool no_cache, const std::string& attachment);
   template <class Response>
   void Write(Response&& response);
   void OnWrite(boost::system::error_code ec, bool close);

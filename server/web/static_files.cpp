@@ -98,4 +98,16 @@ std::string_view MimeType(std::string_view path) {
   return "application/octet-stream";
 }
 
+bool IsRecordingName(std::string_view name) {
+  constexpr std::string_view kExt = ".coxrec";
+  if (name.size() <= kExt.size() || name.size() > 128 || name.front() == '.') return false;
+  if (name.substr(name.size() - kExt.size()) != kExt) return false;
+  for (char c : name) {
+    const bool ok = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
 }  // namespace cox::web

@@ -16,6 +16,11 @@ namespace cox::web {
 /// a bad %-escape.
 std::optional<std::string> FileForTarget(std::string_view target, std::string* why);
 
+/// True if `name` can be a recording's file name: [A-Za-z0-9._-], 1..128
+/// characters, not starting with '.', ending in ".coxrec" (as the server
+/// names them), so /recordings/NAME never leaves the recordings folder.
+bool IsRecordingName(std::string_view name);
+
 /// Content-Type for a file name by its extension (.html .js .mjs .css .svg
 /// .png .json .map .wasm .ico .woff2 .txt ...); application/octet-stream
 /// for anything else.

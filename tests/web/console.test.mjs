@@ -138,6 +138,13 @@ test("recording starts and stops from the page and the recording is listed", asy
   assert.equal(rec.complete, true);
   assert.ok(rec.duration_s >= 4, `recorded ${rec.duration_s} s of sim time`);
   assert.deepEqual([...rec.boats].sort(), ["blue", "red"]);
+  // Its name in the list downloads the file from the server.
+  const link = page.getByTestId("recordings-table").locator("tr[data-name='web-drill.coxrec'] a");
+  const res = await page.request.get(new URL(await link.getAttribute("href"), server.url).href);
+  assert.equal(res.status(), 200);
+  const body = await res.body();
+  assert.equal(body.subarray(0, 6).toString(), "COXREC");
+  assert.equal(body.length, Number(rec.size_bytes));
   await screenshot(page, "console-recordings");
 });
 

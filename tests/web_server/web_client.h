@@ -140,6 +140,7 @@ struct HttpReply {
   std::string cache_control;
   std::string allow;
   std::string content_length;
+  std::string content_disposition;
   std::string body;
 };
 
@@ -168,6 +169,7 @@ inline HttpReply HttpRequest(uint16_t port, beast::http::verb method, const std:
   r.status = res.result_int();
   r.content_type = std::string(res[http::field::content_type]);
   r.cache_control = std::string(res[http::field::cache_control]);
+  r.content_disposition = std::string(res[http::field::content_disposition]);
   r.allow = std::string(res[http::field::allow]);
   r.content_length = std::string(res[http::field::content_length]);
   r.body = res.body();

@@ -21,8 +21,8 @@ inline constexpr const char* kAppJs = "export const console_version = 1;\n";
 
 class WebTest : public ServerTest {
  protected:
-  /// A fresh web_root; `built` = with the console in it.
-  void StartWebServer(bool built = true, double time_scale = 4.0) {
+  /// A fresh web_root; `built` = with the console in it; `c`'s other fields kept.
+  void StartWebServer(bool built = true, double time_scale = 4.0, app::ServerConfig c = {}) {
     root_ = std::filesystem::temp_directory_path() /
             ("coxswain-web-" + std::to_string(getpid()) + "-" +
              ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -33,7 +33,6 @@ class WebTest : public ServerTest {
       std::ofstream(root_ / "app.js") << kAppJs;
       std::ofstream(root_ / "assets" / "style.css") << "body { margin: 0 }\n";
     }
-    app::ServerConfig c;
     c.web_root = root_.string();
     StartServer(c, time_scale);
   }

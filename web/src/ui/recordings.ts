@@ -77,7 +77,8 @@ export class RecordingsPanel {
     this.table.replaceChildren(...l.recordings.map((r) => {
       const state = r.active ? "recording" : r.problem ? `damaged: ${r.problem}` : r.complete ? "complete" : "ended without end marker";
       return el("tr", { class: r.active ? "active" : r.problem ? "problem" : "", "data-name": r.name, title: `${r.started} · ${r.states} states, ${r.events} events${r.droppedStates ? `, ${r.droppedStates} states dropped` : ""}${r.scenario ? ` · scenario ${r.scenario}` : ""}` },
-        el("td", {}, r.name),
+        el("td", {}, el("a", { href: `recordings/${encodeURIComponent(r.name)}`, download: r.name,
+                               title: "Download the recording file", "data-testid": "recording-download" }, r.name)),
         el("td", {}, `${clock(r.simStartS)} +${clock(r.durationS)}`),
         el("td", {}, bytes(Number(r.sizeBytes))),
         el("td", {}, r.boats.join(", ")),
