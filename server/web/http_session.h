@@ -15,15 +15,9 @@
 #include <string>
 
 #include "net/hub.h"
+#include "web/web_listener.h"
 
 namespace cox::web {
-
-struct WebOptions {
-  std::string web_root;            ///< the built console (index.html and its assets)
-  size_t header_limit{16 * 1024};  ///< request line + headers [bytes]; above: 431
-  size_t body_limit{64 * 1024};    ///< announced request body [bytes]; above: 413 (never read)
-  double idle_timeout_s{30.0};     ///< a connection with no complete request is closed
-};
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "web/http_session.h"
+
 namespace cox::web {
 
 WebListener::WebListener(boost::asio::io_context& ioc, net::Hub& hub, const std::string& address,

@@ -1,7 +1,8 @@
 #pragma once
 /// The web port: accepts connections (HTTP: the built console, and the
 /// WebSocket /ws carrying the wire protocol) and starts one HttpSession per
-/// connection, each on its own strand.
+/// connection, each on its own strand. Beast stays out of this header (it
+/// is included by app/server.h, hence by every program and test).
 
 #include <boost/asio/io_context.hpp>
 #include <memory>
@@ -9,9 +10,16 @@
 
 #include "net/hub.h"
 #include "net/listener.h"
-#include "web/http_session.h"
 
 namespace cox::web {
+
+/// How the web port serves (docs/server.md#the-web-port).
+struct WebOptions {
+  std::string web_root;            ///< the built console (index.html and its assets)
+  size_t header_limit{16 * 1024};  ///< request line + headers [bytes]; above: 431
+  size_t body_limit{64 * 1024};    ///< announced request body [bytes]; above: 413 (never read)
+  double idle_timeout_s{30.0};     ///< a connection with no complete request is closed
+};
 
 class WebListener {
  public:

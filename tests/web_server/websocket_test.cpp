@@ -255,6 +255,7 @@ TEST_F(WebSocketTest, ClientThatNeverReadsDoesNotSlowTheOthersOrGrowMemory) {
   // 60 KB frames at ~200 Hz for 2 s: 24 MB, were anything queued for the frozen tab.
   const long rss0 = RssKiB();
   const uint64_t states0 = states;
+  const uint64_t tick0 = instructor_->LatestState()->tick();
   const auto t0 = std::chrono::steady_clock::now();
   const uint64_t n = 400;
   for (uint64_t s = 1; s <= n; ++s) {
@@ -269,13 +270,16 @@ TEST_F(WebSocketTest, ClientThatNeverReadsDoesNotSlowTheOthersOrGrowMemory) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const long rss1 = RssKiB();
   const uint64_t got_states = states - states0;
+  // What the loop published meanwhile (a slow build publishes fewer).
+  const uint64_t published = instructor_->LatestState()->tick() - tick0;
   stop = true;
   t.join();
   // The reading browser kept up: the newest frame, most frames, states at the rate.
   EXPECT_EQ(newest.load(), n);
   EXPECT_GT(frames.load(), n / 4);
-  EXPECT_GT(static_cast<double>(got_states), 0.7 * 60.0 * wall_s)
-      << got_states << " states in " << wall_s << " s";
+  EXPECT_GT(published, 0u);
+  EXPECT_GT(static_cast<double>(got_states), 0.7 * static_cast<double>(published))
+      << got_states << " of " << published << " states in " << wall_s << " s";
   // Server, channel and browsers in this process: far below the 24 MB sent.
   EXPECT_LT(rss1 - rss0, 8 * 1024) << "RSS " << rss0 << " -> " << rss1 << " KiB";
   EXPECT_FALSE(channel->closed());
@@ -294,11 +298,11 @@ TEST_F(WebSocketTest, ClientThatNeverReadsDoesNotSlowTheOthersOrGrowMemory) {
   }
   EXPECT_LT(stalled_frames, n / 2) << "frames were queued for the frozen tab";
   std::printf(
-      "frozen tab: %llu of %llu frames; reader: %llu frames, %llu states in %.1f s; RSS "
-      "%+ld KiB\n",
+      "frozen tab: %llu of %llu frames; reader: %llu frames, %llu of %llu states in %.1f s; "
+      "RSS %+ld KiB\n",
       static_cast<unsigned long long>(stalled_frames), static_cast<unsigned long long>(n),
       static_cast<unsigned long long>(frames.load()), static_cast<unsigned long long>(got_states),
-      wall_s, rss1 - rss0);
+      static_cast<unsigned long long>(published), wall_s, rss1 - rss0);
 }
 
 }  // namespace
