@@ -70,7 +70,7 @@ test("changing the wind in the page reaches the server and makes the boats drift
   await page.getByTestId("wind-apply").click();
   await page.getByTestId("wind-status").filter({ hasText: "applied" }).waitFor({ timeout: 10000 });
 
-  const s2 = await server.state();
+  const s2 = await server.fresh();
   const wind = s2.environment.wind;
   assert.ok(Math.abs(wind.speed_mps - 30 * 1852 / 3600) < 0.01, `server wind ${wind.speed_mps} m/s`);
   assert.ok(Math.abs(wind.from_deg - 90) < 1e-6, `server wind from ${wind.from_deg}`);
@@ -94,7 +94,7 @@ test("a value out of range is refused with the server's reason and nothing chang
   await status.filter({ hasText: "out of range" }).waitFor({ timeout: 10000 });
   assert.match(await status.textContent(), /100/);  // the allowed range is named
   await page.getByTestId("toast-refused").first().waitFor();
-  assert.equal((await server.state()).environment.time_scale, before);
+  assert.equal((await server.fresh()).environment.time_scale, before);
   await screenshot(page, "console-refused");
 });
 
@@ -111,11 +111,76 @@ test("the shadowing, current and waves controls apply live", async () => {
   await page.getByTestId("sea-wmo").selectOption("3");
   await page.getByTestId("sea-apply").click();
   await page.getByTestId("sea-status").filter({ hasText: "applied" }).waitFor({ timeout: 10000 });
-  const env = (await server.state()).environment;
+  const env = (await server.fresh()).environment;
   assert.equal(env.shadow.enabled, true);
   assert.equal(env.shadow.reach_m, 220);
   assert.ok(Math.abs(env.sea.current_north_mps + 1.5 * 1852 / 3600) < 1e-6, JSON.stringify(env.sea));
-  assert.equal(env.sea.sea_state.wmo_code, 3);
+  assert.equal(env.sea.sea_state?.wmo_code, 3, `server sea ${JSON.stringify(env.sea)}`);
+});
+
+test("session controls: pause and resume, spawn and remove a boat, add and remove a vessel", async () => {
+  await page.getByTestId("session-pause").click();
+  await page.getByTestId("session-clock").filter({ hasText: "paused" }).waitFor({ timeout: 10000 });
+  await server.until((st) => st.environment.paused === true, "paused");
+  await page.getByTestId("session-pause").click();  // now "Resume"
+  await page.getByTestId("session-clock").filter({ hasText: "running" }).waitFor({ timeout: 10000 });
+  await server.until((st) => st.environment.paused === false, "running");
+
+  await page.getByTestId("spawn-name").fill("green");
+  await page.getByTestId("spawn-x").fill("-40");
+  await page.getByTestId("spawn-y").fill("10");
+  await page.getByTestId("spawn-heading").fill("90");
+  await page.getByTestId("spawn-apply").click();
+  await page.getByTestId("spawn-status").filter({ hasText: "applied" }).waitFor({ timeout: 10000 });
+  await page.locator(".map-label.boat", { hasText: "green" }).waitFor({ timeout: 10000 });
+  const green = boatIn(await server.fresh(), "green");
+  // Where it was put (the 30 kn easterly of the earlier test already pushes it west).
+  assert.ok(Math.abs(green.position_m.x + 40) < 6 && Math.abs(green.position_m.y - 10) < 3 &&
+            Math.abs(green.heading_deg - 90) < 20, `green at ${JSON.stringify(green.position_m)} heading ${green.heading_deg}`);
+
+  await page.getByTestId("traffic-name").fill("tanker");
+  await page.getByTestId("traffic-waypoints").fill("-200,-100; 200,-100");
+  await page.getByTestId("traffic-apply").click();
+  await page.getByTestId("traffic-status").filter({ hasText: "applied" }).waitFor({ timeout: 10000 });
+  await page.getByTestId("traffic-list").filter({ hasText: "tanker" }).waitFor({ timeout: 10000 });
+  await page.locator(".map-label.traffic", { hasText: "tanker" }).waitFor({ timeout: 10000 });
+  const tanker = (await server.fresh()).traffic.find((t) => t.name === "tanker");
+  assert.ok(tanker, "the server has the tanker");
+  // A waypoint list that does not parse never leaves the page.
+  await page.getByTestId("traffic-waypoints").fill("nowhere");
+  await page.getByTestId("traffic-apply").click();
+  await page.getByTestId("traffic-status").filter({ hasText: "waypoints" }).waitFor();
+  await page.getByTestId(`traffic-remove-${tanker.id}`).click();
+  await page.locator(".map-label.traffic", { hasText: "tanker" }).waitFor({ state: "detached", timeout: 10000 });
+  assert.equal((await server.fresh()).traffic.some((t) => t.name === "tanker"), false);
+
+  // Remove green: select it, confirm the dialog.
+  page.once("dialog", (d) => d.accept());
+  await page.locator(".map-label.boat", { hasText: "green" }).click();
+  await page.getByTestId("boat-detail-title").filter({ hasText: "green" }).waitFor();
+  await page.getByTestId("boat-remove").click();
+  await page.locator(".map-label.boat", { hasText: "green" }).waitFor({ state: "detached", timeout: 10000 });
+  assert.equal((await server.fresh()).boats.some((b) => b.name === "green"), false);
+});
+
+test("the map follows a boat, and zooms with the wheel", async () => {
+  await page.getByTestId("map-follow").selectOption({ label: "red" });
+  await page.waitForTimeout(500);
+  const map = await page.getByTestId("map").boundingBox();
+  const red = page.locator(".map-label.boat", { hasText: "red" });
+  const x = Number(await red.getAttribute("data-x"));
+  const y = Number(await red.getAttribute("data-y"));
+  assert.ok(Math.abs(x - map.width / 2) < 3 && Math.abs(y - map.height / 2) < 3, `red at (${x}, ${y}) of ${map.width}x${map.height}`);
+  const scale0 = await page.evaluate(() => window.coxswain.map.scale);
+  await page.mouse.move(map.x + map.width / 2, map.y + map.height / 2);
+  await page.mouse.wheel(0, -400);
+  await page.waitForFunction((s0) => window.coxswain.map.scale > s0 * 1.5, scale0, { timeout: 5000 });
+  // The + button zooms in by 1.5.
+  const scale1 = await page.evaluate(() => window.coxswain.map.scale);
+  await page.getByTitle("Zoom in").click();
+  const scale2 = await page.evaluate(() => window.coxswain.map.scale);
+  assert.ok(Math.abs(scale2 / scale1 - 1.5) < 1e-6, `zoom in ${scale1} -> ${scale2} px/m`);
+  await page.getByTestId("map-follow").selectOption("0");
 });
 
 test("recording starts and stops from the page and the recording is listed", async () => {

@@ -121,6 +121,25 @@ export class TestServer {
     return JSON.parse(await this.instructor("state", "--json"));
   }
 
+  /// A State built after now: the newest State a new client gets can be up to
+  /// one state period older than a command that was just answered.
+  async fresh() {
+    return this.afterSim(0.05);
+  }
+
+  /// Polls the state until `pred(state)` holds (for what does not advance sim
+  /// time, e.g. a pause); throws with the last state after `timeoutMs`.
+  async until(pred, what, timeoutMs = 10000) {
+    const end = Date.now() + timeoutMs;
+    let s;
+    while (Date.now() < end) {
+      s = await this.state();
+      if (pred(s)) return s;
+      await sleep(100);
+    }
+    throw new Error(`server state never showed ${what}: ${JSON.stringify(s?.environment)}`);
+  }
+
   /// Waits until sim time has advanced by `simS` seconds; returns that state.
   async afterSim(simS) {
     const t0 = (await this.state()).sim_time_s;

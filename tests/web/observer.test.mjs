@@ -49,7 +49,7 @@ test("a command forced through an observer's connection is refused and changes n
   assert.equal(outcome.ok, false);
   assert.equal(outcome.code, 5, `ERROR_UNAUTHORISED expected, got ${JSON.stringify(outcome)}`);
   assert.match(outcome.reason, /instructor|observer|not allowed|role/i);
-  const now = (await server.state()).environment.wind;
+  const now = (await server.fresh()).environment.wind;
   assert.equal(now.speed_mps, before.speed_mps);
   assert.equal(now.from_deg, before.from_deg);
   // The connection stays up: a read-only client that misbehaves is told, not dropped.
