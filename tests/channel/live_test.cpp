@@ -1,10 +1,7 @@
 // The channel against a real coxswain-server over loopback: it follows the
 // State stream, and reconnects by itself when the server restarts.
 
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 
 #include <chrono>
 #include <fstream>
@@ -20,20 +17,6 @@ namespace {
 
 using testing::Child;
 using testing::TempDir;
-
-// A loopback port nobody listens on right now.
-int FreePort() {
-  const int s = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = 0;
-  bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t n = sizeof a;
-  getsockname(s, reinterpret_cast<sockaddr*>(&a), &n);
-  close(s);
-  return ntohs(a.sin_port);
-}
 
 nlohmann::json ReadStats(const std::string& path) {
   std::ifstream in(path);
@@ -69,7 +52,7 @@ TEST(ChannelLive, FollowsTheServerAndReconnectsAfterARestart) {
     GTEST_SKIP() << testing::kServerBin << " not built (build the coxswain-server target)";
   }
   const auto dir = TempDir();
-  const int port = FreePort();
+  const int port = ::cox::testing::FreeLoopbackPort();
   const std::string stats = (dir / "stats.json").string();
   auto server = StartServer(port, (dir / "server1.log").string());
   Child channel({testing::kChannelBin, "--server", "127.0.0.1:" + std::to_string(port), "--size",

@@ -2,10 +2,7 @@
 // coxswain-server to an observer over loopback: the frames decode, have the
 // channel's size, and arrive in increasing sequence.
 
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 
 #include <chrono>
 #include <memory>
@@ -24,20 +21,6 @@ namespace {
 using testing::Child;
 using testing::TempDir;
 
-// A loopback port nobody listens on right now.
-int FreeVideoPort() {
-  const int s = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = 0;
-  bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t n = sizeof a;
-  getsockname(s, reinterpret_cast<sockaddr*>(&a), &n);
-  close(s);
-  return ntohs(a.sin_port);
-}
-
 // Connects as an observer, retrying while the server starts.
 std::unique_ptr<client::Connection> ConnectObserver(client::ConnectOptions o) {
   for (int i = 0; i < 100; ++i) {
@@ -54,7 +37,7 @@ TEST(ChannelVideo, ObserverReceivesTheChannelsJpegFramesThroughTheServer) {
   if (access(testing::kServerBin.c_str(), X_OK) != 0) {
     GTEST_SKIP() << testing::kServerBin << " not built (build the coxswain-server target)";
   }
-  const int port = FreeVideoPort();
+  const int port = ::cox::testing::FreeLoopbackPort();
   const auto dir = TempDir();
   Child server({testing::kServerBin, "--listen", "127.0.0.1", "--port", std::to_string(port),
                 "--web-port", "0", "--log-level", "warn"},

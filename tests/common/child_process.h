@@ -2,7 +2,10 @@
 // A program run by a test as a child process (the real coxswain-server,
 // coxswain-channel, ...), stopped with SIGTERM and reaped on destruction.
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +14,21 @@
 #include <vector>
 
 namespace cox::testing {
+
+/// A loopback TCP port nobody listens on right now (for a program the test
+/// starts with --port; the kernel could hand it out again before then).
+inline int FreeLoopbackPort() {
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t n = sizeof a;
+  getsockname(s, reinterpret_cast<sockaddr*>(&a), &n);
+  close(s);
+  return ntohs(a.sin_port);
+}
 
 /// A child process started with execv; SIGTERM and reaped on destruction.
 class Child {

@@ -15,7 +15,6 @@ import {
   ServerMessageSchema,
   type ChannelFrame,
   type ChannelList,
-  type Command,
   type CommandResult,
   type RecordingList,
   type Event as WireEvent,
@@ -249,4 +248,3 @@ stats.decodeLoop = (n: number): number => {
   return (performance.now() - t0) / n;
 };
 
-export type { Command };
