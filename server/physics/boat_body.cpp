@@ -112,16 +112,32 @@ void BoatBody::Reset(const Pose2& pose, double t, const sea::Sea& sea) {
   sb_->body.setUToFitVelocity(st, SimTK::SpatialVec(Vec3(0), Vec3(0)));
   sb_->integ->initialize(st);
   engine_ = IdleEngine(model_.config.engine);
+  drive_deg_ = controls_.helm_deg;
   accel_.setZero();
   ang_accel_b_.setZero();
   last_forces_ = {};
   env_.sea = nullptr;
 }
 
+void BoatBody::Perturb(double dz_m, double roll_deg, double pitch_deg) {
+  SimTK::State st = sb_->integ->getState();
+  system_->realize(st, SimTK::Stage::Position);
+  const SimTK::Transform& X = sb_->body.getBodyTransform(st);
+  // Body x forward, y port: +roll about x lifts port; bow up is -pitch about y.
+  const SimTK::Rotation R = X.R() * SimTK::Rotation(DegToRad(roll_deg), SimTK::XAxis) *
+                            SimTK::Rotation(-DegToRad(pitch_deg), SimTK::YAxis);
+  sb_->body.setQToFitTransform(st, SimTK::Transform(R, X.p() + Vec3(0, 0, dz_m)));
+  sb_->body.setUToFitVelocity(st, SimTK::SpatialVec(Vec3(0), Vec3(0)));
+  sb_->integ->initialize(st);
+  accel_.setZero();
+  ang_accel_b_.setZero();
+}
+
 void BoatBody::SetControls(const Controls& c) {
   controls_.throttle = std::isfinite(c.throttle) ? std::clamp(c.throttle, 0.0, 1.0) : 0.0;
-  controls_.helm_deg =
-      std::isfinite(c.helm_deg) ? std::clamp(c.helm_deg, -kMaxHelmDeg, kMaxHelmDeg) : 0.0;
+  // The outboard's steering lock, within the wire's range.
+  const double lock = std::min(kMaxHelmDeg, model_.config.engine.max_steering_deg);
+  controls_.helm_deg = std::isfinite(c.helm_deg) ? std::clamp(c.helm_deg, -lock, lock) : 0.0;
   controls_.gear = c.gear;
 }
 
@@ -153,6 +169,14 @@ void BoatBody::EvaluateForces(const SimTK::State& s, Eigen::Vector3d* force,
   const Eigen::Vector3d arm = k.rotation * model_.propeller_m;
   *force = last_forces_.force_n + ft;
   *torque = last_forces_.torque_nm + arm.cross(ft);
+  // Lifting surfaces: the lower unit turns with the drive.
+  for (size_t i = 0; i < model_.foils.size(); ++i) {
+    const FoilForce ff = ComputeFoilForce(model_.foils[i], k.rotation, k.com_m, k.velocity_mps,
+                                          k.angular_velocity_radps, drive_dir_b_, *patch_,
+                                          model_.hydro.water_density_kgpm3);
+    *force += ff.force_n;
+    *torque += ff.torque_nm;
+  }
 }
 
 bool BoatBody::Step(const StepEnvironment& env) {
@@ -170,8 +194,13 @@ bool BoatBody::Step(const StepEnvironment& env) {
   const Eigen::Vector3d prop_w = k.com_m + k.rotation * model_.propeller_m;
   const Eigen::Vector3d v_prop = k.velocity_mps + k.angular_velocity_radps.cross(k.rotation * model_.propeller_m);
   double dx = 1.0, dy = 0.0;
-  DriveDirection(model_.config.engine, model_.config.propeller, controls_.helm_deg, &dx, &dy);
+  // The outboard follows the helm at the steering's rate (hydraulic steering:
+  // the wheel drives a ram, so the drive cannot slam over in one step).
+  const double max_step = model_.config.engine.steering_rate_degps * dt_;
+  drive_deg_ += std::clamp(controls_.helm_deg - drive_deg_, -max_step, max_step);
+  DriveDirection(model_.config.engine, model_.config.propeller, drive_deg_, &dx, &dy);
   const Eigen::Vector3d drive_b(dx, dy, 0.0);
+  drive_dir_b_ = drive_b.normalized();
   const Eigen::Vector3d drive_w = k.rotation * drive_b.normalized();
   const bool submerged =
       prop_w.z() < patch_->Height(prop_w.x(), prop_w.y()) + model_.hydro.propeller_ventilation_m;
@@ -224,6 +253,7 @@ BoatState BoatBody::State() const {
   b.engine_rpm = engine_.rpm();
   b.thrust_n = engine_.thrust_n;
   b.controls = controls_;
+  b.drive_deg = drive_deg_;
   // Draft: deepest cube bottom below the local surface, from the last force evaluation.
   b.draft_m = last_forces_.draft_m;
   b.air_force_n = last_forces_.air_drag_n;

@@ -49,6 +49,11 @@ class BoatBody {
   /// Floats level at `pose` at rest, engine idling, at time t.
   void Reset(const Pose2& pose, double t, const sea::Sea& sea);
 
+  /// Moves the boat from where it is by dz (world, up), then heels it by roll
+  /// (> 0 starboard down) and trims it by pitch (> 0 bow up) about its CoM, at
+  /// rest: the release of a decay test. The engine keeps its state.
+  void Perturb(double dz_m, double roll_deg, double pitch_deg);
+
   void SetControls(const Controls& c);
   const Controls& controls() const { return controls_; }
   BoatState State() const;
@@ -88,6 +93,8 @@ class BoatBody {
   const sea::SeaPatch* patch_{&calm_patch_};  ///< the sampler's patch for this step
   mutable HullForces last_forces_{};
   Eigen::Vector3d thrust_body_{0, 0, 0};
+  double drive_deg_{0.0};                 ///< outboard angle, following the helm at the steering rate
+  Eigen::Vector3d drive_dir_b_{1, 0, 0};  ///< steered drive (chord of the lower unit), body frame
 
   // Previous-step velocities for the accelerations reported in BoatState.
   Eigen::Vector3d accel_{0, 0, 0}, ang_accel_b_{0, 0, 0};

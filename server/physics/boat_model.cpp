@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <unordered_set>
 
 namespace cox::physics {
@@ -14,10 +15,11 @@ int64_t CellKey(int i, int j, int k) {
          static_cast<int64_t>(k + (1 << 20));
 }
 
-// Outward normals from the gradient of the occupancy smoothed over a sphere of
-// radius 2 cells: wide enough to see the slope of a staircase (one cell of
-// rise per cell of run and shallower), narrow enough to keep the chine and the
-// transom edges sharp at 0.1 m cubes.
+// Outward normals: the hull's own (the generator's exact shape, the same at
+// every cube size) where it has them; otherwise the gradient of the occupancy
+// smoothed over a sphere of 0.3 m, wide enough to see the slope of a staircase
+// (one cell of rise per cell of run and shallower), narrow enough to keep the
+// chine and the transom edges sharp at 0.1 m cubes.
 void ComputeFacets(const hull::VoxelHull& hull, BoatModel* m) {
   std::unordered_set<int64_t> occupied;
   occupied.reserve(hull.cubes.size() * 2);
@@ -29,10 +31,15 @@ void ComputeFacets(const hull::VoxelHull& hull, BoatModel* m) {
   m->ny.assign(n, 0.0);
   m->nz.assign(n, 0.0);
   m->facet_area.assign(n, 0.0);
+  m->facet_offset_m.assign(n, std::numeric_limits<double>::quiet_NaN());
   for (size_t i = 0; i < n; ++i) {
     const auto& c = hull.cubes[i];
     if (!c.exposed) continue;
     Eigen::Vector3d g(0, 0, 0);
+    if (!c.surface_normal.isZero()) {
+      g = c.surface_normal;
+      m->facet_offset_m[i] = c.surface_offset_m;
+    } else {
     for (int dx = -kR; dx <= kR; ++dx)
       for (int dy = -kR; dy <= kR; ++dy)
         for (int dz = -kR; dz <= kR; ++dz) {
@@ -49,6 +56,7 @@ void ComputeFacets(const hull::VoxelHull& hull, BoatModel* m) {
         if (c.exposed & (1u << (2 * a))) g[a] += 1.0;
         if (c.exposed & (1u << (2 * a + 1))) g[a] -= 1.0;
       }
+    }
     }
     if (g.norm() < 1e-6) continue;
     g.normalize();
@@ -73,7 +81,10 @@ void PackHotCubes(BoatModel* m) {
   for (int i = 0; i < m->cube_count; ++i) {
     const Eigen::Vector3d n(m->nx[i], m->ny[i], m->nz[i]);
     const double hz = n.z() * n.z();
-    const double d = 0.5 * m->cube_size_m * n.cwiseAbs().maxCoeff();
+    // Facet plane: on the hull's true surface where known, else the plane of
+    // the staircase, s/2 max|n_a| out from the centre.
+    const double d = std::isnan(m->facet_offset_m[i]) ? 0.5 * m->cube_size_m * n.cwiseAbs().maxCoeff()
+                                                       : m->facet_offset_m[i];
     const double coeff = c.x() * n.x() * n.x() + c.y() * n.y() * n.y() + c.z() * hz;
     HotCube& h = m->hot[i];
     h.px = static_cast<float>(m->px[i]);
@@ -87,6 +98,9 @@ void PackHotCubes(BoatModel* m) {
     h.oz = static_cast<float>(d * n.z());
     h.facet_q = static_cast<float>(q * m->facet_area[i] * coeff);
     h.hz = static_cast<float>(hz);
+    h.facet_area = static_cast<float>(m->facet_area[i]);
+    h.rad_q = static_cast<float>(m->hydro.water_density_kgpm3 * m->config.radiation_damping_mps *
+                                 m->facet_area[i] * std::fabs(n.z()));
     h.exposed = m->exposed[i];
   }
 }
@@ -146,6 +160,7 @@ BoatModel BuildBoatModel(const boat::BoatConfig& config, const HydroParams& hydr
   m.min_corner_m = hull.MinCorner() - com;
   m.max_corner_m = hull.MaxCorner() - com;
   m.keel_depth_below_com_m = -m.min_corner_m.z();
+  m.length_m = m.max_corner_m.x() - m.min_corner_m.x();
   ComputeFacets(hull, &m);
   PackHotCubes(&m);
 
@@ -153,6 +168,7 @@ BoatModel BuildBoatModel(const boat::BoatConfig& config, const HydroParams& hydr
   const Eigen::Vector3d prop = config.helix_point_m - Eigen::Vector3d(0, 0, config.propeller_depth_m);
   m.propeller_m = prop - com;
   m.helm_m = config.helm_point_m - com;
+  m.foils = BuildFoils(config.foils, com);
   return m;
 }
 

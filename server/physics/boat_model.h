@@ -10,6 +10,7 @@
 
 #include "boat/boat_config.h"
 #include "hull/voxel_hull.h"
+#include "physics/foil.h"
 #include "physics/hydro_params.h"
 
 namespace cox::physics {
@@ -22,6 +23,8 @@ struct alignas(64) HotCube {
   float ox, oy, oz;      ///< facet plane offset from the centre: s/2 max|n_a| n
   float facet_q;         ///< 1/2 rho_w A_facet C(n): the water-law prefactor
   float hz;              ///< n_z^2: 1 horizontal facet, 0 vertical
+  float rad_q;           ///< rho_w c_rad A_facet |n_z|: radiation damping per m/s of heave
+  float facet_area;      ///< A_facet [m^2] (skin friction)
   uint8_t exposed;       ///< hull::Face bits
 };
 
@@ -40,6 +43,9 @@ struct BoatModel {
   /// exposed face area projected on the normal, which equals the true surface
   /// area of a staircase of any slope.
   std::vector<double> nx, ny, nz, facet_area;
+  /// Facet plane distance from the cube centre along the normal where the
+  /// hull knows its true surface (NaN: the staircase's plane is used).
+  std::vector<double> facet_offset_m;
   std::vector<HotCube> hot;       ///< the same, packed for the force loop
   double mass_kg{0};              ///< cubes + point masses
   Eigen::Matrix3d inertia_com{Eigen::Matrix3d::Identity()};  ///< about CoM, body axes
@@ -50,6 +56,8 @@ struct BoatModel {
   Eigen::Vector3d min_corner_m{0, 0, 0};  ///< relative to CoM
   Eigen::Vector3d max_corner_m{0, 0, 0};
   double keel_depth_below_com_m{0};       ///< CoM height above the keel
+  std::vector<FoilModel> foils;           ///< lower unit, keel (relative to CoM)
+  double length_m{0};                     ///< hull length (x extent), for Reynolds numbers
   int exposed_face_count{0};
 };
 

@@ -6,14 +6,50 @@
 namespace cox::physics {
 namespace {
 
-// Idle governor: the throttle the engine's idle control adds when the speed
-// drops below idle. Full authority 150 rpm under idle; a proportional band
-// that wide holds idle within a few rpm without hunting at 240 Hz.
-double GovernorThrottle(const boat::EngineConfig& e, double rpm) {
-  return std::clamp((e.idle_rpm - rpm) / 150.0, 0.0, 1.0);
+// Idle governor: extra air the idle control opens as the speed drops. Its band
+// runs from 25 rpm above idle (closed) to 25 rpm below (idle_air fully open),
+// so idle holds within ~25 rpm whatever the load; the loop's time constant
+// (inertia over the gain, ~20 ms) is slower than a 120 Hz step, so it does not hunt.
+double GovernorAir(const boat::EngineConfig& e, double rpm) {
+  return e.idle_air * std::clamp((e.idle_rpm + 25.0 - rpm) / 50.0, 0.0, 1.0);
+}
+
+// Rated power of the full-throttle curve [W]: the peak of torque x omega.
+// On a linear segment tau = a + b rpm the power rpm (a + b rpm) peaks at the
+// ends or at rpm = -a / 2b, so a pass over the segments finds it exactly.
+double RatedPower_w(const boat::EngineConfig& e) {
+  const auto& pts = e.torque_curve.points();
+  double best_rpm_nm = pts.back().first * pts.back().second;
+  for (size_t i = 0; i + 1 < pts.size(); ++i) {
+    const auto [r0, t0] = pts[i];
+    const auto [r1, t1] = pts[i + 1];
+    best_rpm_nm = std::max(best_rpm_nm, r0 * t0);
+    const double b = (t1 - t0) / (r1 - r0), a = t0 - b * r0;
+    if (b < 0.0) {
+      const double r = -a / (2.0 * b);
+      if (r > r0 && r < r1) best_rpm_nm = std::max(best_rpm_nm, r * (a + b * r));
+    }
+  }
+  return best_rpm_nm * (2.0 * M_PI / 60.0);
 }
 
 }  // namespace
+
+double EngineTorque_nm(const boat::EngineConfig& e, double throttle, double rpm) {
+  throttle = std::clamp(throttle, 0.0, 1.0);
+  if (rpm > e.max_rpm) return 0.0;  // rev limiter: the ignition cuts
+  if (e.throttle_law == boat::ThrottleLaw::kTorque) {
+    // Eq. 7 as printed, with the idle governor's throttle added.
+    const double t = std::max(throttle, std::clamp((e.idle_rpm - rpm) / 150.0, 0.0, 1.0));
+    return t * e.torque_curve(rpm);
+  }
+  // The throttle meters air: past the throttle plate the flow is choked, so the
+  // air (and fuel) per second is fixed by the opening and the torque is that
+  // power over the speed, up to what the engine makes wide open.
+  const double opening = std::max(std::pow(throttle, e.throttle_progression), GovernorAir(e, rpm));
+  const double omega = std::max(rpm, 1.0) * (2.0 * M_PI / 60.0);
+  return std::min(e.torque_curve(rpm), opening * RatedPower_w(e) / omega);
+}
 
 EngineState IdleEngine(const boat::EngineConfig& e) {
   EngineState s;
@@ -43,11 +79,8 @@ void StepEngine(const boat::EngineConfig& e, const boat::PropellerConfig& p, con
                 double advance_speed_mps, bool submerged, double water_density, double dt,
                 EngineState* s) {
   const double rpm = s->rpm();
-  // Eq. 7: torque curve times throttle, with the idle governor and a rev limiter.
-  const double throttle = std::max(std::clamp(c.throttle, 0.0, 1.0), GovernorThrottle(e, rpm));
-  // Part-throttle pumping loss: torque falls with speed at a fixed opening.
-  double tau_e = throttle * e.torque_curve(rpm) - (1.0 - throttle) * e.pumping_loss * s->omega_revps;
-  if (rpm > e.max_rpm) tau_e = 0.0;
+  // Eq. 7: the engine's torque at this throttle and speed (air law or as printed).
+  const double tau_e = EngineTorque_nm(e, c.throttle, rpm);
 
   // Propeller load and thrust, through the clutch.
   double thrust = 0.0, load = 0.0;
@@ -63,9 +96,11 @@ void StepEngine(const boat::EngineConfig& e, const boat::PropellerConfig& p, con
       const double d4 = std::pow(p.diameter_m, 4);
       const double kt = std::max(0.0, p.kt(j));
       const double kq = std::max(0.0, p.kq(j));
+      // Astern the blades work backwards: less thrust for a little less torque.
       thrust = dir * kt * water_density * n2 * d4 * p.thrust_scale *
                (dir < 0 ? p.reverse_efficiency : 1.0);
-      load = kq * water_density * n2 * d4 * p.diameter_m / p.gear_ratio;
+      load = kq * water_density * n2 * d4 * p.diameter_m / p.gear_ratio *
+             (dir < 0 ? p.reverse_torque_factor : 1.0);
     }
   } else if (engaged) {
     // Literal eq. 12-14: F = eta(|omega_h|) |omega_h| C_a, omega_h in rpm.

@@ -21,6 +21,10 @@ struct EngineState {
   double rpm() const { return omega_revps * 60.0; }
 };
 
+/// Eq. 7: engine torque [N·m] at a throttle (0..1) and speed, the idle governor
+/// and the rev limiter included (docs/physics.md "Engine").
+double EngineTorque_nm(const boat::EngineConfig& e, double throttle, double rpm);
+
 /// Engine idling at its idle speed, no thrust.
 EngineState IdleEngine(const boat::EngineConfig& e);
 

@@ -8,15 +8,25 @@
 namespace cox::physics {
 namespace {
 
+// Kinematic viscosity of sea water at 15 C (ITTC 2011 fresh/sea water tables).
+constexpr double kWaterViscosity_m2ps = 1.19e-6;
+
 inline double Clamp01(double v) { return v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v); }
 
-// exp(-x) for x >= 0 to ~1e-3 relative; the orbital-velocity depth decay does
-// not need more, and std::exp per wet cube costs as much as the rest of the loop.
+// exp(-x) for x >= 0 to a relative 4e-4 on [0, 8] (1e-6 up to x = 3; tested),
+// 0 beyond 8 where exp(-8) = 3e-4 no longer matters: e^-x = (e^(x/16))^-16,
+// with e^y, y <= 1/2, from six Taylor terms. The orbital-velocity depth decay needs no
+// more, and std::exp per wet cube costs as much as the rest of the loop.
 inline double ExpNeg(double x) {
   if (x <= 0.0) return 1.0;
   if (x > 8.0) return 0.0;
-  const double y = 1.0 + x * (1.0 + x * (0.5 + x * (1.0 / 6.0 + x * (1.0 / 24.0))));
-  return 1.0 / y;
+  const double y = x * (1.0 / 16.0);
+  double e = 1.0 + y * (1.0 + y * (0.5 + y * (1.0 / 6.0 + y * (1.0 / 24.0 + y * (1.0 / 120.0)))));
+  e *= e;  // e^(x/8)
+  e *= e;  // e^(x/4)
+  e *= e;  // e^(x/2)
+  e *= e;  // e^x
+  return 1.0 / e;
 }
 
 // Per-boat constants the cube loop reads, in the body frame.
@@ -49,7 +59,7 @@ inline uint8_t FaceBit(int axis, bool positive) {
 // blend of the per-axis C (Table 2). A facet moving into the water takes the
 // full law, a horizontal one moving out a fraction of it (so heave settles).
 inline Eigen::Vector3d WaterDrag(const BoatModel& m, const HotCube& hc, const Eigen::Vector3d& u,
-                                 double f, double wet, double area) {
+                                 double f, double wet, double area, double depth, double cf) {
   const double speed = u.norm();
   if (m.hydro.literal_drag) {
     // Seed 000 eq. 5-6 as printed: every wet exposed face drags along -u.
@@ -66,16 +76,27 @@ inline Eigen::Vector3d WaterDrag(const BoatModel& m, const HotCube& hc, const Ei
   const double un = u.dot(n);
   const double hz = hc.hz;  // 1 for a horizontal facet, 0 for a vertical one
   const double law = (hz * speed + (1.0 - hz) * std::fabs(un)) * un;
-  // Only near-horizontal facets pull when moving out of the water: a vertical
-  // trailing facet (the transom at speed) runs ventilated, with no suction.
-  const double lead = un > 0.0 ? 1.0 : m.hydro.trailing_face_factor * hz;
-  Eigen::Vector3d out = -(hc.facet_q * wet * lead * law) * n;
-  if (m.hydro.skin_friction_coeff > 0.0) {
-    // Tangential skin friction on the wetted facet (facet_q / C(n) is 1/2 rho A).
+  Eigen::Vector3d out;
+  if (un > 0.0) {
+    // Leading facet: the full law, pressure into the hull.
+    out = -(hc.facet_q * wet * law) * n;
+  } else {
+    // Trailing facet. A near-horizontal one moving out of the water pulls with
+    // a fraction of the law (so heave settles). A near-vertical one (the
+    // transom, the aft run) recovers pressure while the water closes in
+    // behind it, as round a streamlined body in slow flow, and runs dry -
+    // ventilated, no pressure, no suction - once the speed passes 2.5 times
+    // the wave speed of its depth sqrt(g d), the transom-clearing Froude
+    // number of planing hulls.
+    const double fn = speed / std::sqrt(kGravity_mps2 * std::max(depth, 0.02));
+    const double recover = m.hydro.pressure_recovery * std::clamp(1.0 - fn / 2.5, 0.0, 1.0);
+    out = -(hc.facet_q * wet * (m.hydro.trailing_face_factor * hz * law +
+                                recover * (1.0 - hz) * un * un)) * n;
+  }
+  if (cf > 0.0) {
+    // Skin friction along the wetted facet, against the tangential flow.
     const Eigen::Vector3d ut = u - un * n;
-    const double c_n = m.config.water_drag_coeff.x() * n.x() * n.x() +
-                       m.config.water_drag_coeff.y() * n.y() * n.y() + m.config.water_drag_coeff.z() * hz;
-    out -= (hc.facet_q / std::max(c_n, 1e-9)) * wet * m.hydro.skin_friction_coeff * ut.norm() * ut;
+    out -= (0.5 * m.hydro.water_density_kgpm3 * hc.facet_area * wet * cf * ut.norm()) * ut;
   }
   return out;
 }
@@ -104,13 +125,21 @@ inline Eigen::Vector3d AirDrag(const BoatModel& m, const Eigen::Vector3d& u, uin
 // SeaFn(x, y, &height, &velocity_world, &decay_k) samples the surface.
 template <class SeaFn>
 void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vector3d& wind,
-                const uint8_t* shadow, SeaFn&& sea, HullForces* out) {
+                const Eigen::Vector3d& current, const uint8_t* shadow, SeaFn&& sea,
+                HullForces* out) {
   const Frame fr = MakeFrame(kin, wind);
   const double s = m.cube_size_m;
   const double area = s * s;
   const double rho_g_vol = m.hydro.water_density_kgpm3 * kGravity_mps2 * s * s * s;
   const Eigen::Vector3d r0 = fr.R.row(0), r1 = fr.R.row(1), r2 = fr.R.row(2);
 
+  // ITTC-57 friction line on the hull's length at the boat's speed through the
+  // water (one value per step: Re varies little over the hull).
+  double cf = 0.0;
+  if (m.hydro.skin_friction) {
+    const double re = fr.v_b.norm() * m.length_m / kWaterViscosity_m2ps;
+    if (re > 1e5) cf = 0.075 / std::pow(std::log10(re) - 2.0, 2) + m.hydro.roughness_allowance;
+  }
   Eigen::Vector3d f_water(0, 0, 0), f_air(0, 0, 0), torque(0, 0, 0);
   double buoy = 0.0, deepest = -1e300;
   int wet = 0, shadowed = 0;
@@ -158,10 +187,17 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
       const Eigen::Vector3d centroid = p - fr.up_b * (0.5 * s * (1.0 - f));
       buoy += fb;
       torque += centroid.cross(fr.up_b * fb);
-      // Water drag against the swell particle velocity (eq. 5), decayed with depth.
+      // Water drag against the swell particle velocity (eq. 5): the orbital part
+      // decays with depth, the current is uniform with depth.
       const double depth = std::max(0.0, h - wz);
-      const Eigen::Vector3d vs_b = fr.Rt * vs_world * ExpNeg(decay_k * depth);
-      const Eigen::Vector3d fw = WaterDrag(m, hc, vc - vs_b, f, wet_facet, area);
+      const Eigen::Vector3d vs_b =
+          fr.Rt * ((vs_world - current) * ExpNeg(decay_k * depth) + current);
+      const Eigen::Vector3d u = vc - vs_b;
+      Eigen::Vector3d fw = WaterDrag(m, hc, u, f, wet_facet, area, depth + 0.5 * s, cf);
+      // Radiation damping: a facet heaving through the surface makes waves that
+      // carry energy away, a pressure rho c w on its waterplane (linear in the
+      // vertical velocity w, so small oscillations decay too; docs/physics.md).
+      fw -= (hc.rad_q * wet_facet * fr.up_b.dot(u)) * fr.up_b;
       f_water += fw;
       fc += fw;
     }
@@ -202,7 +238,7 @@ void ComputeHullForces(const BoatModel& model, const HullKinematics& kin,
                        const sea::SeaPatch& sea, const Eigen::Vector3d& wind_mps,
                        const uint8_t* shadow, HullForces* out) {
   const double k = sea.DecayWavenumber();
-  Accumulate(model, kin, wind_mps, shadow,
+  Accumulate(model, kin, wind_mps, sea.Current(), shadow,
              [&](double x, double y, double* h, Eigen::Vector3d* v, double* dk) {
                sea.Lookup(x, y, h, v);
                *dk = k;
@@ -214,7 +250,7 @@ void ComputeHullForcesDirect(const BoatModel& model, const HullKinematics& kin,
                              const sea::Sea& sea, double t, const Eigen::Vector3d& wind_mps,
                              const uint8_t* shadow, HullForces* out) {
   const double k = sea.PeakWavenumber();
-  Accumulate(model, kin, wind_mps, shadow,
+  Accumulate(model, kin, wind_mps, sea.Current(), shadow,
              [&](double x, double y, double* h, Eigen::Vector3d* v, double* dk) {
                sea.SurfaceSample(x, y, t, h, v);
                *dk = k;

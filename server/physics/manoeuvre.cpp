@@ -1,96 +1,99 @@
+// The seed 000 §4.1 manoeuvres (float, accel, cruise, brake, turn) and what
+// the manoeuvre families share; the handling and seakeeping families are in
+// manoeuvre_handling.cpp and manoeuvre_seakeeping.cpp.
+
 #include "physics/manoeuvre.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <numeric>
 #include <stdexcept>
 
 #include "math/units.h"
-#include "physics/world.h"
+#include "physics/boat_model.h"
+#include "physics/manoeuvre_runner.h"
 
 namespace cox::physics {
-namespace {
-
-constexpr double kSampleRate_hz = 60.0;  // what is kept of each run (the state rate)
-
-// One boat in a calm world, stepped and sampled.
-class Runner {
- public:
-  explicit Runner(const ManoeuvreOptions& opt, sea::SeaParams sea = {}) {
-    WorldParams wp;
-    wp.rate_hz = opt.rate_hz;
-    wp.sea = std::move(sea);
-    world_ = std::make_unique<World>(wp);
-    BoatDef def;
-    def.name = "trainee";
-    def.config = opt.boat;
-    if (opt.cube_size_m > 0.0) def.config.hull.cube_size_m = opt.cube_size_m;
-    def.spawn.heading_deg = 0.0;  // due north: the track runs up the y axis
-    def.controls = {0.0, Gear::kNeutral, 0.0};
-    id_ = world_->AddBoat(def);
-    every_ = std::max(1, static_cast<int>(std::lround(opt.rate_hz / kSampleRate_hz)));
-  }
-
-  /// Steps for `seconds` (or until `stop` says so) with `controls` applied each step.
-  void RunWith(double seconds, const std::function<Controls(const BoatState&)>& controls,
-               const std::function<bool(const BoatState&)>& stop = nullptr) {
-    const double end = world_->time_s() + seconds;
-    while (world_->time_s() < end - 0.5 * world_->dt_s()) {
-      const BoatState s = world_->Boat(id_);
-      world_->SetControls(id_, controls(s));
-      world_->Step();
-      if (++count_ % every_ == 0) Record();
-      if (stop && stop(world_->Boat(id_))) break;
-    }
-  }
-  void Run(double seconds, Controls c, const std::function<bool(const BoatState&)>& stop = nullptr) {
-    RunWith(seconds, [c](const BoatState&) { return c; }, stop);
-  }
-
-  BoatState Now() const { return world_->Boat(id_); }
-  double time() const { return world_->time_s(); }
-  std::vector<ManoeuvreSample>& samples() { return samples_; }
-  int resets() const { return Now().resets; }
-
- private:
-  void Record() {
-    const BoatState s = world_->Boat(id_);
-    ManoeuvreSample m;
-    m.t_s = world_->time_s();
-    m.x_m = s.position_m.x();
-    m.y_m = s.position_m.y();
-    m.z_m = s.position_m.z();
-    m.speed_kn = s.speed_kn;
-    m.heading_deg = s.heading_deg;
-    m.roll_deg = s.roll_deg;
-    m.pitch_deg = s.pitch_deg;
-    m.rpm = s.engine_rpm;
-    m.throttle = s.controls.throttle;
-    m.helm_deg = s.controls.helm_deg;
-    m.thrust_n = s.thrust_n;
-    m.surface_z_m = world_->sea().Height(s.position_m.x(), s.position_m.y(), m.t_s);
-    m.specific_force_helm_mps2 = s.specific_force_helm_mps2;
-    m.angular_velocity_radps = s.angular_velocity_radps;
-    samples_.push_back(m);
-  }
-
-  std::unique_ptr<World> world_;
-  BoatId id_{kNoBoat};
-  int every_{4};
-  long count_{0};
-  std::vector<ManoeuvreSample> samples_;
-};
-
-const Controls kIdle{0.0, Gear::kNeutral, 0.0};
-const Controls kFull{1.0, Gear::kForward, 0.0};
+namespace manoeuvres {
 
 double Unwrap(double prev, double now) {
   double d = now - prev;
   while (d > 180.0) d -= 360.0;
-  while (d < -180.0) d += 360.0;
+  while (d <= -180.0) d += 360.0;
   return d;
 }
+
+double MeanOverLast(const std::vector<ManoeuvreSample>& s, double now, double seconds,
+                    const std::function<double(const ManoeuvreSample&)>& get) {
+  double sum = 0.0;
+  int n = 0;
+  for (auto it = s.rbegin(); it != s.rend() && it->t_s > now - seconds; ++it) {
+    sum += get(*it);
+    ++n;
+  }
+  return n ? sum / n : 0.0;
+}
+
+double FitCircleDiameter(const std::vector<ManoeuvreSample>& s, size_t from, size_t to,
+                         Eigen::Vector2d* centre) {
+  // Kasa: x^2 + y^2 + D x + E y + F = 0 in least squares, relative to the first
+  // point so the normal equations stay well conditioned.
+  to = std::min(to, s.size());
+  if (to < from + 3) return 0.0;
+  const double x0 = s[from].x_m, y0 = s[from].y_m;
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (size_t i = from; i < to; ++i) {
+    const double x = s[i].x_m - x0, y = s[i].y_m - y0;
+    const Eigen::Vector3d row(x, y, 1.0);
+    A += row * row.transpose();
+    b -= row * (x * x + y * y);
+  }
+  const Eigen::Vector3d d = A.ldlt().solve(b);
+  const double cx = -0.5 * d.x(), cy = -0.5 * d.y();
+  const double r2 = cx * cx + cy * cy - d.z();
+  if (centre) *centre = Eigen::Vector2d(cx + x0, cy + y0);
+  return r2 > 0.0 ? 2.0 * std::sqrt(r2) : 0.0;
+}
+
+bool LogDecrement(const std::vector<double>& t, const std::vector<double>& x, double rest,
+                  double floor, double* zeta, double* period_s) {
+  // Extrema of x - rest: where the slope changes sign.
+  std::vector<double> te, ae;
+  for (size_t i = 1; i + 1 < x.size(); ++i) {
+    const double a = x[i] - rest;
+    const bool peak = (x[i] >= x[i - 1] && x[i] > x[i + 1]) || (x[i] <= x[i - 1] && x[i] < x[i + 1]);
+    if (!peak) continue;
+    if (std::fabs(a) < floor) break;
+    // Alternating signs only: a ripple on one side is not a half cycle.
+    if (!ae.empty() && (a > 0) == (ae.back() > 0)) {
+      if (std::fabs(a) > std::fabs(ae.back())) {
+        ae.back() = a;
+        te.back() = t[i];
+      }
+      continue;
+    }
+    te.push_back(t[i]);
+    ae.push_back(a);
+  }
+  if (ae.size() < 2) return false;
+  // Half-cycle decrement delta/2 = ln(|a_i| / |a_i+1|), averaged over the half cycles.
+  double sum = 0.0;
+  for (size_t i = 0; i + 1 < ae.size(); ++i) sum += std::log(std::fabs(ae[i]) / std::fabs(ae[i + 1]));
+  const double delta = 2.0 * sum / static_cast<double>(ae.size() - 1);
+  *zeta = delta / std::sqrt(4.0 * M_PI * M_PI + delta * delta);
+  *period_s = 2.0 * (te.back() - te.front()) / static_cast<double>(ae.size() - 1);
+  return true;
+}
+
+double BoatLength_m(const ManoeuvreOptions& opt) {
+  boat::BoatConfig c = opt.boat;
+  if (opt.cube_size_m > 0.0) c.hull.cube_size_m = opt.cube_size_m;
+  const BoatModel m = BuildBoatModel(c);
+  return m.max_corner_m.x() - m.min_corner_m.x();
+}
+
+namespace {
 
 // Steady speed the boat settles at under a fixed throttle, starting from
 // `start_kn` reached at full throttle (planing boats have a hump: approach
@@ -100,19 +103,12 @@ double SteadySpeed(const ManoeuvreOptions& opt, double throttle, double start_kn
   r.Run(3.0, kIdle);
   r.Run(60.0, kFull, [&](const BoatState& s) { return s.speed_kn >= start_kn; });
   r.Run(settle_s, Controls{throttle, Gear::kForward, 0.0});
-  // Mean over the last 3 s.
-  double sum = 0.0;
-  int n = 0;
-  for (auto it = r.samples().rbegin(); it != r.samples().rend() && it->t_s > r.time() - 3.0; ++it) {
-    sum += it->speed_kn;
-    ++n;
-  }
-  return n ? sum / n : 0.0;
+  return MeanOverLast(r.samples(), r.time(), 3.0, [](const auto& m) { return m.speed_kn; });
 }
 
-// Throttle that holds `target_kn` in steady running: bisection on the steady
-// speed, which rises monotonically with throttle on the plane. 7 halvings of
-// [0.05, 1] resolve 0.007 throttle (about 0.2 kn), inside the 0.5 kn band.
+}  // namespace
+
+// 7 halvings of [0.05, 1] resolve 0.007 throttle (about 0.2 kn), inside the 0.5 kn band.
 double ThrottleFor(const ManoeuvreOptions& opt, double target_kn) {
   double lo = 0.05, hi = 1.0;
   for (int it = 0; it < 7; ++it) {
@@ -147,24 +143,43 @@ ManoeuvreResult Float(const ManoeuvreOptions& opt) {
 }
 
 ManoeuvreResult Accel(const ManoeuvreOptions& opt) {
+  const double throttle = std::isnan(opt.throttle) ? 1.0 : opt.throttle;
   Runner r(opt);
   r.Run(3.0, kIdle);
   const double t0 = r.time();
-  r.Run(60.0, kFull);
+  r.Run(60.0, Controls{throttle, Gear::kForward, 0.0});
   ManoeuvreResult res;
-  double t25 = -1, top = 0, trim_top = 0;
+  double t15 = -1, t25 = -1, top = 0, trim_top = 0, rpm_top = 0;
   for (const auto& m : r.samples()) {
     if (m.t_s < t0) continue;
+    if (t15 < 0 && m.speed_kn >= 15.0) t15 = m.t_s - t0;
     if (t25 < 0 && m.speed_kn >= 25.0) t25 = m.t_s - t0;
     if (m.speed_kn > top) {
       top = m.speed_kn;
       trim_top = m.pitch_deg;
+      rpm_top = m.rpm;
     }
   }
+  res.focus_from_s = t0;
+  res.figures["throttle"] = throttle;
+  res.figures["time_to_plane_s"] = t15;
   res.figures["time_to_25kn_s"] = t25;
   res.figures["top_speed_kn"] = top;
   res.figures["trim_at_top_deg"] = trim_top;
-  res.figures["rpm_at_top"] = r.samples().back().rpm;
+  res.figures["rpm_at_top"] = rpm_top;
+  // Engine response: how long the shaft takes to reach 90 % of its speed 3 s in.
+  const double rpm3 = [&] {
+    for (const auto& m : r.samples())
+      if (m.t_s >= t0 + 3.0) return m.rpm;
+    return 0.0;
+  }();
+  for (const auto& m : r.samples()) {
+    if (m.t_s >= t0 && m.rpm >= 0.9 * rpm3) {
+      res.figures["engine_spool_s"] = m.t_s - t0;
+      break;
+    }
+  }
+  if (t15 < 0) res.notes.push_back("did not plane (15 kn) in 60 s");
   if (t25 < 0) res.notes.push_back("did not reach 25 kn in 60 s");
   res.samples = std::move(r.samples());
   return res;
@@ -244,82 +259,85 @@ ManoeuvreResult Brake(const ManoeuvreOptions& opt) {
   return res;
 }
 
+// Full helm at 15 kn: the turning circle. The true diameter is the circle
+// fitted to the track once the turn is steady (from 90 to 450 degrees turned);
+// the tactical diameter is the lateral offset at 180 degrees.
 ManoeuvreResult Turn(const ManoeuvreOptions& opt) {
-  const double throttle = ThrottleFor(opt, 15.0);
+  const double helm = std::isnan(opt.helm_deg) ? opt.boat.engine.max_steering_deg : opt.helm_deg;
+  const double throttle = std::isnan(opt.throttle) ? ThrottleFor(opt, 15.0) : opt.throttle;
   Runner r(opt);
   r.Run(3.0, kIdle);
   r.Run(60.0, kFull, [](const BoatState& s) { return s.speed_kn >= 16.0; });
   r.Run(20.0, Controls{throttle, Gear::kForward, 0.0});
   ManoeuvreResult res;
   res.figures["speed_at_entry_kn"] = r.Now().speed_kn;
-  // Full starboard rudder until the heading has turned through 360 degrees.
   const double t0 = r.time();
   const BoatState start = r.Now();
-  double prev = start.heading_deg, turned = 0.0, diameter = 0.0, t360 = -1;
-  r.Run(120.0, Controls{throttle, Gear::kForward, kMaxHelmDeg}, [&](const BoatState& s) {
+  const size_t i0 = r.samples().size();
+  double prev = start.heading_deg, turned = 0.0, reach = 0.0, t360 = -1, tactical = 0.0;
+  size_t i90 = 0, i450 = 0;
+  r.Run(150.0, Controls{throttle, Gear::kForward, helm}, [&](const BoatState& s) {
     turned += Unwrap(prev, s.heading_deg);
     prev = s.heading_deg;
-    const double d = std::hypot(s.position_m.x() - start.position_m.x(),
-                                s.position_m.y() - start.position_m.y());
-    diameter = std::max(diameter, d);
-    if (std::fabs(turned) >= 360.0) {
-      t360 = r.time() - t0;
+    const Eigen::Vector2d d(s.position_m.x() - start.position_m.x(), s.position_m.y() - start.position_m.y());
+    reach = std::max(reach, d.norm());
+    const double a = std::fabs(turned);
+    if (!i90 && a >= 90.0) i90 = r.samples().size();
+    if (a <= 180.0) {
+      // Lateral offset from the entry line (entry heading 0 = north: x).
+      const double h = DegToRad(start.heading_deg);
+      tactical = std::max(tactical, std::fabs(d.x() * std::cos(h) - d.y() * std::sin(h)));
+    }
+    if (t360 < 0 && a >= 360.0) t360 = r.time() - t0;
+    if (a >= 450.0) {
+      i450 = r.samples().size();
       return true;
     }
     return false;
   });
   res.focus_from_s = t0 - 2.0;
   res.figures["throttle"] = throttle;
+  res.figures["helm_deg"] = helm;
   res.figures["time_360_s"] = t360;
-  res.figures["diameter_m"] = diameter;
+  res.figures["diameter_m"] = i450 ? FitCircleDiameter(r.samples(), i90, i450) : 0.0;
+  res.figures["tactical_diameter_m"] = tactical;
+  res.figures["max_distance_m"] = reach;
   res.figures["turned_deg"] = turned;
-  if (t360 < 0) res.notes.push_back("did not complete 360 degrees in 120 s");
+  res.figures["boat_length_m"] = BoatLength_m(opt);
+  res.figures["boat_lengths"] = res.figures["diameter_m"] / res.figures["boat_length_m"];
+  (void)i0;
+  if (t360 < 0) res.notes.push_back("did not complete 360 degrees in 150 s");
   res.samples = std::move(r.samples());
   return res;
 }
 
-ManoeuvreResult Swell(const ManoeuvreOptions& opt) {
-  sea::SeaParams sp;
-  sea::SwellComponent c;
-  c.height_m = opt.swell_height_m;
-  c.period_s = opt.swell_period_s;
-  c.from_deg = 0.0;
-  c.steepness = 0.5;
-  sp.swell.push_back(c);
-  Runner r(opt, sp);
-  r.Run(30.0 + 3.0 * opt.swell_period_s, kIdle);
-  // Amplitude ratio over the last three periods: boat heave vs the surface under it.
-  double bz0 = 1e9, bz1 = -1e9, sz0 = 1e9, sz1 = -1e9;
-  for (const auto& m : r.samples()) {
-    if (m.t_s < 30.0) continue;
-    bz0 = std::min(bz0, m.z_m);
-    bz1 = std::max(bz1, m.z_m);
-    sz0 = std::min(sz0, m.surface_z_m);
-    sz1 = std::max(sz1, m.surface_z_m);
-  }
-  ManoeuvreResult res;
-  res.figures["heave_amplitude_ratio"] = (sz1 > sz0) ? (bz1 - bz0) / (sz1 - sz0) : 0.0;
-  res.figures["heave_amplitude_m"] = 0.5 * (bz1 - bz0);
-  res.figures["wave_amplitude_m"] = 0.5 * (sz1 - sz0);
-  res.samples = std::move(r.samples());
-  return res;
-}
-
-}  // namespace
+}  // namespace manoeuvres
 
 std::vector<std::string> ManoeuvreNames() {
-  return {"float", "accel", "cruise", "brake", "turn", "swell"};
+  return {"float", "accel", "cruise", "brake", "turn", "hard-turn", "throttle-sweep", "reverse",
+          "swell", "roll-decay", "heave-decay", "drift"};
 }
 
 ManoeuvreResult RunManoeuvre(const std::string& name, const ManoeuvreOptions& opt) {
+  using namespace manoeuvres;
   ManoeuvreResult res;
   if (name == "float") res = Float(opt);
   else if (name == "accel") res = Accel(opt);
   else if (name == "cruise") res = Cruise(opt);
   else if (name == "brake") res = Brake(opt);
   else if (name == "turn") res = Turn(opt);
+  else if (name == "hard-turn") res = HardTurn(opt);
+  else if (name == "throttle-sweep") res = ThrottleSweep(opt);
+  else if (name == "reverse") res = Reverse(opt);
   else if (name == "swell") res = Swell(opt);
-  else throw std::invalid_argument("unknown manoeuvre '" + name + "' (float, accel, cruise, brake, turn, swell)");
+  else if (name == "roll-decay") res = RollDecay(opt);
+  else if (name == "heave-decay") res = HeaveDecay(opt);
+  else if (name == "drift") res = Drift(opt);
+  else {
+    std::string all;
+    for (const auto& n : ManoeuvreNames()) all += (all.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown manoeuvre '" + name + "' (" + all + ")");
+  }
   res.name = name;
   return res;
 }

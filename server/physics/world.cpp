@@ -74,6 +74,13 @@ bool World::ResetBoat(BoatId id, const Pose2& pose) {
   return true;
 }
 
+bool World::PerturbBoat(BoatId id, double dz_m, double roll_deg, double pitch_deg) {
+  auto it = boats_.find(id);
+  if (it == boats_.end()) return false;
+  it->second->Perturb(dz_m, roll_deg, pitch_deg);
+  return true;
+}
+
 bool World::SetControls(BoatId id, const Controls& c) {
   auto it = boats_.find(id);
   if (it == boats_.end()) return false;

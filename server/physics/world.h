@@ -32,6 +32,8 @@ class World {
   /// Puts the boat back at its spawn pose at rest (or at `pose`), engine idling.
   bool ResetBoat(BoatId id);
   bool ResetBoat(BoatId id, const Pose2& pose);
+  /// Displaces a boat from where it is (BoatBody::Perturb): decay tests.
+  bool PerturbBoat(BoatId id, double dz_m, double roll_deg, double pitch_deg);
   /// Clamps to the ranges in Controls. Returns false if no such boat.
   bool SetControls(BoatId id, const Controls& c);
 

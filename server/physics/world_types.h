@@ -90,7 +90,8 @@ struct BoatState {
   double speed_kn{0};          ///< horizontal speed over ground
   double engine_rpm{0};
   double thrust_n{0};
-  Controls controls{};
+  Controls controls{};         ///< as commanded (helm within the boat's steering lock)
+  double drive_deg{0};         ///< the outboard's actual angle (follows the helm at the steering rate)
   double draft_m{0};           ///< keel depth below the local mean surface at the CoM
   Eigen::Vector3d air_force_n{0, 0, 0};    ///< world, total air/wind drag last step
   Eigen::Vector3d water_force_n{0, 0, 0};  ///< world, total water drag last step

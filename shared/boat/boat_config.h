@@ -50,27 +50,58 @@ enum class PropulsionMode {
   kLiteral,    ///< seed 000 eq. 7-14 as printed (no load on the engine)
 };
 
+enum class ThrottleLaw {
+  kAir,     ///< default: the throttle meters air; torque capped at A(T) x rated power / omega
+  kTorque,  ///< seed 000 eq. 7 as printed: tau_e = T x full-throttle curve(rpm)
+};
+
+/// A lifting surface under the hull: the outboard's lower unit (gearcase and
+/// skeg, steered with the engine) or the keel. Vertical span, chord along the
+/// hull's x axis (rotated by the helm when `steered`); lift from low-aspect-
+/// ratio wing theory with stall (docs/physics.md "Lifting surfaces").
+struct FoilConfig {
+  std::string name;
+  Eigen::Vector3d top_m{0, 0, 0};   ///< hull frame: top of the span (root)
+  double span_m{0.3};               ///< downwards from top_m
+  double chord_m{0.3};
+  double stall_deg{22.0};           ///< angle of attack where lift peaks
+  bool steered{false};              ///< turns with the outboard (lower unit)
+};
+
 struct EngineConfig {
-  /// Full-throttle torque [N·m] against engine speed [rpm] (eq. 7: tau_e = T * f(rpm)).
-  PiecewiseLinear torque_curve{{{500, 50}, {2000, 300}, {5000, 500}, {7000, 200}}};
-  double k1_nm{20.0};           ///< eq. 8 constant friction [N·m]
-  double k2{2.0};               ///< eq. 8 speed friction, multiplies omega in rev/s
+  /// Full-throttle (gross) torque [N·m] against engine speed [rpm] (eq. 7).
+  /// Default: a 2.0 l four-stroke rated 103 kW (140 hp) at 6,000 rpm, brake torque
+  /// plus the friction below (seed 000 Table 2's curve peaks at 500 N·m = 260 kW;
+  /// docs/physics.md "Engine").
+  PiecewiseLinear torque_curve{{{500, 84}, {1000, 126}, {2000, 170}, {3000, 195}, {4000, 209},
+                                {5000, 211}, {6000, 201}, {6500, 184}, {7000, 141}}};
+  double k1_nm{12.0};           ///< eq. 8 constant friction [N·m]
+  double k2{0.25};              ///< eq. 8 speed friction [N·m per rev/s]
   double k3{0.1};               ///< eq. 8 acceleration friction (adds to inertia)
-  double inertia{18.5};         ///< eq. 10 engine inertia (state omega in rev/s)
-  /// Part-throttle pumping loss: (1 - throttle) * pumping_loss * omega [N·m, omega in rev/s].
-  /// A throttled engine's torque falls as it revs (the throttle plate limits the air),
-  /// which "throttle x full-throttle curve" misses; without it a fixed throttle cannot
-  /// hold a speed between 18 and 26 kn (docs/physics.md). 0 = eq. 7 as printed.
-  double pumping_loss{4.0};
+  /// Eq. 10 inertia of the rotating parts seen at the crank [N·m per rev/s^2]
+  /// (= 2 pi x kg·m²; default 0.35 kg·m²: crank, flywheel, gears and propeller).
+  double inertia{2.2};
+  ThrottleLaw throttle_law{ThrottleLaw::kAir};
+  /// Air opening against throttle: A = T^throttle_progression (throttle cams open
+  /// progressively, so the first half of the lever is fine low-speed control).
+  double throttle_progression{1.3};
+  /// Most air the idle governor may add, as a fraction of full opening.
+  double idle_air{0.04};
   double idle_rpm{750.0};       ///< idle governor target
-  double max_rpm{7000.0};       ///< rev limiter
+  double max_rpm{6300.0};       ///< rev limiter
+  /// Outboard steering lock [deg]: the helm is clamped to +-max_steering_deg.
+  double max_steering_deg{35.0};
+  /// How fast the drive follows the helm [deg/s]: hydraulic steering turns an
+  /// outboard lock to lock (70 degrees) in about 1.5 s.
+  double steering_rate_degps{45.0};
   /// Eq. 13: helix efficiency against |omega_h| [rpm] (literal mode).
   PiecewiseLinear helix_efficiency{{{500, 0.8}, {2000, 0.9}, {5000, 0.5}, {7000, 0.2}}};
   double differential_ratio{1.0};   ///< eq. 12 C_r
   double advance_ratio_coeff{1.9};  ///< eq. 14 C_a [N per rpm] (literal mode)
-  /// Eq. 11 steering function: helix direction (x lateral, y forward) against helm angle [deg].
-  PiecewiseLinear steering_x{{{-60, -1}, {-30, -0.5}, {0, 0}, {30, 0.5}, {60, 1}}};
-  PiecewiseLinear steering_y{{{-60, -1}, {-30, -1}, {0, -1}, {30, -1}, {60, -1}}};
+  /// Eq. 11 steering function: helix direction (x lateral, y forward) against helm
+  /// angle [deg]. Default: the drive turns by the helm angle (sin, -cos).
+  PiecewiseLinear steering_x{{{-35, -0.5736}, {-17.5, -0.3007}, {0, 0}, {17.5, 0.3007}, {35, 0.5736}}};
+  PiecewiseLinear steering_y{{{-35, -0.8192}, {-17.5, -0.9537}, {0, -1}, {17.5, -0.9537}, {35, -0.8192}}};
 };
 
 /// Open-water propeller (seed 004): T = K_T rho n^2 D^4, Q = K_Q rho n^2 D^5, J = V_a / (n D).
@@ -79,10 +110,17 @@ struct PropellerConfig {
   double diameter_m{0.36};
   double gear_ratio{2.59};          ///< engine rev per propeller rev (DF140 lower unit)
   double wake_fraction{0.05};       ///< V_a = (1 - w) * V
-  double reverse_efficiency{0.6};   ///< thrust factor when running astern
+  double reverse_efficiency{0.36};  ///< K_T factor when running astern (blades backwards)
+  double reverse_torque_factor{0.8};///< K_Q factor when running astern
   double thrust_scale{1.0};         ///< calibration factor on thrust
-  PiecewiseLinear kt{{{0.0, 0.55}, {0.4, 0.48}, {0.8, 0.38}, {1.2, 0.22}, {1.6, 0.0}}};
-  PiecewiseLinear kq{{{0.0, 0.090}, {0.4, 0.082}, {0.8, 0.068}, {1.2, 0.045}, {1.7, 0.0}}};
+  /// Open-water curves of a three-blade propeller of pitch ratio 1.6 (the
+  /// Wageningen B-series shape, seed 004): peak efficiency 0.70 at J = 1.35,
+  /// below the actuator-disc limit everywhere (tested). The pitch is what a
+  /// dealer props this boat with: wide open at 5,600-6,200 rpm.
+  PiecewiseLinear kt{{{0.0, 0.616}, {0.452, 0.506}, {0.904, 0.363}, {1.13, 0.286}, {1.356, 0.198},
+                      {1.582, 0.099}, {1.75, 0.0}}};
+  PiecewiseLinear kq{{{0.0, 0.126}, {0.452, 0.110}, {0.904, 0.0888}, {1.13, 0.0756}, {1.356, 0.060},
+                      {1.582, 0.0408}, {1.75, 0.0216}, {1.92, 0.0}}};
 };
 
 struct BoatConfig {
@@ -92,8 +130,15 @@ struct BoatConfig {
   std::vector<PointMass> point_masses{};
   EngineConfig engine{};
   PropellerConfig propeller{};
-  Eigen::Vector3d air_drag_coeff{8, 1, 6};      ///< per body axis (x, y, z), Table 2
+  /// Air drag per body axis (x, y, z) on the exposed faces: bluff-body values
+  /// (Table 2's 8, 1, 6 are 5-8 times any measured bluff body; docs/physics.md).
+  Eigen::Vector3d air_drag_coeff{0.9, 1.0, 1.0};
   Eigen::Vector3d water_drag_coeff{0.5, 7, 1};  ///< per body axis (x, y, z), Table 2
+  /// Lifting surfaces under the hull (lower unit, keel); empty = none.
+  std::vector<FoilConfig> foils{};
+  /// Radiation damping of vertical motions: pressure rho x c x (vertical
+  /// velocity) on the wetted waterplane [m/s]; 0 disables. docs/physics.md.
+  double radiation_damping_mps{0.25};
   /// Hull-frame point inside the helix (engine) cube; must lie inside the hull.
   /// Default: 4 cm forward of the transom, centreline, 15 cm above the keel.
   Eigen::Vector3d helix_point_m{0.04, 0.0, 0.15};

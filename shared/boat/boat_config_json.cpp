@@ -19,6 +19,7 @@ using nlohmann::json;
 // Enum spellings in boat files.
 constexpr const char* kHullKinds[] = {"rib", "box", "mesh"};
 constexpr const char* kModes[] = {"open_water", "literal"};
+constexpr const char* kThrottleLaws[] = {"air", "torque"};
 
 void ParseRib(const JsonObject& o, hull::RibDef& d) {
   o.AllowOnly({"length_m", "beam_m", "tube_diameter_m", "deadrise_deg", "hull_depth_m",
@@ -100,7 +101,8 @@ std::vector<PointMass> ParsePointMasses(const json& v, const std::string& field,
 }
 
 void ParseEngine(const JsonObject& o, EngineConfig& e) {
-  o.AllowOnly({"torque_curve", "k1_nm", "k2", "k3", "inertia", "pumping_loss", "idle_rpm", "max_rpm",
+  o.AllowOnly({"torque_curve", "k1_nm", "k2", "k3", "inertia", "throttle_law",
+               "throttle_progression", "idle_air", "idle_rpm", "max_rpm", "max_steering_deg", "steering_rate_degps",
                "helix_efficiency", "differential_ratio", "advance_ratio_coeff", "steering_x",
                "steering_y"});
   o.Curve("torque_curve", e.torque_curve, Rule::kNonNegative);
@@ -108,12 +110,17 @@ void ParseEngine(const JsonObject& o, EngineConfig& e) {
   o.Number("k2", e.k2, Rule::kNonNegative);
   o.Number("k3", e.k3, Rule::kNonNegative);
   o.Number("inertia", e.inertia, Rule::kPositive);
-  o.Number("pumping_loss", e.pumping_loss, Rule::kNonNegative);
+  e.throttle_law = ThrottleLaw(Enum(o, "throttle_law", kThrottleLaws, int(e.throttle_law)));
+  o.Number("throttle_progression", e.throttle_progression, Rule::kPositive);
+  o.Number("idle_air", e.idle_air, Rule::kUnit);
   o.Number("idle_rpm", e.idle_rpm, Rule::kPositive);
   o.Number("max_rpm", e.max_rpm, Rule::kPositive);
   if (!(e.max_rpm > e.idle_rpm)) {
     o.Fail(o.Field("max_rpm"), "must be above idle_rpm (" + std::to_string(e.idle_rpm) + ")");
   }
+  o.Number("max_steering_deg", e.max_steering_deg, Rule::kPositive);
+  if (e.max_steering_deg > 90.0) o.Fail(o.Field("max_steering_deg"), "must be at most 90");
+  o.Number("steering_rate_degps", e.steering_rate_degps, Rule::kPositive);
   o.Curve("helix_efficiency", e.helix_efficiency, Rule::kNonNegative);
   o.Number("differential_ratio", e.differential_ratio, Rule::kPositive);
   o.Number("advance_ratio_coeff", e.advance_ratio_coeff, Rule::kNonNegative);
@@ -121,14 +128,39 @@ void ParseEngine(const JsonObject& o, EngineConfig& e) {
   o.Curve("steering_y", e.steering_y);
 }
 
+std::vector<FoilConfig> ParseFoils(const json& a, const std::string& source) {
+  if (!a.is_array()) throw ConfigError(source, "foils", "must be an array of foils");
+  std::vector<FoilConfig> out;
+  for (size_t i = 0; i < a.size(); ++i) {
+    const JsonObject o(a[i], "foils[" + std::to_string(i) + "]", source);
+    o.AllowOnly({"name", "top_m", "span_m", "chord_m", "stall_deg", "steered"});
+    FoilConfig f;
+    f.name = "foil " + std::to_string(i);
+    o.String("name", f.name, true);
+    if (!o.Has("top_m")) o.Fail(o.Field("top_m"), "required");
+    o.Vector3("top_m", f.top_m);
+    o.Number("span_m", f.span_m, Rule::kPositive);
+    o.Number("chord_m", f.chord_m, Rule::kPositive);
+    o.Number("stall_deg", f.stall_deg, Rule::kPositive);
+    if (f.stall_deg > 60.0) o.Fail(o.Field("stall_deg"), "must be at most 60");
+    if (o.Has("steered")) {
+      if (!o.Raw("steered").is_boolean()) o.Fail(o.Field("steered"), "must be true or false");
+      f.steered = o.Raw("steered").get<bool>();
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
 void ParsePropeller(const JsonObject& o, PropellerConfig& p) {
   o.AllowOnly({"mode", "diameter_m", "gear_ratio", "wake_fraction", "reverse_efficiency",
-               "thrust_scale", "kt", "kq"});
+               "reverse_torque_factor", "thrust_scale", "kt", "kq"});
   p.mode = PropulsionMode(Enum(o, "mode", kModes, int(p.mode)));
   o.Number("diameter_m", p.diameter_m, Rule::kPositive);
   o.Number("gear_ratio", p.gear_ratio, Rule::kPositive);
   o.Number("wake_fraction", p.wake_fraction, Rule::kBelowOne);
   o.Number("reverse_efficiency", p.reverse_efficiency, Rule::kUnit);
+  o.Number("reverse_torque_factor", p.reverse_torque_factor, Rule::kUnit);
   o.Number("thrust_scale", p.thrust_scale, Rule::kPositive);
   o.Curve("kt", p.kt);
   o.Curve("kq", p.kq);
@@ -149,7 +181,8 @@ BoatConfig ParseBoatConfig(const json& j, const std::string& source) {
   c.source = source;
   const JsonObject o(j, "", source);
   o.AllowOnly({"name", "hull", "point_masses", "engine", "propeller", "air_drag_coeff",
-               "water_drag_coeff", "helix_point_m", "propeller_depth_m", "helm_point_m"});
+               "water_drag_coeff", "foils", "radiation_damping_mps", "helix_point_m",
+               "propeller_depth_m", "helm_point_m"});
   o.String("name", c.name);
   if (o.Has("hull")) ParseHull(o.Child("hull"), c.hull);
   if (o.Has("point_masses")) {
@@ -159,6 +192,8 @@ BoatConfig ParseBoatConfig(const json& j, const std::string& source) {
   if (o.Has("propeller")) ParsePropeller(o.Child("propeller"), c.propeller);
   o.Vector3("air_drag_coeff", c.air_drag_coeff, Rule::kNonNegative);
   o.Vector3("water_drag_coeff", c.water_drag_coeff, Rule::kNonNegative);
+  if (o.Has("foils")) c.foils = ParseFoils(o.Raw("foils"), source);
+  o.Number("radiation_damping_mps", c.radiation_damping_mps, Rule::kNonNegative);
   o.Vector3("helix_point_m", c.helix_point_m);
   o.Number("propeller_depth_m", c.propeller_depth_m, Rule::kNonNegative);
   o.Vector3("helm_point_m", c.helm_point_m);
@@ -221,14 +256,21 @@ json BoatConfigToJson(const BoatConfig& c) {
   }
   const EngineConfig& e = c.engine;
   const PropellerConfig& p = c.propeller;
+  json foils = json::array();
+  for (const FoilConfig& f : c.foils) {
+    foils.push_back({{"name", f.name}, {"top_m", VecJson(f.top_m)}, {"span_m", f.span_m},
+                     {"chord_m", f.chord_m}, {"stall_deg", f.stall_deg}, {"steered", f.steered}});
+  }
   return {
       {"name", c.name},
       {"hull", hull},
       {"point_masses", masses},
       {"engine",
        {{"torque_curve", CurveJson(e.torque_curve)}, {"k1_nm", e.k1_nm}, {"k2", e.k2},
-        {"k3", e.k3}, {"inertia", e.inertia}, {"pumping_loss", e.pumping_loss},
-        {"idle_rpm", e.idle_rpm}, {"max_rpm", e.max_rpm},
+        {"k3", e.k3}, {"inertia", e.inertia}, {"throttle_law", kThrottleLaws[int(e.throttle_law)]},
+        {"throttle_progression", e.throttle_progression}, {"idle_air", e.idle_air},
+        {"idle_rpm", e.idle_rpm}, {"max_rpm", e.max_rpm}, {"max_steering_deg", e.max_steering_deg},
+        {"steering_rate_degps", e.steering_rate_degps},
         {"helix_efficiency", CurveJson(e.helix_efficiency)},
         {"differential_ratio", e.differential_ratio},
         {"advance_ratio_coeff", e.advance_ratio_coeff}, {"steering_x", CurveJson(e.steering_x)},
@@ -236,9 +278,12 @@ json BoatConfigToJson(const BoatConfig& c) {
       {"propeller",
        {{"mode", kModes[int(p.mode)]}, {"diameter_m", p.diameter_m}, {"gear_ratio", p.gear_ratio},
         {"wake_fraction", p.wake_fraction}, {"reverse_efficiency", p.reverse_efficiency},
+        {"reverse_torque_factor", p.reverse_torque_factor},
         {"thrust_scale", p.thrust_scale}, {"kt", CurveJson(p.kt)}, {"kq", CurveJson(p.kq)}}},
       {"air_drag_coeff", VecJson(c.air_drag_coeff)},
       {"water_drag_coeff", VecJson(c.water_drag_coeff)},
+      {"foils", foils},
+      {"radiation_damping_mps", c.radiation_damping_mps},
       {"helix_point_m", VecJson(c.helix_point_m)},
       {"propeller_depth_m", c.propeller_depth_m},
       {"helm_point_m", VecJson(c.helm_point_m)},

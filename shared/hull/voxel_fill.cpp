@@ -30,6 +30,76 @@ void ConserveMass(VoxelHull& hull, const CellFill& shape_samples, int samples_pe
   for (Cube& c : hull.cubes) c.density_kgpm3 *= c.material == Material::kRigid ? rigid : inflatable;
 }
 
+// Radius of the ball over which the shape's occupancy gradient gives a cube's
+// surface normal: 0.12 m, in metres so the normal is the same at every cube
+// size; small against the hull's curvature (tube radius 0.25 m), large against
+// the sampling step (R/4) so the estimate is smooth.
+constexpr double kNormalBall_m = 0.12;
+constexpr int kNormalSteps = 4;  // samples per radius
+
+/// Outward normal of the classified shape near p: minus the gradient of the
+/// inside indicator averaged over a ball (zero where the ball is all inside
+/// or all outside).
+Eigen::Vector3d ShapeNormal(const Classifier& classify, const Eigen::Vector3d& p) {
+  Eigen::Vector3d g(0, 0, 0);
+  const double h = kNormalBall_m / kNormalSteps;
+  for (int a = -kNormalSteps; a <= kNormalSteps; ++a)
+    for (int b = -kNormalSteps; b <= kNormalSteps; ++b)
+      for (int c = -kNormalSteps; c <= kNormalSteps; ++c) {
+        const int r2 = a * a + b * b + c * c;
+        if (r2 == 0 || r2 > kNormalSteps * kNormalSteps) continue;
+        const Eigen::Vector3d d(a * h, b * h, c * h);
+        if (classify(p + d) != Sample::kNone) g -= d / d.norm();
+      }
+  const double n = g.norm();
+  return n > 1e-9 ? Eigen::Vector3d(g / n) : Eigen::Vector3d::Zero();
+}
+
+/// Where the shape's surface crosses the line p + t n, |t| <= reach: the
+/// inside-to-outside crossing nearest p (bisection to a millimetre). Returns
+/// false if the line does not cross it.
+bool SurfaceAlong(const Classifier& classify, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+                  double reach, double* t_out) {
+  const auto inside = [&](double t) { return classify(p + t * n) != Sample::kNone; };
+  // Step outwards from the deepest inside point found on the line.
+  constexpr int kSteps = 24;
+  for (int k = 0; k < kSteps; ++k) {
+    const double t0 = -reach + 2.0 * reach * k / kSteps, t1 = -reach + 2.0 * reach * (k + 1) / kSteps;
+    if (inside(t0) && !inside(t1)) {
+      double lo = t0, hi = t1;
+      for (int it = 0; it < 12 && hi - lo > 1e-3; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (inside(mid) ? lo : hi) = mid;
+      }
+      const double t = 0.5 * (lo + hi);
+      if (std::fabs(t) < std::fabs(*t_out) || *t_out == 0.0) *t_out = t;
+    }
+  }
+  return *t_out != 0.0;
+}
+
+/// Fills the exposed cubes' surface normal and offset from the shape.
+void ComputeSurfaceNormals(VoxelHull& hull, const Classifier& classify) {
+  const double s = hull.cube_size_m;
+  for (Cube& c : hull.cubes) {
+    if (!c.exposed) continue;
+    // The normal where the surface passes the cube: take the ball round the
+    // centre first, then again round the surface point it leads to.
+    Eigen::Vector3d n = ShapeNormal(classify, c.center_m);
+    if (n.isZero()) continue;
+    double t = 0.0;
+    if (!SurfaceAlong(classify, c.center_m, n, 1.5 * s, &t)) continue;
+    const Eigen::Vector3d n2 = ShapeNormal(classify, c.center_m + t * n);
+    if (!n2.isZero()) {
+      n = n2;
+      double t2 = 0.0;
+      if (SurfaceAlong(classify, c.center_m, n, 1.5 * s, &t2)) t = t2;
+    }
+    c.surface_normal = n;
+    c.surface_offset_m = t;
+  }
+}
+
 }  // namespace
 
 std::string Num(double v) {
@@ -167,6 +237,7 @@ VoxelHull FillGrid(const GridSpec& grid, int sub, const Classifier& classify,
   }
   if (conserve_mass) ConserveMass(hull, shape_samples, total);
   ComputeExposedFaces(hull);
+  ComputeSurfaceNormals(hull, classify);
   return hull;
 }
 

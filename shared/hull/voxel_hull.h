@@ -27,6 +27,12 @@ struct Cube {
   double density_kgpm3{500.0};        ///< cube density
   uint8_t exposed{kAllFaces};         ///< faces not touching a neighbouring cube
   int ix{0}, iy{0}, iz{0};            ///< integer grid cell (centre = origin + (i + 0.5) * size)
+  /// The shape's own outward surface normal near an exposed cube, and where
+  /// that surface lies along it from the centre [m], from the generator's
+  /// exact shape (zero normal when the hull has none: meshes, then the
+  /// physics smooths the staircase itself). Independent of the cube size.
+  Eigen::Vector3d surface_normal{0, 0, 0};
+  double surface_offset_m{0.0};
 };
 
 /// Thrown by generators and the voxeliser. The message starts with the def

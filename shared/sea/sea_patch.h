@@ -38,6 +38,9 @@ class SeaPatch {
   /// d <= 0 the depth below the surface (rad/m; Sea::PeakWavenumber(), 0 when calm).
   double DecayWavenumber() const { return decay_k_; }
 
+  /// The uniform current included in Lookup()'s velocity (world, m/s).
+  const Eigen::Vector3d& Current() const { return current_; }
+
   double spacing() const { return h_; }
   int points() const { return nx_ * ny_; }
 

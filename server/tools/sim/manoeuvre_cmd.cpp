@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -24,6 +25,7 @@ struct Args {
   std::string csv;
   std::string plot;
   bool json{false};
+  physics::ManoeuvreOptions opt;  ///< swell, wind, held controls
 };
 
 void WriteCsv(const physics::ManoeuvreResult& r, const std::string& path) {
@@ -45,7 +47,7 @@ void WriteCsv(const physics::ManoeuvreResult& r, const std::string& path) {
 }
 
 int Run(const Args& a) {
-  physics::ManoeuvreOptions opt;
+  physics::ManoeuvreOptions opt = a.opt;
   try {
     if (!a.boat_file.empty()) opt.boat = boat::LoadBoatConfig(a.boat_file);
   } catch (const std::exception& e) {
@@ -74,13 +76,32 @@ int Run(const Args& a) {
     j["rate_hz"] = a.rate_hz;
     j["cube_size_m"] = a.cube_size_m > 0 ? a.cube_size_m : opt.boat.hull.cube_size_m;
     for (const auto& [k, v] : r.figures) j[k] = v;
+    for (const auto& [k, v] : r.series) j[k] = v;
     j["notes"] = r.notes;
     std::cout << j.dump() << "\n";
   } else {
     std::printf("manoeuvre %s  (rate %.0f Hz, cube %.3f m)\n", r.name.c_str(), a.rate_hz,
                 a.cube_size_m > 0 ? a.cube_size_m : opt.boat.hull.cube_size_m);
     std::printf("  %-24s %12s\n", "figure", "value");
-    for (const auto& [k, v] : r.figures) std::printf("  %-24s %12.3f\n", k.c_str(), v);
+    for (const auto& [k, v] : r.figures) std::printf("  %-28s %12.3f\n", k.c_str(), v);
+    if (!r.series.empty()) {
+      // Series side by side, one row per index (the throttle sweep's table).
+      size_t rows = 0;
+      std::printf("\n ");
+      for (const auto& [k, v] : r.series) {
+        std::printf(" %20s", k.c_str());
+        rows = std::max(rows, v.size());
+      }
+      std::printf("\n");
+      for (size_t i = 0; i < rows; ++i) {
+        std::printf(" ");
+        for (const auto& [k, v] : r.series) {
+          if (i < v.size()) std::printf(" %20.3f", v[i]);
+          else std::printf(" %20s", "");
+        }
+        std::printf("\n");
+      }
+    }
     for (const auto& n : r.notes) std::printf("  note: %s\n", n.c_str());
   }
   return 0;
@@ -91,7 +112,9 @@ int Run(const Args& a) {
 void AddManoeuvreCommand(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("manoeuvre", "run a seed 000 manoeuvre headless on calm water");
-  cmd->add_option("name", args->name, "float | accel | cruise | brake | turn | swell")
+  cmd->add_option("name", args->name,
+                  "float | accel | cruise | brake | turn | hard-turn | throttle-sweep | reverse | "
+                  "swell | roll-decay | heave-decay | drift")
       ->required()
       ->check(CLI::IsMember(physics::ManoeuvreNames()));
   cmd->add_option("--boat", args->boat_file, "boat file (JSON); default: the embedded Brio 620")
@@ -102,6 +125,22 @@ void AddManoeuvreCommand(CLI::App& app) {
   cmd->add_option("--csv", args->csv, "write the samples (60 Hz) as CSV");
   cmd->add_option("--plot", args->plot, "write the track plot (PNG)");
   cmd->add_flag("--json", args->json, "print one JSON object instead of the table");
+  auto& o = args->opt;
+  cmd->add_option("--throttle", o.throttle, "held throttle 0..1 (accel, turn, hard-turn, reverse)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--helm", o.helm_deg, "held helm [deg] (turn, hard-turn; default full lock)")
+      ->check(CLI::Range(-60.0, 60.0));
+  cmd->add_option("--height", o.swell_height_m, "swell height crest to trough [m] (swell, drift; 0 = none)")->capture_default_str()
+      ->check(CLI::Range(0.0, 20.0));
+  cmd->add_option("--period", o.swell_period_s, "swell period [s] (swell, drift)")->capture_default_str()
+      ->check(CLI::Range(1.0, 30.0));
+  cmd->add_option("--swell-from", o.swell_from_deg, "where the waves come from [deg] (swell, drift)")->capture_default_str()
+      ->check(CLI::Range(0.0, 360.0));
+  cmd->add_option("--wmo", o.wmo_code, "a WMO sea state 0..9 as well (drift, swell)")
+      ->check(CLI::Range(0, 9));
+  cmd->add_option("--wind", o.wind_mps, "mean wind [m/s] (drift)")->check(CLI::Range(0.0, 60.0));
+  cmd->add_option("--wind-from", o.wind_from_deg, "where the wind comes from [deg] (drift)")->capture_default_str()
+      ->check(CLI::Range(0.0, 360.0));
   cmd->callback([args] {
     const int rc = Run(*args);
     if (rc != 0) throw CLI::RuntimeError(rc);
