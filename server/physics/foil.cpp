@@ -13,24 +13,23 @@ namespace {
 // the force stays continuous and the integrator does not chatter at the stall.
 constexpr double kStallBlend_rad = 6.0 * M_PI / 180.0;
 // Flat-plate normal force coefficient C_N = 1.2 sin(alpha) (Hoerner, plates
-// of aspect ratio 1-4 in water), and a skin friction of both sides at Re ~ 1e6.
+// of aspect ratio 1-4 in water).
 constexpr double kFlatPlateCn = 1.2;
-constexpr double kSkinDrag = 0.012;
 
 }  // namespace
 
-FoilCoefficients FoilCoeffs(double alpha, double ar, double stall) {
+FoilCoefficients FoilCoeffs(double alpha, double ar, double stall, double skin) {
   alpha = std::clamp(alpha, 0.0, 0.5 * M_PI);
   // Helmbold: dC_L/dalpha = 2 pi A / (2 + sqrt(A^2 + 4)), which tends to
   // pi A / 2 (slender wing) for small A and 2 pi for large A.
   const double slope = 2.0 * M_PI * ar / (2.0 + std::sqrt(ar * ar + 4.0));
   auto attached = [&](double a) {
     const double cl = slope * std::sin(a) * std::cos(a);
-    return FoilCoefficients{cl, kSkinDrag + cl * cl / (M_PI * std::max(ar, 0.05))};
+    return FoilCoefficients{cl, skin + cl * cl / (M_PI * std::max(ar, 0.05))};
   };
   auto plate = [&](double a) {
     const double cn = kFlatPlateCn * std::sin(a);
-    return FoilCoefficients{cn * std::cos(a), kSkinDrag + cn * std::sin(a)};
+    return FoilCoefficients{cn * std::cos(a), skin + cn * std::sin(a)};
   };
   if (alpha <= stall) return attached(alpha);
   const double s = std::min(1.0, (alpha - stall) / kStallBlend_rad);
@@ -50,6 +49,7 @@ std::vector<FoilModel> BuildFoils(const std::vector<boat::FoilConfig>& foils,
     m.chord_m = f.chord_m;
     m.stall_rad = DegToRad(f.stall_deg);
     m.steered = f.steered;
+    m.drag_coeff = f.drag_coeff;
     out.push_back(m);
   }
   return out;
@@ -90,7 +90,7 @@ FoilForce ComputeFoilForce(const FoilModel& foil, const Eigen::Matrix3d& R,
   out.alpha_deg = RadToDeg(std::atan2(un, std::fabs(ut)));
   // End plate at the root (the hull bottom): the effective aspect ratio doubles.
   const double ar = 2.0 * wet_span / foil.chord_m;
-  const FoilCoefficients c = FoilCoeffs(alpha, ar, foil.stall_rad);
+  const FoilCoefficients c = FoilCoeffs(alpha, ar, foil.stall_rad, foil.drag_coeff);
   out.stalled = alpha > foil.stall_rad;
   const double q = 0.5 * rho * speed * speed * wet_span * foil.chord_m;
   // Drag along the flow (against the motion); lift across it, pushing back

@@ -23,17 +23,19 @@ struct FoilModel {
   double chord_m{0.3};
   double stall_rad{0.38};
   bool steered{false};
+  double drag_coeff{0.012};
 };
 
 /// Lift and drag coefficients of a foil at angle of attack alpha (rad, >= 0)
 /// for an effective aspect ratio: Helmbold's low-aspect-ratio lift slope up to
 /// the stall, then a blend over 6 degrees into flat-plate normal force
-/// C_N = 1.2 sin(alpha). Drag: 0.012 skin friction + induced C_L^2/(pi AR).
+/// C_N = 1.2 sin(alpha). Drag: the zero-lift drag + induced C_L^2/(pi AR).
 struct FoilCoefficients {
   double lift{0};
   double drag{0};
 };
-FoilCoefficients FoilCoeffs(double alpha_rad, double aspect_ratio, double stall_rad);
+FoilCoefficients FoilCoeffs(double alpha_rad, double aspect_ratio, double stall_rad,
+                            double zero_lift_drag = 0.012);
 
 /// What one foil did in a step (body frame, about the CoM), for the State and tests.
 struct FoilForce {

@@ -122,7 +122,7 @@ inline Eigen::Vector3d AirDrag(const BoatModel& m, const Eigen::Vector3d& u, uin
 }
 
 // The cube loop, shared by the patch and the direct implementations.
-// SeaFn(x, y, &height, &velocity_world, &decay_k) samples the surface.
+// SeaFn(x, y, &height, &velocity_world, &decay_k, &slope_x, &slope_y) samples the surface.
 template <class SeaFn>
 void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vector3d& wind,
                 const Eigen::Vector3d& current, const uint8_t* shadow, SeaFn&& sea,
@@ -142,6 +142,7 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
   }
   Eigen::Vector3d f_water(0, 0, 0), f_air(0, 0, 0), torque(0, 0, 0);
   double buoy = 0.0, deepest = -1e300;
+  Eigen::Vector3d buoy_w(0, 0, 0);
   int wet = 0, shadowed = 0;
   for (int i = 0; i < m.cube_count; ++i) {
     const HotCube& hc = m.hot[i];
@@ -150,9 +151,13 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
     const double wx = kin.com_m.x() + r0.dot(p);
     const double wy = kin.com_m.y() + r1.dot(p);
     const double wz = kin.com_m.z() + r2.dot(p);
-    double h = 0.0, decay_k = 0.0;
+    double h = 0.0, decay_k = 0.0, sx = 0.0, sy = 0.0;
     Eigen::Vector3d vs_world;
-    sea(wx, wy, &h, &vs_world, &decay_k);
+    sea(wx, wy, &h, &vs_world, &decay_k, &sx, &sy);
+    // Buoyancy acts against the pressure gradient, normal to the local surface
+    // (Froude-Krylov: rho g (-dh/dx, -dh/dy, 1) per unit volume): on a wave's
+    // slope it pushes the hull along with the water it displaces.
+    const Eigen::Vector3d gradient_w(-sx, -sy, 1.0);
     // Submerged fraction from the water line through the cube (eq. 2's V).
     const double f = Clamp01((h - wz) / s + 0.5);
     deepest = std::max(deepest, h - wz);
@@ -162,7 +167,8 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
         ++wet;
         const double fb = rho_g_vol * f;
         buoy += fb;
-        torque += (p - fr.up_b * (0.5 * s * (1.0 - f))).cross(fr.up_b * fb);
+        buoy_w += fb * gradient_w;
+        torque += (p - fr.up_b * (0.5 * s * (1.0 - f))).cross(fr.Rt * gradient_w * fb);
       }
       continue;
     }
@@ -186,7 +192,8 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
       const double fb = rho_g_vol * f;
       const Eigen::Vector3d centroid = p - fr.up_b * (0.5 * s * (1.0 - f));
       buoy += fb;
-      torque += centroid.cross(fr.up_b * fb);
+      buoy_w += fb * gradient_w;
+      torque += centroid.cross(fr.Rt * gradient_w * fb);
       // Water drag against the swell particle velocity (eq. 5): the orbital part
       // decays with depth, the current is uniform with depth.
       const double depth = std::max(0.0, h - wz);
@@ -219,7 +226,7 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
     torque += p.cross(fc);
   }
 
-  out->buoyancy_n = Eigen::Vector3d(0, 0, buoy);
+  out->buoyancy_n = buoy_w;
   out->water_drag_n = fr.R * f_water;
   out->air_drag_n = fr.R * f_air;
   // Weight of every cube and point mass acts at the CoM (eq. 1 summed exactly).
@@ -239,8 +246,8 @@ void ComputeHullForces(const BoatModel& model, const HullKinematics& kin,
                        const uint8_t* shadow, HullForces* out) {
   const double k = sea.DecayWavenumber();
   Accumulate(model, kin, wind_mps, sea.Current(), shadow,
-             [&](double x, double y, double* h, Eigen::Vector3d* v, double* dk) {
-               sea.Lookup(x, y, h, v);
+             [&](double x, double y, double* h, Eigen::Vector3d* v, double* dk, double* sx, double* sy) {
+               sea.Lookup(x, y, h, v, sx, sy);
                *dk = k;
              },
              out);
@@ -250,9 +257,16 @@ void ComputeHullForcesDirect(const BoatModel& model, const HullKinematics& kin,
                              const sea::Sea& sea, double t, const Eigen::Vector3d& wind_mps,
                              const uint8_t* shadow, HullForces* out) {
   const double k = sea.PeakWavenumber();
+  const Eigen::Vector3d mean_flow = sea.SurfaceEulerianMean();
   Accumulate(model, kin, wind_mps, sea.Current(), shadow,
-             [&](double x, double y, double* h, Eigen::Vector3d* v, double* dk) {
+             [&](double x, double y, double* h, Eigen::Vector3d* v, double* dk, double* sx, double* sy) {
                sea.SurfaceSample(x, y, t, h, v);
+               *v -= mean_flow;
+               // Slope by central differences over 5 cm (the patch's bilinear
+               // slope is over its own cell; both resolve the waves that matter).
+               constexpr double kD = 0.025;
+               *sx = (sea.Height(x + kD, y, t) - sea.Height(x - kD, y, t)) / (2 * kD);
+               *sy = (sea.Height(x, y + kD, t) - sea.Height(x, y - kD, t)) / (2 * kD);
                *dk = k;
              },
              out);

@@ -66,6 +66,10 @@ struct FoilConfig {
   double chord_m{0.3};
   double stall_deg{22.0};           ///< angle of attack where lift peaks
   bool steered{false};              ///< turns with the outboard (lower unit)
+  /// Zero-lift drag coefficient on the foil's area: skin friction of both
+  /// sides, section thickness, and for a strut through the surface its spray
+  /// sheet; 0 for a part of the hull whose friction the facets already carry.
+  double drag_coeff{0.012};
 };
 
 struct EngineConfig {
@@ -91,9 +95,10 @@ struct EngineConfig {
   double max_rpm{6300.0};       ///< rev limiter
   /// Outboard steering lock [deg]: the helm is clamped to +-max_steering_deg.
   double max_steering_deg{35.0};
-  /// How fast the drive follows the helm [deg/s]: hydraulic steering turns an
-  /// outboard lock to lock (70 degrees) in about 1.5 s.
-  double steering_rate_degps{45.0};
+  /// How fast the drive follows the helm [deg/s]: hydraulic steering of 3.5-5
+  /// wheel turns lock to lock puts an outboard from lock to lock (70 degrees)
+  /// in about 2 s at a brisk 2 turns a second.
+  double steering_rate_degps{35.0};
   /// Eq. 13: helix efficiency against |omega_h| [rpm] (literal mode).
   PiecewiseLinear helix_efficiency{{{500, 0.8}, {2000, 0.9}, {5000, 0.5}, {7000, 0.2}}};
   double differential_ratio{1.0};   ///< eq. 12 C_r

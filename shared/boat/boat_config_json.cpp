@@ -133,7 +133,7 @@ std::vector<FoilConfig> ParseFoils(const json& a, const std::string& source) {
   std::vector<FoilConfig> out;
   for (size_t i = 0; i < a.size(); ++i) {
     const JsonObject o(a[i], "foils[" + std::to_string(i) + "]", source);
-    o.AllowOnly({"name", "top_m", "span_m", "chord_m", "stall_deg", "steered"});
+    o.AllowOnly({"name", "top_m", "span_m", "chord_m", "stall_deg", "steered", "drag_coeff"});
     FoilConfig f;
     f.name = "foil " + std::to_string(i);
     o.String("name", f.name, true);
@@ -147,6 +147,7 @@ std::vector<FoilConfig> ParseFoils(const json& a, const std::string& source) {
       if (!o.Raw("steered").is_boolean()) o.Fail(o.Field("steered"), "must be true or false");
       f.steered = o.Raw("steered").get<bool>();
     }
+    o.Number("drag_coeff", f.drag_coeff, Rule::kNonNegative);
     out.push_back(f);
   }
   return out;
@@ -259,7 +260,8 @@ json BoatConfigToJson(const BoatConfig& c) {
   json foils = json::array();
   for (const FoilConfig& f : c.foils) {
     foils.push_back({{"name", f.name}, {"top_m", VecJson(f.top_m)}, {"span_m", f.span_m},
-                     {"chord_m", f.chord_m}, {"stall_deg", f.stall_deg}, {"steered", f.steered}});
+                     {"chord_m", f.chord_m}, {"stall_deg", f.stall_deg}, {"steered", f.steered},
+                     {"drag_coeff", f.drag_coeff}});
   }
   return {
       {"name", c.name},

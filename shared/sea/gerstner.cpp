@@ -299,6 +299,21 @@ Eigen::Vector3d Sea::Current() const {
   return {params_.current_east_mps, params_.current_north_mps, 0.0};
 }
 
+Eigen::Vector3d Sea::SurfaceEulerianMean() const {
+  // At fixed x the phase advances unevenly (dt = (1 - k Q A cos th) dth / omega),
+  // so the mean of u = Q A omega cos th over a period is -1/2 k omega (Q A)^2.
+  Eigen::Vector3d m(0, 0, 0);
+  for (const Term& w : terms_) {
+    const double qa2 = w.qax * w.qax + w.qay * w.qay;
+    const double qa = std::sqrt(qa2);
+    if (qa <= 0.0) continue;
+    const double u = -0.5 * w.k * w.omega * qa2;
+    m.x() += u * w.qax / qa;
+    m.y() += u * w.qay / qa;
+  }
+  return m;
+}
+
 double Sea::MinWavelength() const { return min_lambda_m_; }
 
 double Sea::PeakWavenumber() const { return peak_k_; }

@@ -65,6 +65,13 @@ class Sea {
   /// Uniform current (world, m/s).
   Eigen::Vector3d Current() const;
 
+  /// Time mean of the surface velocity at a fixed point (world, m/s): a
+  /// Gerstner wave's particles orbit closed trochoids, carrying no mass, so a
+  /// fixed point sees a return flow -1/2 k omega (Q A)^2 against each wave
+  /// (the Eulerian mean of the trochoid; a real, irrotational sea has none -
+  /// its particles drift with the waves instead). What a hull must not feel.
+  Eigen::Vector3d SurfaceEulerianMean() const;
+
   /// Shortest wavelength among the components (inf for a calm sea).
   double MinWavelength() const;
   /// Wavenumber of the most energetic wave system (0 for a calm sea): the

@@ -29,6 +29,8 @@ constexpr int kMaxSide = 1024;
 void SeaPatch::Sample(const Sea& sea, double t, double cx, double cy, double half_extent_m,
                       double max_spacing_m) {
   current_ = sea.Current();
+  // The hull sees the orbital motion without the trochoid's return flow.
+  mean_flow_ = sea.SurfaceEulerianMean();
   // Velocity below the surface decays with one wavenumber: the peak's, which
   // carries most of the orbital energy (short waves decay faster, so this
   // overestimates their contribution at depth: conservative for drag).
@@ -75,8 +77,8 @@ void SeaPatch::Sample(const Sea& sea, double t, double cx, double cy, double hal
       const size_t k = static_cast<size_t>(j) * nx_ + i;
       z_[k] = static_cast<float>(z);
       // Stored without the current (added back on lookup) to keep float precision.
-      vel_[3 * k + 0] = static_cast<float>(v.x() - current_.x());
-      vel_[3 * k + 1] = static_cast<float>(v.y() - current_.y());
+      vel_[3 * k + 0] = static_cast<float>(v.x() - current_.x() - mean_flow_.x());
+      vel_[3 * k + 1] = static_cast<float>(v.y() - current_.y() - mean_flow_.y());
       vel_[3 * k + 2] = static_cast<float>(v.z());
     }
   }
@@ -97,6 +99,7 @@ void SeaPatch::Blend(const SeaPatch& a, const SeaPatch& b, double alpha) {
   calm_ = a.calm_;
   calm_height_ = a.calm_height_;
   current_ = a.current_;
+  mean_flow_ = a.mean_flow_;
   z_.resize(a.z_.size());
   vel_.resize(a.vel_.size());
   const float w = static_cast<float>(alpha);
@@ -151,6 +154,36 @@ void SeaPatch::Lookup(double x, double y, double* height_m, Eigen::Vector3d* vel
   const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
   const size_t k10 = k + 1, k01 = k + nx_, k11 = k + nx_ + 1;
   *height_m = w00 * z_[k] + w10 * z_[k10] + w01 * z_[k01] + w11 * z_[k11];
+  for (int c = 0; c < 3; ++c) {
+    (*velocity_mps)[c] = w00 * vel_[3 * k + c] + w10 * vel_[3 * k10 + c] + w01 * vel_[3 * k01 + c] +
+                         w11 * vel_[3 * k11 + c] + current_[c];
+  }
+}
+
+}  // namespace cox::sea
+
+namespace cox::sea {
+
+void SeaPatch::Lookup(double x, double y, double* height_m, Eigen::Vector3d* velocity_mps,
+                      double* slope_x, double* slope_y) const {
+  if (calm_ || nx_ < 2) {
+    *height_m = calm_height_;
+    *velocity_mps = current_;
+    *slope_x = *slope_y = 0.0;
+    return;
+  }
+  int i = 0, j = 0;
+  double fx = 0, fy = 0;
+  Locate(x, x0_, inv_h_, nx_, &i, &fx);
+  Locate(y, y0_, inv_h_, ny_, &j, &fy);
+  const size_t k = static_cast<size_t>(j) * nx_ + i;
+  const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+  const size_t k10 = k + 1, k01 = k + nx_, k11 = k + nx_ + 1;
+  const double z00 = z_[k], z10 = z_[k10], z01 = z_[k01], z11 = z_[k11];
+  *height_m = w00 * z00 + w10 * z10 + w01 * z01 + w11 * z11;
+  // Slope of the bilinear surface in this cell.
+  *slope_x = ((1 - fy) * (z10 - z00) + fy * (z11 - z01)) * inv_h_;
+  *slope_y = ((1 - fx) * (z01 - z00) + fx * (z11 - z10)) * inv_h_;
   for (int c = 0; c < 3; ++c) {
     (*velocity_mps)[c] = w00 * vel_[3 * k + c] + w10 * vel_[3 * k10 + c] + w01 * vel_[3 * k01 + c] +
                          w11 * vel_[3 * k11 + c] + current_[c];

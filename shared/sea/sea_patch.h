@@ -32,8 +32,12 @@ class SeaPatch {
 
   /// Interpolated surface height at world (x, y); clamps to the patch edge.
   double Height(double x, double y) const;
-  /// Interpolated surface height and surface particle velocity (incl. current).
+  /// Interpolated surface height and surface particle velocity (incl. current,
+  /// without the Gerstner surface's Eulerian return flow, Sea::SurfaceEulerianMean()).
   void Lookup(double x, double y, double* height_m, Eigen::Vector3d* velocity_mps) const;
+  /// Lookup() and the surface slope (dh/dx, dh/dy) of the interpolated surface.
+  void Lookup(double x, double y, double* height_m, Eigen::Vector3d* velocity_mps, double* slope_x,
+              double* slope_y) const;
   /// Effective decay wavenumber for the velocity below the surface: v(z) = v_s exp(k d),
   /// d <= 0 the depth below the surface (rad/m; Sea::PeakWavenumber(), 0 when calm).
   double DecayWavenumber() const { return decay_k_; }
@@ -50,6 +54,7 @@ class SeaPatch {
   bool calm_{true};
   double calm_height_{0};
   Eigen::Vector3d current_{0, 0, 0};
+  Eigen::Vector3d mean_flow_{0, 0, 0};
   std::vector<float> z_;      // heights (row-major, ny_ rows of nx_)
   std::vector<float> vel_;    // 3 floats per point
 };
