@@ -98,6 +98,7 @@ void BuildState(const physics::World& world, const LoopControl& control,
     w->set_throttle(b.controls.throttle);
     w->set_gear(ToWire(b.controls.gear));
     w->set_helm_deg(b.controls.helm_deg);
+    w->set_drive_deg(b.drive_deg);
     w->set_draft_m(b.draft_m);
     Set(w->mutable_air_force_n(), b.air_force_n);
     Set(w->mutable_water_force_n(), b.water_force_n);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "math/units.h"
+#include "physics/exp_neg.h"
 
 namespace cox::physics {
 namespace {
@@ -12,22 +13,6 @@ namespace {
 constexpr double kWaterViscosity_m2ps = 1.19e-6;
 
 inline double Clamp01(double v) { return v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v); }
-
-// exp(-x) for x >= 0 to a relative 4e-4 on [0, 8] (1e-6 up to x = 3; tested),
-// 0 beyond 8 where exp(-8) = 3e-4 no longer matters: e^-x = (e^(x/16))^-16,
-// with e^y, y <= 1/2, from six Taylor terms. The orbital-velocity depth decay needs no
-// more, and std::exp per wet cube costs as much as the rest of the loop.
-inline double ExpNeg(double x) {
-  if (x <= 0.0) return 1.0;
-  if (x > 8.0) return 0.0;
-  const double y = x * (1.0 / 16.0);
-  double e = 1.0 + y * (1.0 + y * (0.5 + y * (1.0 / 6.0 + y * (1.0 / 24.0 + y * (1.0 / 120.0)))));
-  e *= e;  // e^(x/8)
-  e *= e;  // e^(x/4)
-  e *= e;  // e^(x/2)
-  e *= e;  // e^x
-  return 1.0 / e;
-}
 
 // Per-boat constants the cube loop reads, in the body frame.
 struct Frame {

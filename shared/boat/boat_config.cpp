@@ -59,14 +59,6 @@ BoatConfig DefaultBoatConfig() {
   // Propeller 0.45 m below the keel: the outboard's lower unit (SPEC §1 prototype).
   c.propeller_depth_m = 0.5;
 
-  // The lower unit of a 140 hp outboard as a lifting surface (docs/physics.md
-  // "Lifting surfaces"): gearcase and skeg from the anti-ventilation plate (at
-  // the keel) 0.45 m down, 0.25 m chord, turned with the engine; it ventilates
-  // (stalls) past 20 degrees. Zero-lift drag 0.035: strut and torpedo sections
-  // (Hoerner: 0.012 skin x 1.6 for thickness) plus the spray sheet of a strut
-  // through the surface.
-  c.foils.push_back({"lower unit", Eigen::Vector3d(c.helix_point_m.x() - 0.05, 0.0, 0.0), 0.45, 0.25,
-                     20.0, true, 0.035});
   return c;
 }
 

@@ -140,7 +140,13 @@ struct BoatConfig {
   Eigen::Vector3d air_drag_coeff{0.9, 1.0, 1.0};
   Eigen::Vector3d water_drag_coeff{0.5, 7, 1};  ///< per body axis (x, y, z), Table 2
   /// Lifting surfaces under the hull (lower unit, keel); empty = none.
-  std::vector<FoilConfig> foils{};
+  /// Default: the lower unit of a 140 hp outboard (docs/physics.md "Lifting
+  /// surfaces"): gearcase and skeg from the anti-ventilation plate (at the
+  /// keel, just aft of the helix point) 0.45 m down, 0.25 m chord, turned with
+  /// the engine; it ventilates (stalls) past 20 degrees. Zero-lift drag 0.035:
+  /// strut and torpedo sections (Hoerner: 0.012 skin x 1.6 for thickness) plus
+  /// the spray sheet of a strut through the surface.
+  std::vector<FoilConfig> foils{{"lower unit", Eigen::Vector3d(-0.01, 0.0, 0.0), 0.45, 0.25, 20.0, true, 0.035}};
   /// Radiation damping of vertical motions: pressure rho x c x (vertical
   /// velocity) on the wetted waterplane [m/s]; 0 disables. docs/physics.md.
   double radiation_damping_mps{0.25};

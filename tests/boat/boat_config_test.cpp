@@ -12,20 +12,38 @@
 namespace cox::boat {
 namespace {
 
-TEST(DefaultBoat, HasTable2Values) {
+TEST(DefaultBoat, KeepsTable2HullAndEqs11To14ButPhysicalEngineAndAirDrag) {
   const BoatConfig c = DefaultBoatConfig();
   EXPECT_EQ(c.hull.kind, HullKind::kRib);
   EXPECT_DOUBLE_EQ(c.hull.rib.rigid_density_kgpm3, 500.0);
   EXPECT_DOUBLE_EQ(c.hull.rib.inflatable_density_kgpm3, 150.0);
+  EXPECT_TRUE(c.water_drag_coeff.isApprox(Eigen::Vector3d(0.5, 7, 1)));
+  EXPECT_DOUBLE_EQ(c.engine.helix_efficiency(2000), 0.9);
+  EXPECT_DOUBLE_EQ(c.engine.advance_ratio_coeff, 1.9);
+  // Issue 10: bluff-body air drag, a 140 hp curve, an outboard's steering lock.
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_GE(c.air_drag_coeff[a], 0.5);
+    EXPECT_LE(c.air_drag_coeff[a], 1.2);
+  }
+  EXPECT_DOUBLE_EQ(c.engine.max_steering_deg, 35.0);
+  EXPECT_EQ(c.engine.throttle_law, ThrottleLaw::kAir);
+  EXPECT_NEAR(c.engine.steering_x(35) / -c.engine.steering_y(35), std::tan(35.0 * M_PI / 180.0), 1e-3);
+  ASSERT_EQ(c.foils.size(), 1u);
+  EXPECT_TRUE(c.foils[0].steered);
+}
+
+TEST(Table2Boat, IsSeed000AsPrinted) {
+  const BoatConfig c = LoadBoatConfig(std::string(COXSWAIN_SOURCE_DIR) + "/deploy/boats/brio620_table2.json");
   EXPECT_TRUE(c.air_drag_coeff.isApprox(Eigen::Vector3d(8, 1, 6)));
   EXPECT_TRUE(c.water_drag_coeff.isApprox(Eigen::Vector3d(0.5, 7, 1)));
   EXPECT_DOUBLE_EQ(c.engine.torque_curve(5000), 500.0);
   EXPECT_DOUBLE_EQ(c.engine.k1_nm, 20.0);
   EXPECT_DOUBLE_EQ(c.engine.inertia, 18.5);
-  EXPECT_DOUBLE_EQ(c.engine.helix_efficiency(2000), 0.9);
   EXPECT_DOUBLE_EQ(c.engine.steering_x(30), 0.5);
   EXPECT_DOUBLE_EQ(c.engine.steering_y(-60), -1.0);
-  EXPECT_DOUBLE_EQ(c.engine.advance_ratio_coeff, 1.9);
+  EXPECT_EQ(c.engine.throttle_law, ThrottleLaw::kTorque);
+  EXPECT_EQ(c.propeller.mode, PropulsionMode::kLiteral);
+  EXPECT_TRUE(c.foils.empty());
 }
 
 TEST(DefaultBoat, CarriesEngineAndTwoCrew) {
