@@ -60,6 +60,56 @@ void SetBoat(const std::string& boat, uint32_t* id, Parsed* p) {
   }
 }
 
+/// A number word, or a usage error naming the command.
+double Number(const std::string& what, const std::string& word) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(word, &used);
+    if (used == word.size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument("replay " + what + ": '" + word + "' is not a number");
+}
+
+void ParseReplay(const std::string& action, const std::string& value, double speed, bool paused,
+                 int event, const std::string& name, wire::Replay* r) {
+  if (action == "start") {
+    if (value.empty()) throw std::invalid_argument("replay start: say which recording (NAME)");
+    r->mutable_start()->set_name(value);
+    if (!std::isnan(speed)) r->mutable_start()->set_speed(speed);
+    r->mutable_start()->set_paused(paused);
+  } else if (action == "play") {
+    r->mutable_play();
+  } else if (action == "pause") {
+    r->mutable_pause();
+  } else if (action == "stop") {
+    r->mutable_stop();
+  } else if (action == "seek") {
+    if (event >= 0) {
+      r->set_seek_event(static_cast<uint32_t>(event));
+    } else if (!value.empty()) {
+      r->set_seek_s(Number("seek", value));
+    } else {
+      throw std::invalid_argument("replay seek: say SECONDS (sim time) or --event N");
+    }
+  } else if (action == "speed") {
+    if (value.empty()) throw std::invalid_argument("replay speed: say X (0.25..16)");
+    r->set_speed(Number("speed", value));
+  } else if (action == "step" || action == "back") {
+    const double n = value.empty() ? 1.0 : Number(action, value);
+    const int steps = static_cast<int>(n);
+    if (steps != n || steps <= 0) {
+      throw std::invalid_argument("replay " + action + ": N is a whole number of States, 1 or more");
+    }
+    r->set_step(action == "step" ? steps : -steps);
+  } else if (action == "takeover") {
+    r->mutable_take_over()->set_name(name);
+  } else {
+    throw std::invalid_argument("replay: say start, play, pause, seek, speed, step, back, stop or "
+                                "takeover\n" + CommandHelp());
+  }
+}
+
 }  // namespace
 
 std::string CommandHelp() {
@@ -76,6 +126,9 @@ std::string CommandHelp() {
          "  traffic-move ID --waypoints x,y:x,y [same options]      traffic-remove ID\n"
          "  scenario FILE [--server-path]      (default: send the local file's contents)\n"
          "  record start [--name NAME]      record stop      recordings [--json]\n"
+         "  replay start NAME [--speed X] [--paused]   replay play|pause|stop\n"
+         "  replay seek SECONDS | replay seek --event N   replay speed X (0.25..16)\n"
+         "  replay step [N]   replay back [N]   replay takeover [--name NAME]\n"
          "  state [--json]      events [SECONDS]      wait SECONDS      help\n"
          "BOAT is an id or a name.\n";
 }
@@ -181,6 +234,14 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
   } else if (verb == "record") {
     app.add_option("action", onoff, "start|stop")->required();
     app.add_option("--name", name, "file name ([A-Za-z0-9._-]; default: date + scenario)");
+  } else if (verb == "replay") {
+    app.add_option("action", onoff, "start|play|pause|seek|speed|step|back|stop|takeover")
+        ->required();
+    app.add_option("value", file, "NAME, SECONDS, X or N");
+    app.add_option("--speed", value, "x (start)");
+    app.add_flag("--paused", no_loop, "start paused");
+    app.add_option("--event", components, "seek: event index on the timeline (0 = first)");
+    app.add_option("--name", name, "takeover: the new recording's name");
   } else if (verb == "state" || verb == "recordings") {
     app.add_flag("--json", p.json);
   } else if (verb == "events" || verb == "wait") {
@@ -298,6 +359,9 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
     } else {
       throw std::invalid_argument("record: say start [--name NAME] or stop\n" + CommandHelp());
     }
+  } else if (verb == "replay") {
+    ParseReplay(onoff, file, value, no_loop, app.count("--event") ? components : -1, name,
+                cmd.mutable_replay());
   } else if (verb == "recordings") {
     p.kind = Parsed::Kind::kRecordings;
   } else if (verb == "state") {

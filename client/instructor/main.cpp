@@ -36,9 +36,18 @@ void PrintState(const wire::State& s, bool json) {
     return;
   }
   const auto& e = s.environment();
+  if (s.has_replay()) {
+    // A replayed State: what it shows is the recording, not the live world.
+    const auto& r = s.replay();
+    std::printf("REPLAY %s at %.2f s (%.2f..%.2f s, State %u of %u), %gx, %s%s%s\n",
+                r.name().c_str(), r.position_s(), r.start_s(), r.end_s(), r.state_index() + 1,
+                r.states(), r.speed(), r.playing() ? "playing" : "paused",
+                r.problem().empty() ? "" : "; ", r.problem().c_str());
+  }
+  const bool rec = !s.recording().empty() && !s.has_replay();
   std::printf("sim time %.2f s%s, time scale %gx%s%s\n", s.sim_time_s(),
-              e.paused() ? " (paused)" : "", e.time_scale(), s.recording().empty() ? "" : ", REC ",
-              s.recording().c_str());
+              e.paused() ? " (paused)" : "", e.time_scale(), rec ? ", REC " : "",
+              rec ? s.recording().c_str() : "");
   std::printf("wind %.1f m/s (%.1f kn) from %.0f deg, gusts %.1f m/s; shadowing %s, reach %g m\n",
               e.wind().speed_mps(), e.wind().speed_mps() * 3600 / 1852, e.wind().from_deg(),
               e.wind().gust_mps(), e.shadow().enabled() ? "on" : "off", e.shadow().reach_m());

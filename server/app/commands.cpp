@@ -491,6 +491,31 @@ Outcome CommandProcessor::StopRecordingAtShutdown() {
   return StopRecording(0, 0);
 }
 
+Outcome CommandProcessor::RecordTakeOver(const std::string& who, const std::string& parent,
+                                         double parent_sim_time_s, std::string* why) {
+  who_ = who;
+  why->clear();
+  if (!recording_) {
+    *why = "this server does not record";
+    return Outcome{};
+  }
+  if (recording_->CanStop().empty()) {
+    Outcome o = StopRecording(0, 0);
+    recording_->StartAfterStop(who, world_.time_s(), control_.time_scale, scenario_, parent,
+                               parent_sim_time_s);
+    return o;
+  }
+  *why = recording_->Start(who, 0, 0, "", world_.time_s(), control_.time_scale, scenario_, parent,
+                           parent_sim_time_s);
+  return Outcome{};
+}
+
+Outcome CommandProcessor::Announce(const std::string& who, const std::string& what,
+                                   const std::string& old_value, const std::string& new_value) {
+  who_ = who;
+  return Changed(what, old_value, new_value);
+}
+
 std::vector<std::pair<Outcome, uint64_t>> CommandProcessor::RecordingNews() {
   std::vector<std::pair<Outcome, uint64_t>> out;
   if (!recording_) return out;

@@ -56,6 +56,17 @@ class CommandProcessor {
   std::vector<std::pair<Outcome, uint64_t>> RecordingNews();
   /// Server shutdown: stops an active recording (its event is in the outcome).
   Outcome StopRecordingAtShutdown();
+  /// Take-over (docs/replay.md): a new recording whose header names `parent`
+  /// and its sim time; a running recording is stopped first (its stop event
+  /// is in the outcome). Results go to nobody (the take-over answers).
+  /// "" in *why or the reason a recording could not start.
+  Outcome RecordTakeOver(const std::string& who, const std::string& parent,
+                         double parent_sim_time_s, std::string* why);
+  /// An event from someone else's action (replay controls).
+  Outcome Announce(const std::string& who, const std::string& what, const std::string& old_value,
+                   const std::string& new_value);
+  /// Name of the scenario loaded last.
+  const std::string& scenario() const { return scenario_; }
 
  private:
   Outcome Wind(const wire::SetWind& c);

@@ -58,6 +58,9 @@ struct ServerConfig {
   bool record_on_start{false};        ///< start recording when the server starts
   double record_state_rate_hz{30.0};  ///< States per sim second in a recording, 1..1000
                                       ///< (at most the state rate: capped to it)
+  /// --replay FILE (flag only): replay this recording from the start, the
+  /// live world held (docs/replay.md). "" = live.
+  std::string replay_file;
 };
 
 /// Loads a motion config file into c (c.motion, c.motion_file). Throws

@@ -12,6 +12,7 @@
 #include "app/config.h"
 #include "app/scenario.h"
 #include "app/server.h"
+#include "recording/format.h"
 
 namespace {
 
@@ -72,6 +73,10 @@ int main(int argc, char** argv) {
                                   "recordings folder (default recordings, created if missing)");
   auto* o_record = cli.add_flag("--record", flags.record_on_start,
                                 "start recording when the server starts (docs/recording.md)");
+  auto* o_replay = cli.add_option(
+      "--replay", flags.replay_file,
+      "replay this recording (*.coxrec) from the start through the live stream; the live world "
+      "(scenario) is held until the instructor stops the replay or takes over (docs/replay.md)");
   auto* o_recrate = cli.add_option("--record-rate", flags.record_state_rate_hz,
                                    "States per sim second recorded (30, at most the state rate)");
   bool print_config = false;
@@ -99,6 +104,7 @@ int main(int argc, char** argv) {
     if (o_recdir->count()) cfg.recordings_dir = flags.recordings_dir;
     if (o_record->count()) cfg.record_on_start = flags.record_on_start;
     if (o_recrate->count()) cfg.record_state_rate_hz = flags.record_state_rate_hz;
+    if (o_replay->count()) cfg.replay_file = flags.replay_file;
     cox::app::ValidateServerConfig(cfg, config_path.empty() ? "flags" : config_path);
   } catch (const std::exception& e) {
     std::cerr << "coxswain-server: " << e.what() << "\n";
@@ -124,6 +130,10 @@ int main(int argc, char** argv) {
     });
     signals_ioc.run();
     server.Stop();
+  } catch (const cox::recording::RecordingError& e) {
+    // --replay FILE that is not a readable recording: "FILE: reason".
+    std::cerr << "coxswain-server: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     spdlog::critical("coxswain-server: {}", e.what());
     return 1;

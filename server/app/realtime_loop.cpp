@@ -30,7 +30,8 @@ RealtimeLoop::RealtimeLoop(physics::World& world, CommandQueue& queue, net::Hub&
       options_(options),
       motion_(motion),
       recording_(recording),
-      processor_(world, control_, hub.claims()) {
+      processor_(world, control_, hub.claims()),
+      replay_(world, control_, processor_, hub, recording, options.recordings_dir) {
   processor_.SetRecording(recording);
   control_.paused = options.start_paused;
   control_.time_scale = options.time_scale;
@@ -50,6 +51,12 @@ void RealtimeLoop::ApplyScenario(const Scenario& s) {
   Outcome o = processor_.ApplyScenario("server (startup scenario)", s);
   for (const auto& e : o.events) spdlog::info("{}: {}", e.what(), e.new_value());
   if (motion_) motion_->SyncBoats(world_);
+}
+
+void RealtimeLoop::StartReplay(const std::string& path) {
+  const Outcome o = replay_.StartFile("server (--replay)", path, Clock::now());
+  if (!o.result.ok()) throw recording::RecordingError(o.result.reason());
+  for (const auto& e : o.events) spdlog::info("{}: {}", e.what(), e.new_value());
 }
 
 void RealtimeLoop::Start() {
@@ -103,18 +110,22 @@ void RealtimeLoop::Run() {
     // 1. Commands and controls, applied at this tick.
     const bool was_paused = control_.paused;
     const double was_scale = control_.time_scale;
+    const uint64_t was_epoch = replay_.epoch();
     ApplyInbound();
     const Clock::time_point after_commands = Clock::now();
-    // Pause, a new time scale or a slow command (a scenario load) re-anchor
-    // sim time to now, so nothing is fast-forwarded to "catch up".
+    // Pause, a new time scale, a replay starting or ending (the live world
+    // was held; a take-over moved its clock) or a slow command (a scenario
+    // load) re-anchor sim time to now, so nothing is fast-forwarded to "catch up".
     if (control_.paused != was_paused || control_.time_scale != was_scale ||
-        after_commands - wake > Dur(dt)) {
+        replay_.epoch() != was_epoch || after_commands - wake > Dur(dt)) {
       wall0 = after_commands;
       sim0 = world_.time_s();
     }
 
-    // 2. Physics: whole steps until sim time reaches scaled wall time.
-    if (!control_.paused) {
+    // 2. Physics: whole steps until sim time reaches scaled wall time. A
+    // replay holds the live world exactly as it was: no steps.
+    const bool live = !replay_.active();
+    if (live && !control_.paused) {
       const double target = sim0 + Seconds(after_commands - wall0) * control_.time_scale;
       int steps = 0;
       while (world_.time_s() + 0.5 * dt <= target && steps < catchup_cap_) {
@@ -156,7 +167,14 @@ void RealtimeLoop::Run() {
     // 3. State at the state rate; missed frames are skipped, not bunched.
     const Clock::time_point now = Clock::now();
     if (now >= next_state) {
-      Publish();
+      if (live) {
+        Publish();
+      } else {
+        for (const auto& e : replay_.Publish(now, &tick_)) {
+          spdlog::info("{}: {}", e.what(), e.new_value());
+          BroadcastEvent(e);
+        }
+      }
       next_state += state_period;
       if (next_state <= now) next_state = now + state_period;
     }
@@ -164,7 +182,7 @@ void RealtimeLoop::Run() {
     // 4. Next wake-up: the next step (at least 1 ms away, so fast-forward
     // batches steps instead of spinning) or the next state frame.
     Clock::time_point next_step = Clock::time_point::max();
-    if (!control_.paused) {
+    if (live && !control_.paused) {
       next_step = wall0 + Dur((world_.time_s() + dt - sim0) / control_.time_scale);
       next_step = std::max(next_step, now + std::chrono::milliseconds(1));
     }
@@ -182,8 +200,11 @@ void RealtimeLoop::Run() {
 
 void RealtimeLoop::ApplyInbound() {
   queue_.Drain(&commands_, &controls_, &overflow_);
-  // Controls: newest per boat; a boat that vanished is simply skipped.
+  // Controls: newest per boat; a boat that vanished is simply skipped. In a
+  // replay the held world keeps its controls (sessions refuse new ones; these
+  // were queued before it started).
   for (const auto& [boat, c] : controls_) {
+    if (replay_.active()) break;
     physics::Controls pc;
     pc.throttle = c.throttle();
     pc.gear = FromWire(c.gear());
@@ -198,7 +219,15 @@ void RealtimeLoop::ApplyInbound() {
   bool boats_changed = false;
   std::vector<std::pair<Outcome, uint64_t>> done;
   for (const auto& in : commands_) {
-    Outcome o = processor_.Apply(in.who, in.command, in.session);
+    Outcome o;
+    if (in.command.has_replay()) {
+      o = replay_.Apply(in.who, in.command.replay(), in.command.request_id(), Clock::now());
+    } else if (const std::string why = replay_.Refuses(in.command); !why.empty()) {
+      o = Refusal(wire::ERROR_INVALID, why);
+      o.result.set_request_id(in.command.request_id());
+    } else {
+      o = processor_.Apply(in.who, in.command, in.session);
+    }
     if (o.result.ok()) {
       for (const auto& e : o.events) {
         spdlog::info("{}: {}: {} -> {}", e.who(), e.what(), e.old_value(), e.new_value());
@@ -225,7 +254,7 @@ void RealtimeLoop::ApplyInbound() {
     done.emplace_back(std::move(o), session);
   }
   if (boats_changed && motion_) motion_->SyncBoats(world_);
-  if (boats_changed) Publish();
+  if (boats_changed && !replay_.active()) Publish();
   for (const auto& [o, session] : done) Send(o, session);
 }
 

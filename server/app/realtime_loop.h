@@ -16,6 +16,7 @@
 #include "app/commands.h"
 #include "app/motion_output.h"
 #include "app/recording_control.h"
+#include "app/replay_control.h"
 #include "net/hub.h"
 #include "physics/world.h"
 
@@ -29,6 +30,8 @@ struct LoopOptions {
   double time_scale{1.0};
   bool start_paused{false};
   bool record_on_start{false};  ///< start a recording (automatic name) with the loop
+  std::string replay_file;      ///< replay this recording from the start ("" = live)
+  std::string recordings_dir{"recordings"};  ///< where ReplayStart names are looked up
 };
 
 /// Loop health, for logs and the State's LoopStats.
@@ -53,6 +56,9 @@ class RealtimeLoop {
 
   /// Applies a scenario before the loop starts. Throws ScenarioError.
   void ApplyScenario(const Scenario& s);
+  /// Starts replaying a file before the loop starts (--replay). Throws
+  /// recording::RecordingError naming the file.
+  void StartReplay(const std::string& path);
   void Start();
   /// Stops and joins the thread (idempotent).
   void Stop();
@@ -76,6 +82,7 @@ class RealtimeLoop {
   RecordingControl* recording_{nullptr};
   LoopControl control_;
   CommandProcessor processor_;
+  ReplayControl replay_;
   int catchup_cap_{60};
 
   std::thread thread_;

@@ -27,6 +27,8 @@ void ToWire(const recording::RecordingSummary& s, bool active, wire::RecordingIn
   out->set_scenario(s.header.scenario);
   out->set_problem(active ? std::string() : s.problem);
   out->set_dropped_states(s.dropped_states);
+  out->set_parent(s.header.parent);
+  out->set_parent_sim_time_s(s.header.parent_sim_time_s);
 }
 
 }  // namespace
@@ -49,7 +51,8 @@ void RecordingControl::Shutdown() { writer_->Shutdown(); }
 
 std::string RecordingControl::Start(const std::string& who, uint64_t session, uint64_t request,
                                     const std::string& name, double sim_time_s, double time_scale,
-                                    const std::string& scenario) {
+                                    const std::string& scenario, const std::string& parent,
+                                    double parent_sim_time_s) {
   if (phase_ != Phase::kIdle) {
     return fmt::format("already recording '{}'; stop it first (record stop)", file_);
   }
@@ -67,12 +70,28 @@ std::string RecordingControl::Start(const std::string& who, uint64_t session, ui
   h.time_scale = time_scale;
   h.scenario = scenario;
   h.record_state_rate_hz = options_.record_state_rate_hz;
-  file_ = recording::WithExtension(name.empty() ? recording::AutoRecordingName(now_ms, scenario)
-                                                : name);
+  h.parent = parent;
+  h.parent_sim_time_s = parent_sim_time_s;
+  std::string base = name;
+  if (base.empty() && !parent.empty()) {
+    std::string stem = std::filesystem::path(parent).stem().string();
+    if (stem.size() > 70) stem.resize(70);
+    base = fmt::format("{}-takeover-{:.1f}s", stem, parent_sim_time_s);
+  }
+  file_ = recording::WithExtension(base.empty() ? recording::AutoRecordingName(now_ms, scenario)
+                                                : base);
   writer_->Open(options_.dir, file_, h, /*unique=*/name.empty(), ++tag_);
+  queued_.reset();
   pending_ = {who, session, request};
   phase_ = Phase::kStarting;
   return "";
+}
+
+void RecordingControl::StartAfterStop(const std::string& who, double sim_time_s,
+                                      double time_scale, const std::string& scenario,
+                                      const std::string& parent, double parent_sim_time_s) {
+  queued_ = std::make_unique<QueuedStart>(
+      QueuedStart{who, scenario, parent, sim_time_s, time_scale, parent_sim_time_s});
 }
 
 std::string RecordingControl::CanStop() const {
@@ -149,6 +168,21 @@ std::vector<RecordingNews> RecordingControl::TakeNews() {
         break;
     }
     out.push_back(std::move(n));
+  }
+  // A take-over's new file, once the old one is closed (or failed).
+  if (queued_ && phase_ == Phase::kIdle) {
+    const QueuedStart q = *queued_;
+    queued_.reset();
+    const std::string why = Start(q.who, 0, 0, "", q.sim_time_s, q.time_scale, q.scenario,
+                                  q.parent, q.parent_sim_time_s);
+    if (!why.empty()) {
+      RecordingNews n;
+      n.kind = RecordingNews::Kind::kFailed;
+      n.who = q.who;
+      n.reason = why;
+      n.code = wire::ERROR_INTERNAL;
+      out.push_back(std::move(n));
+    }
   }
   return out;
 }

@@ -48,9 +48,19 @@ class RecordingControl : public net::RecordingLister {
   // ---- Loop thread.
   /// Begins a start: "" if the file is being created (the answer comes as
   /// news), else why it is refused. `name` "" = date + scenario.
+  /// `parent` (a take-over, docs/replay.md) goes into the header with its
+  /// sim time; with `name` "" the file is then "<parent>-takeover-<t>s".
   std::string Start(const std::string& who, uint64_t session, uint64_t request,
                     const std::string& name, double sim_time_s, double time_scale,
-                    const std::string& scenario);
+                    const std::string& scenario, const std::string& parent = "",
+                    double parent_sim_time_s = 0);
+  /// A take-over's Start to run once the recording being stopped is closed
+  /// (the writer's close news), answered to nobody.
+  void StartAfterStop(const std::string& who, double sim_time_s, double time_scale,
+                      const std::string& scenario, const std::string& parent,
+                      double parent_sim_time_s);
+  /// The recordings folder.
+  const std::string& dir() const { return options_.dir; }
   /// "" if a recording can be stopped now, else why not (not recording).
   std::string CanStop() const;
   /// Records `last_event` as the file's last Event, then closes the file (the
@@ -89,6 +99,11 @@ class RecordingControl : public net::RecordingLister {
   std::string active_;
   std::string file_;  ///< name being created / written / closed
   recording::StateDecimator decimator_;
+  struct QueuedStart {
+    std::string who, scenario, parent;
+    double sim_time_s{0}, time_scale{1}, parent_sim_time_s{0};
+  };
+  std::unique_ptr<QueuedStart> queued_;
   uint64_t tag_{0};
 
   // From the writer thread.

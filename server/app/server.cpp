@@ -42,9 +42,11 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
   recording_ = std::make_unique<RecordingControl>(ro);
   hub_->SetRecordingLister(recording_.get());
   lo.record_on_start = config_.record_on_start;
+  lo.recordings_dir = config_.recordings_dir;
   loop_ =
       std::make_unique<RealtimeLoop>(*world_, queue_, *hub_, lo, motion_.get(), recording_.get());
   if (!config_.scenario.empty()) loop_->ApplyScenario(LoadScenarioFile(config_.scenario));
+  if (!config_.replay_file.empty()) loop_->StartReplay(config_.replay_file);
   listener_ = std::make_shared<net::Listener>(ioc_, *hub_, config_.listen_address, config_.port);
   if (config_.web_port != kWebDisabled) {
     web::WebOptions wo;

@@ -1,5 +1,7 @@
 #include "app/state_builder.h"
 
+#include "app/take_over.h"
+
 #include "wire/course_convert.h"
 #include "wire/sea_convert.h"
 
@@ -94,6 +96,7 @@ void BuildState(const physics::World& world, const LoopControl& control,
     Set(w->mutable_specific_force_helm_mps2(), b.specific_force_helm_mps2);
     w->set_speed_kn(b.speed_kn);
     w->set_engine_rpm(b.engine_rpm);
+    w->set_engine_omega_revps(b.engine_omega_revps);
     w->set_thrust_n(b.thrust_n);
     w->set_throttle(b.controls.throttle);
     w->set_gear(ToWire(b.controls.gear));
@@ -119,6 +122,10 @@ void BuildState(const physics::World& world, const LoopControl& control,
     w->mutable_pose()->set_y_m(t.pose.y_m);
     w->mutable_pose()->set_heading_deg(t.pose.heading_deg);
     w->set_speed_mps(t.speed_mps);
+  }
+  // Routes and leg progress, for a take-over from a replay of this State.
+  for (const physics::TrafficRestart& t : world.TrafficRestarts()) {
+    ToWire(t, out->add_traffic_restart());
   }
 }
 

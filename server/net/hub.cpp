@@ -205,6 +205,16 @@ void Hub::PublishSnapshot(SnapshotPtr snapshot) {
   });
 }
 
+void Hub::SetReplaying(const std::string& name) {
+  std::lock_guard lock(latest_mu_);
+  replaying_ = name;
+}
+
+std::string Hub::Replaying() const {
+  std::lock_guard lock(latest_mu_);
+  return replaying_;
+}
+
 SnapshotPtr Hub::Latest() const {
   std::lock_guard lock(latest_mu_);
   return latest_;

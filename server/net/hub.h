@@ -99,6 +99,11 @@ class Hub {
   /// The live channels, and what `session` is subscribed to.
   wire::ChannelList Channels(uint64_t session) const;
 
+  /// Loop thread: the recording being replayed ("" = live). While it is set,
+  /// trainee Controls are answered with an Error (docs/replay.md).
+  void SetReplaying(const std::string& name);
+  std::string Replaying() const;
+
   /// Set before sessions start; null = no recordings (an empty list).
   void SetRecordingLister(RecordingLister* lister) { recordings_ = lister; }
   /// The answer to a ListRecordings from a session of `role`: a
@@ -120,6 +125,7 @@ class Hub {
 
   mutable std::mutex latest_mu_;
   SnapshotPtr latest_;
+  std::string replaying_;  ///< under latest_mu_
 
   /// A channel that has sent at least one frame, until its session leaves.
   struct LiveChannel {

@@ -154,6 +154,20 @@ void Session::HandleControls(const wire::Controls& c) {
                          "throttle and helm must be finite (throttle 0..1, helm -60..60 deg)"));
     return;
   }
+  // A replay shows a recording: nobody steers until the instructor stops it
+  // or takes over. Said at once, then at most once a second (helms send
+  // controls at their own rate).
+  if (const std::string replay = hub_.Replaying(); !replay.empty()) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_replay_error_ >= std::chrono::seconds(1)) {
+      last_replay_error_ = now;
+      Send(wire::MakeError(wire::ERROR_UNEXPECTED,
+                           "the server is replaying '" + replay +
+                               "': controls are ignored until the instructor stops the replay "
+                               "or takes over"));
+    }
+    return;
+  }
   hub_.sink().PushControls(boat_, c);
 }
 

@@ -16,6 +16,7 @@
 #include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <boost/system/error_code.hpp>
+#include <chrono>
 #include <deque>
 #include <map>
 #include <memory>
@@ -119,6 +120,7 @@ class Session : public std::enable_shared_from_this<Session> {
   // sent round-robin after the State.
   std::map<std::string, std::shared_ptr<const std::string>> pending_video_;
   std::string last_video_;
+  std::chrono::steady_clock::time_point last_replay_error_{};  ///< Controls refused in replay
 
   // Who this is once admitted.
   wire::Role role_{wire::ROLE_UNSPECIFIED};

@@ -118,6 +118,30 @@ void BoatBody::Reset(const Pose2& pose, double t, const sea::Sea& sea) {
   env_.sea = nullptr;
 }
 
+void BoatBody::Restore(const BoatRestart& r, double t) {
+  const Eigen::Quaterniond q = r.orientation.normalized();
+  const Eigen::Matrix3d R = q.toRotationMatrix();
+  // The Simbody body origin is the CoM; the State gives the hull origin.
+  const Eigen::Vector3d com = r.position_m + R * model_.com_hull_m;
+  sampler_.Invalidate();
+  patch_ = &calm_patch_;
+  SimTK::State st = system_->getDefaultState();
+  st.setTime(t);
+  sb_->body.setQToFitTransform(
+      st, SimTK::Transform(SimTK::Rotation(SimTK::Quaternion(q.w(), q.x(), q.y(), q.z())),
+                           ToVec3(com)));
+  sb_->body.setUToFitVelocity(
+      st, SimTK::SpatialVec(ToVec3(R * r.angular_velocity_radps), ToVec3(r.velocity_mps)));
+  sb_->integ->initialize(st);
+  engine_ = IdleEngine(model_.config.engine);
+  engine_.omega_revps = r.engine_omega_revps;
+  SetControls(r.controls);
+  accel_.setZero();
+  ang_accel_b_.setZero();
+  last_forces_ = {};
+  env_.sea = nullptr;
+}
+
 void BoatBody::SetControls(const Controls& c) {
   controls_.throttle = std::isfinite(c.throttle) ? std::clamp(c.throttle, 0.0, 1.0) : 0.0;
   controls_.helm_deg =
@@ -222,6 +246,7 @@ BoatState BoatBody::State() const {
   b.specific_force_helm_mps2 = a_b + ang_accel_b_.cross(r) + w_b.cross(w_b.cross(r)) - g_b;
   b.speed_kn = MpsToKnots(std::hypot(k.velocity_mps.x(), k.velocity_mps.y()));
   b.engine_rpm = engine_.rpm();
+  b.engine_omega_revps = engine_.omega_revps;
   b.thrust_n = engine_.thrust_n;
   b.controls = controls_;
   // Draft: deepest cube bottom below the local surface, from the last force evaluation.

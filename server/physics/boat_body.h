@@ -49,6 +49,10 @@ class BoatBody {
   /// Floats level at `pose` at rest, engine idling, at time t.
   void Reset(const Pose2& pose, double t, const sea::Sea& sea);
 
+  /// Puts the boat at a recorded state (pose, velocities, engine speed,
+  /// controls) at time t: a replay take-over.
+  void Restore(const BoatRestart& r, double t);
+
   void SetControls(const Controls& c);
   const Controls& controls() const { return controls_; }
   BoatState State() const;

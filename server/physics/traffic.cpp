@@ -1,5 +1,6 @@
 #include "physics/traffic.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -37,6 +38,28 @@ bool TrafficSet::Replace(TrafficId id, const TrafficDef& def) {
   Validate(def);
   it->second = Vessel{def};
   return true;
+}
+
+std::vector<TrafficRestart> TrafficSet::Restarts() const {
+  std::vector<TrafficRestart> out;
+  out.reserve(vessels_.size());
+  for (const auto& [id, v] : vessels_) out.push_back({id, v.def, v.leg, v.along_m, v.stopped});
+  return out;
+}
+
+void TrafficSet::Restore(const std::vector<TrafficRestart>& traffic) {
+  for (const auto& t : traffic) {
+    Validate(t.def);
+    const int n = static_cast<int>(t.def.waypoints.size());
+    if (t.id == 0 || t.leg < 0 || t.leg >= n || !std::isfinite(t.along_m) || t.along_m < 0) {
+      throw std::invalid_argument("traffic " + std::to_string(t.id) + ": bad id or leg progress");
+    }
+  }
+  vessels_.clear();
+  for (const auto& t : traffic) {
+    vessels_[t.id] = Vessel{t.def, t.leg, t.along_m, t.stopped};
+    next_ = std::max(next_, t.id + 1);
+  }
 }
 
 void TrafficSet::Advance(double dt) {

@@ -23,6 +23,11 @@ class TrafficSet {
   /// beyond the vector's growth.
   void AppendOccluders(std::vector<Occluder>* out) const;
   bool empty() const { return vessels_.empty(); }
+  /// Every vessel's route and progress (replay take-over).
+  std::vector<TrafficRestart> Restarts() const;
+  /// Replaces all vessels by these, ids and progress kept. Throws
+  /// std::invalid_argument for a bad def before changing anything.
+  void Restore(const std::vector<TrafficRestart>& traffic);
 
  private:
   struct Vessel {

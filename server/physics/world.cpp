@@ -1,5 +1,6 @@
 #include "physics/world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -145,6 +146,24 @@ void World::Step() {
   traffic_->Advance(dt_);
   ++steps_;
   time_s_ = static_cast<double>(steps_) * dt_;
+}
+
+void World::SetTime(double t_s) {
+  steps_ = static_cast<uint64_t>(std::llround(std::max(0.0, t_s) / dt_));
+  time_s_ = static_cast<double>(steps_) * dt_;
+}
+
+bool World::RestoreBoat(BoatId id, const BoatRestart& r) {
+  auto it = boats_.find(id);
+  if (it == boats_.end()) return false;
+  it->second->Restore(r, time_s_);
+  return true;
+}
+
+std::vector<TrafficRestart> World::TrafficRestarts() const { return traffic_->Restarts(); }
+
+void World::RestoreTraffic(const std::vector<TrafficRestart>& traffic) {
+  traffic_->Restore(traffic);
 }
 
 void World::StepFor(double seconds) {

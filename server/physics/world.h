@@ -45,6 +45,19 @@ class World {
   /// Replaces a vessel's legs (and puts it at the first waypoint).
   bool MoveTraffic(TrafficId id, const TrafficDef& def);
 
+  // ---- Restart (replay take-over): the accessors a recorded State needs.
+  /// Sets the sim time to the physics step nearest `t_s` (>= 0); the gusts
+  /// and the sea follow the time. Boats keep their state; restore them after.
+  void SetTime(double t_s);
+  /// Puts the boat at a recorded pose, velocity, engine speed and controls,
+  /// at the current sim time. Returns false if no such boat.
+  bool RestoreBoat(BoatId id, const BoatRestart& r);
+  /// Every traffic vessel's route and progress.
+  std::vector<TrafficRestart> TrafficRestarts() const;
+  /// Replaces all traffic by exactly these vessels (same ids, same progress).
+  /// Throws std::invalid_argument for a bad def (nothing changed then).
+  void RestoreTraffic(const std::vector<TrafficRestart>& traffic);
+
   /// Advances one fixed step of 1/rate_hz.
   void Step();
   /// Steps until at least `seconds` more sim time has passed.

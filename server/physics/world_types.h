@@ -89,6 +89,7 @@ struct BoatState {
   Eigen::Vector3d specific_force_helm_mps2{0, 0, 0};
   double speed_kn{0};          ///< horizontal speed over ground
   double engine_rpm{0};
+  double engine_omega_revps{0};  ///< engine speed (rev/s): engine_rpm without the rounding
   double thrust_n{0};
   Controls controls{};
   double draft_m{0};           ///< keel depth below the local mean surface at the CoM
@@ -96,6 +97,25 @@ struct BoatState {
   Eigen::Vector3d water_force_n{0, 0, 0};  ///< world, total water drag last step
   int shadowed_faces{0};       ///< exposed faces whose wind was zeroed last step
   int resets{0};               ///< how many times this boat was reset for bad numbers
+};
+
+/// A boat as a recorded State gives it back (World::RestoreBoat, replay take-over).
+struct BoatRestart {
+  Eigen::Vector3d position_m{0, 0, 0};            ///< world, hull-frame origin
+  Eigen::Quaterniond orientation{1, 0, 0, 0};     ///< hull frame -> world
+  Eigen::Vector3d velocity_mps{0, 0, 0};          ///< world, at the centre of mass
+  Eigen::Vector3d angular_velocity_radps{0, 0, 0};///< body frame
+  double engine_omega_revps{0};                   ///< engine speed
+  Controls controls{};                            ///< throttle, gear (clutch), helm
+};
+
+/// A traffic vessel's route and where it is on it (World::TrafficRestarts / RestoreTraffic).
+struct TrafficRestart {
+  TrafficId id{0};
+  TrafficDef def{};
+  int leg{0};            ///< heading from waypoint leg to leg + 1
+  double along_m{0};     ///< distance travelled along the current leg
+  bool stopped{false};   ///< reached the end of a non-looping route
 };
 
 struct WorldEvent {

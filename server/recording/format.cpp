@@ -40,7 +40,7 @@ double GetF64(const unsigned char* p) {
 }
 
 std::string EncodeHeader(const RecordingHeader& h) {
-  const std::string json = nlohmann::json{
+  nlohmann::json j{
       {"format", "coxswain recording"},
       {"name", h.name},
       {"server", h.server},
@@ -50,7 +50,12 @@ std::string EncodeHeader(const RecordingHeader& h) {
       {"state_rate_hz", h.state_rate_hz},
       {"record_state_rate_hz", h.record_state_rate_hz},
       {"time_scale", h.time_scale},
-      {"scenario", h.scenario}}.dump();
+      {"scenario", h.scenario}};
+  if (!h.parent.empty()) {
+    j["parent"] = h.parent;
+    j["parent_sim_time_s"] = h.parent_sim_time_s;
+  }
+  const std::string json = j.dump();
   std::string out(kMagic, sizeof kMagic);
   out.push_back(static_cast<char>(h.version >> 8));
   out.push_back(static_cast<char>(h.version & 0xff));

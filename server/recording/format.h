@@ -61,6 +61,10 @@ struct RecordingHeader {
   double record_state_rate_hz{0};  ///< States per sim second in the file
   double time_scale{1};            ///< at start
   std::string scenario;            ///< name of the scenario loaded last ("" = none)
+  /// A take-over run (docs/replay.md): the recording it continues from and
+  /// the sim time in it ("" = an ordinary recording; the keys are then absent).
+  std::string parent;
+  double parent_sim_time_s{0};
 };
 
 /// The header's bytes (fixed part, JSON, crc).

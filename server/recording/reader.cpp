@@ -55,6 +55,8 @@ RecordingReader::RecordingReader(const std::string& path) : path_(path) {
     header_.record_state_rate_hz = j.value("record_state_rate_hz", 0.0);
     header_.time_scale = j.value("time_scale", 1.0);
     header_.scenario = j.value("scenario", "");
+    header_.parent = j.value("parent", "");
+    header_.parent_sim_time_s = j.value("parent_sim_time_s", 0.0);
   } catch (const nlohmann::json::exception& e) {
     throw RecordingError(not_ours + " (damaged header: " + e.what() + ")");
   }
