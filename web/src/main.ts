@@ -16,6 +16,7 @@ import { clock, fmt } from "./ui/format.ts";
 import { MapView } from "./ui/map.ts";
 import { PlatformPanel } from "./ui/platform.ts";
 import { RecordingsPanel } from "./ui/recordings.ts";
+import { ReplayBar } from "./ui/replay.ts";
 import { SessionPanel } from "./ui/session.ts";
 import { VideoPanel } from "./ui/video.ts";
 
@@ -30,6 +31,13 @@ const roleBadge = el("span", { class: "role", "data-testid": "role" }, "");
 const simClock = el("span", { class: "simclock", "data-testid": "sim-clock" }, "");
 const health = el("span", { class: "health", "data-testid": "loop-health" }, "");
 const recordings = new RecordingsPanel(getConn, fb);
+const replay = new ReplayBar(getConn, fb);
+recordings.rowActions.push((r, enabled) => {
+  const b = el("button", { "data-testid": "recording-replay", title: "Replay through the live stream (the live world is held)",
+                           disabled: !enabled || r.active || !r.states }, "▶ Replay") as HTMLButtonElement;
+  b.onclick = () => replay.start(r.name);
+  return b;
+});
 const logout = el("button", { "data-testid": "logout", title: "Leave and log in again" }, "Log out") as HTMLButtonElement;
 const header = el("header", {}, el("h1", {}, "coxswain"), el("span", { class: "sub" }, "instructor console"),
   roleBadge, status, simClock, health, recordings.indicator, logout);
@@ -57,7 +65,7 @@ const app = el("div", { class: "app", hidden: true, "data-testid": "console" },
   header,
   el("main", {},
     el("div", { class: "col left" }, observerNote, env.root, session.root),
-    el("div", { class: "col centre" }, map.root, boats.root),
+    el("div", { class: "col centre" }, replay.root, map.root, boats.root),
     el("div", { class: "col right" }, platform.root, video.root, recordings.root, events.root)));
 document.body.append(app);
 
@@ -86,6 +94,7 @@ function setEnabled(on: boolean): void {
   session.setEnabled(on);
   boats.setEnabled(on);
   recordings.setEnabled(on);
+  replay.setEnabled(on);
   observerNote.hidden = on;
 }
 
@@ -163,6 +172,7 @@ store.subscribe(() => {
   platform.update(store.boat(map.selected));
   session.update(s, conn?.role === Role.INSTRUCTOR);
   recordings.update(s);
+  replay.update(s);
   stats.panels.add(performance.now() - t0);
 });
 

@@ -2,7 +2,7 @@
 // on the server, a REC indicator while it runs, and the recordings in the
 // server's folder (ListRecordings, refreshed every 5 s and after a change):
 // name, start, sim duration, size, boats, and whether it ended cleanly.
-import type { RecordingList, State } from "../gen/coxswain_pb.ts";
+import type { RecordingInfo, RecordingList, State } from "../gen/coxswain_pb.ts";
 import type { Connection } from "../net/connection.ts";
 import { button, el, panel } from "./dom.ts";
 import type { Feedback } from "./feedback.ts";
@@ -18,6 +18,8 @@ export class RecordingsPanel {
   private table: HTMLTableSectionElement;
   private active = "";
   private canChange = false;
+  /// Buttons for a row (Replay, ...), added by their own modules.
+  readonly rowActions: ((r: RecordingInfo, enabled: boolean) => HTMLElement)[] = [];
 
   constructor(private readonly conn: () => Connection | null, private readonly fb: Feedback) {
     const [p, body] = panel("Recordings", "recordings");
@@ -43,7 +45,7 @@ export class RecordingsPanel {
       el("div", { class: "actions" }, this.name),
       el("div", { class: "actions" }, this.startBtn, this.stopBtn, this.status),
       el("table", { class: "recordings", "data-testid": "recordings-table" },
-        el("thead", {}, el("tr", {}, ...["Name", "Sim time", "Size", "Boats", ""].map((h) => el("th", {}, h)))), this.table),
+        el("thead", {}, el("tr", {}, ...["Name", "Sim time", "Size", "Boats", "", ""].map((h) => el("th", {}, h)))), this.table),
       el("p", { class: "hint" }, "Debrief videos of a recording come with the debrief tool (docs/recording.md)."));
     window.setInterval(() => this.refresh(), 5000);
   }
@@ -64,8 +66,10 @@ export class RecordingsPanel {
   }
 
   update(s: State): void {
-    if (s.recording !== this.active) {
-      this.active = s.recording;
+    // A replayed State carries the recording it was recorded into: not ours.
+    const recording = s.replay ? "" : s.recording;
+    if (recording !== this.active) {
+      this.active = recording;
       this.refresh();
     }
     this.indicator.hidden = !this.active;
@@ -82,8 +86,9 @@ export class RecordingsPanel {
         el("td", {}, `${clock(r.simStartS)} +${clock(r.durationS)}`),
         el("td", {}, bytes(Number(r.sizeBytes))),
         el("td", {}, r.boats.join(", ")),
-        el("td", { class: "rec-state" }, state));
+        el("td", { class: "rec-state" }, state),
+        el("td", { class: "row-actions" }, ...this.rowActions.map((f) => f(r, this.canChange))));
     }));
-    if (!l.recordings.length) this.table.append(el("tr", {}, el("td", { colspan: 5, class: "hint" }, "No recordings yet.")));
+    if (!l.recordings.length) this.table.append(el("tr", {}, el("td", { colspan: 6, class: "hint" }, "No recordings yet.")));
   }
 }
