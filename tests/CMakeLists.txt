@@ -87,6 +87,9 @@ if(TARGET test_channel)
   add_dependencies(test_channel coxswain-channel)
   # The video relay test subscribes to the channel's frames through the server.
   target_link_libraries(test_channel PRIVATE coxswain_client_common)
+  # The replay test writes a recording file and runs coxswain-server --replay.
+  target_link_libraries(test_channel PRIVATE coxswain_recording)
+  add_dependencies(test_channel coxswain-server)
 endif()
 if(TARGET bench_channel)
   target_link_libraries(bench_channel PRIVATE coxswain_channel coxswain_boat)

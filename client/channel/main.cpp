@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -221,6 +222,11 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
                  conn->welcome().state_rate_hz(), name);
     sender.Attach(conn.get());
     uint64_t last = 0;
+    // A replay's recorded States (30 Hz) are sparser than a live stream: the
+    // frames in between are interpolated, spread over the gap, so video stays smooth.
+    Scene prev;
+    bool have_prev = false;
+    const double rate_hz = conn->welcome().state_rate_hz() > 0 ? conn->welcome().state_rate_hz() : 60.0;
     while (!g_stop && !conn->closed()) {
       auto st = conn->WaitState(last, 0.5);
       if (st) {
@@ -228,6 +234,23 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
         tick = st->tick();
         const uint64_t arrived = SteadyNowNs();
         const Scene scene = SceneFromState(*st, &seas, course.Update(*st));
+        const double gap_s = scene.sim_time_s - prev.sim_time_s;
+        if (st->has_replay() && st->replay().playing() && have_prev && gap_s > 0 && gap_s < 1.0) {
+          const double wall_gap_s = gap_s / std::max(0.25, st->replay().speed());
+          const int mid = std::clamp(static_cast<int>(std::lround(wall_gap_s * rate_hz)) - 1, 0, 3);
+          const auto t0 = std::chrono::steady_clock::now();
+          for (int k = 1; k <= mid && !g_stop; ++k) {
+            const double u = static_cast<double>(k) / (mid + 1);
+            std::this_thread::sleep_until(t0 + std::chrono::duration<double>((k - 1) * wall_gap_s / (mid + 1)));
+            const Scene between = InterpolateScene(prev, scene, u);
+            renderer.Render(between, cam, &img);
+            ++rendered;
+            enc.Submit({img.clone(), between.sim_time_s, st->tick(), arrived});
+          }
+          if (mid > 0) std::this_thread::sleep_until(t0 + std::chrono::duration<double>(mid * wall_gap_s / (mid + 1)));
+        }
+        prev = scene;
+        have_prev = st->has_replay();
         renderer.Render(scene, cam, &img);
         ++rendered;
         enc.Submit({img.clone(), scene.sim_time_s, st->tick(), arrived});

@@ -1,5 +1,7 @@
 #include "channel/scene_wire.h"
 
+#include <cmath>
+
 #include "wire/course_convert.h"
 #include "wire/sea_convert.h"
 
@@ -61,6 +63,27 @@ Scene SceneFromState(const wire::State& state, SeaCache* seas, const std::vector
     s.traffic.push_back(tb);
   }
   s.buoys = buoys;
+  return s;
+}
+
+Scene InterpolateScene(const Scene& a, const Scene& b, double u) {
+  Scene s = b;
+  s.sim_time_s = a.sim_time_s + u * (b.sim_time_s - a.sim_time_s);
+  for (BoatPose& p : s.boats) {
+    const BoatPose* from = a.FindBoat(p.id);
+    if (!from) continue;
+    p.position_m = from->position_m + u * (p.position_m - from->position_m);
+    p.orientation = from->orientation.slerp(u, p.orientation).normalized();
+  }
+  for (TrafficBox& t : s.traffic) {
+    for (const TrafficBox& f : a.traffic) {
+      if (f.id != t.id) continue;
+      t.x_m = f.x_m + u * (t.x_m - f.x_m);
+      t.y_m = f.y_m + u * (t.y_m - f.y_m);
+      const double d = std::remainder(t.heading_deg - f.heading_deg, 360.0);
+      t.heading_deg = std::fmod(f.heading_deg + u * d + 360.0, 360.0);
+    }
+  }
   return s;
 }
 

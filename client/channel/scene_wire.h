@@ -31,6 +31,13 @@ class SeaCache {
 /// (the State carries the course only once a second: see CourseCache).
 Scene SceneFromState(const wire::State& state, SeaCache* seas, const std::vector<Buoy>& buoys);
 
+/// The scene a fraction `u` (0..1) of the way from `a` to `b`: sim time,
+/// boat positions (linear) and orientations (slerp), traffic poses (linear,
+/// the heading the short way round). Boats or vessels only in one of them
+/// are taken from `b`. The sea and buoys are `b`'s. For a replay, whose
+/// recorded States are sparser than the frames a channel draws.
+Scene InterpolateScene(const Scene& a, const Scene& b, double u);
+
 /// The newest course the server sent (State.course comes once a second and
 /// after every change). Falls back to `fallback` (e.g. --corridor) while the
 /// server has sent no course or an empty one.

@@ -74,5 +74,28 @@ TEST(SceneWire, AnUnsetOrientationFallsBackToHeadingRollPitch) {
   EXPECT_NEAR(bow.x(), 1.0, 1e-12);
 }
 
+TEST(SceneWire, InterpolatesPosesBetweenTwoReplayedStates) {
+  Scene a, b;
+  a.sim_time_s = 10.0;
+  b.sim_time_s = 10.1;
+  a.boats = {LevelBoat(1, 0, 0, 350), LevelBoat(2, 5, 5, 0)};
+  b.boats = {LevelBoat(1, 2, 4, 10), LevelBoat(3, 9, 9, 0)};
+  a.traffic = {{7, 100, 0, 355, 60, 12, 15}};
+  b.traffic = {{7, 101, 2, 5, 60, 12, 15}};
+  const Scene m = InterpolateScene(a, b, 0.5);
+  EXPECT_DOUBLE_EQ(m.sim_time_s, 10.05);
+  ASSERT_EQ(m.boats.size(), 2u);  // b's boats
+  EXPECT_TRUE(m.FindBoat(1)->position_m.isApprox(Eigen::Vector3d(1, 2, -0.3), 1e-12));
+  // 350 -> 10 deg turns the short way, through north.
+  EXPECT_LT(m.FindBoat(1)->orientation.angularDistance(HullOrientation(0, 0, 0)), 1e-9);
+  EXPECT_EQ(m.FindBoat(3)->position_m, b.FindBoat(3)->position_m);  // only in b
+  EXPECT_DOUBLE_EQ(m.traffic[0].x_m, 100.5);
+  EXPECT_DOUBLE_EQ(m.traffic[0].y_m, 1.0);
+  EXPECT_NEAR(m.traffic[0].heading_deg, 0.0, 1e-9);
+  // The ends are the States themselves.
+  EXPECT_TRUE(InterpolateScene(a, b, 0.0).FindBoat(1)->position_m.isApprox(a.FindBoat(1)->position_m));
+  EXPECT_LT(InterpolateScene(a, b, 1.0).FindBoat(1)->orientation.angularDistance(b.FindBoat(1)->orientation), 1e-9);
+}
+
 }  // namespace
 }  // namespace cox::channel
