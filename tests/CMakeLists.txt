@@ -94,6 +94,10 @@ endif()
 if(TARGET bench_channel)
   target_link_libraries(bench_channel PRIVATE coxswain_channel coxswain_boat)
 endif()
+# Seek in a one-hour recording (the server's replay: index and player).
+if(TARGET bench_replay)
+  target_link_libraries(bench_replay PRIVATE coxswain_server)
+endif()
 
 # --- recording (issue 6) ---
 coxswain_tests(recording coxswain_recording coxswain_server coxswain_client_common)

@@ -221,7 +221,8 @@ void RealtimeLoop::ApplyInbound() {
   for (const auto& in : commands_) {
     Outcome o;
     if (in.command.has_replay()) {
-      o = replay_.Apply(in.who, in.command.replay(), in.command.request_id(), Clock::now());
+      o = replay_.Apply(in.who, in.command.replay(), in.session, in.command.request_id(),
+                        Clock::now());
     } else if (const std::string why = replay_.Refuses(in.command); !why.empty()) {
       o = Refusal(wire::ERROR_INVALID, why);
       o.result.set_request_id(in.command.request_id());
@@ -242,6 +243,8 @@ void RealtimeLoop::ApplyInbound() {
     boats_changed = boats_changed || o.boats_changed;
     done.emplace_back(std::move(o), in.session);
   }
+  // A replay start whose file is indexed.
+  for (auto& news : replay_.News(Clock::now())) done.push_back(std::move(news));
   // Recording starts, stops and failures the writer thread finished.
   for (auto& [o, session] : processor_.RecordingNews()) {
     for (const auto& e : o.events) {

@@ -47,17 +47,9 @@ std::string ReplayControl::Refuses(const wire::Command& c) const {
                      player_->name());
 }
 
-Outcome ReplayControl::Start(const std::string& who, const std::string& path, double speed,
-                             bool paused, Clock::time_point now) {
-  const double s = speed == 0 ? 1.0 : speed;
-  if (!RangeOk(s, kMinReplaySpeed, kMaxReplaySpeed)) {
-    return Refusal(wire::ERROR_OUT_OF_RANGE,
-                   fmt::format("replay speed {:g}x is out of range: {}", s, SpeedRange()));
-  }
-  const auto t0 = Clock::now();
+Outcome ReplayControl::Activate(const std::string& who, std::unique_ptr<ReplayPlayer> player,
+                                double index_ms) {
   // A replay of another file replaces the one running (the live world stays held).
-  auto player = std::make_unique<ReplayPlayer>(path, s, paused, now, ++marks_revision_);
-  const double index_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   const bool was_active = active();
   player_ = std::move(player);
   if (!was_active) ++epoch_;
@@ -78,7 +70,32 @@ Outcome ReplayControl::Start(const std::string& who, const std::string& path, do
 
 Outcome ReplayControl::StartFile(const std::string& who, const std::string& path,
                                  Clock::time_point now) {
-  return Start(who, path, 1.0, false, now);
+  const auto t0 = Clock::now();
+  auto player = std::make_unique<ReplayPlayer>(path, 1.0, false, now, ++marks_revision_);
+  return Activate(who, std::move(player),
+                  std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+}
+
+std::vector<std::pair<Outcome, uint64_t>> ReplayControl::News(Clock::time_point now) {
+  std::vector<std::pair<Outcome, uint64_t>> out;
+  if (!pending_ ||
+      pending_->player.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+    return out;
+  }
+  const std::unique_ptr<Pending> p = std::move(pending_);
+  Outcome o;
+  try {
+    std::unique_ptr<ReplayPlayer> player = p->player.get();
+    player->SeekTo(0, now);  // its clock starts now, not when indexing began
+    o = Activate(p->who, std::move(player),
+                 std::chrono::duration<double, std::milli>(now - p->began).count());
+  } catch (const std::exception& e) {
+    // Not a recording, another version, no States: the message names the file.
+    o = Refusal(wire::ERROR_INVALID, e.what());
+  }
+  o.result.set_request_id(p->request);
+  out.emplace_back(std::move(o), p->session);
+  return out;
 }
 
 Outcome ReplayControl::Stop(const std::string& who, const std::string& what) {
@@ -137,11 +154,13 @@ Outcome ReplayControl::TakeOver(const std::string& who, const wire::TakeOver& t)
   return o;
 }
 
-Outcome ReplayControl::Apply(const std::string& who, const wire::Replay& r, uint64_t request,
-                             Clock::time_point now) {
+Outcome ReplayControl::Apply(const std::string& who, const wire::Replay& r, uint64_t session,
+                             uint64_t request, Clock::time_point now) {
   Outcome o;
   try {
-    if (r.action_case() == wire::Replay::kStart) {
+    if (pending_) {
+      o = Refusal(wire::ERROR_INVALID, "a replay is starting (its file is being indexed); try again");
+    } else if (r.action_case() == wire::Replay::kStart) {
       const std::string& name = r.start().name();
       if (!recording::ValidRecordingName(name)) {
         o = Refusal(wire::ERROR_INVALID,
@@ -154,8 +173,24 @@ Outcome ReplayControl::Apply(const std::string& who, const wire::Replay& r, uint
         if (!std::filesystem::exists(path)) {
           o = Refusal(wire::ERROR_NOT_FOUND,
                       fmt::format("no recording '{}' in the recordings folder", file));
+        } else if (const double s = r.start().speed() == 0 ? 1.0 : r.start().speed();
+                   !RangeOk(s, kMinReplaySpeed, kMaxReplaySpeed)) {
+          o = Refusal(wire::ERROR_OUT_OF_RANGE,
+                      fmt::format("replay speed {:g}x is out of range: {}", s, SpeedRange()));
         } else {
-          o = Start(who, path, r.start().speed(), r.start().paused(), now);
+          // The one pass over the file, off the loop; the answer comes from News().
+          pending_ = std::make_unique<Pending>();
+          pending_->who = who;
+          pending_->session = session;
+          pending_->request = request;
+          pending_->began = now;
+          const bool paused = r.start().paused();
+          const uint32_t rev = ++marks_revision_;
+          pending_->player = std::async(std::launch::async, [path, s, paused, rev] {
+            return std::make_unique<ReplayPlayer>(path, s, paused, ReplayPlayer::Clock::now(), rev);
+          });
+          o.result.set_ok(true);
+          o.deferred = true;
         }
       }
     } else if (!player_) {

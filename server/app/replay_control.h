@@ -5,7 +5,9 @@
 /// frames a replay publishes through the hub in place of the live State.
 
 #include <chrono>
+#include <future>
 #include <memory>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -31,8 +33,13 @@ class ReplayControl {
   /// start, stop, take-over).
   uint64_t epoch() const { return epoch_; }
 
-  /// A Replay command. Never throws.
-  Outcome Apply(const std::string& who, const wire::Replay& r, uint64_t request, Clock::time_point now);
+  /// A Replay command from `session`. Never throws. A start opens and
+  /// indexes the file on a thread of its own (an hour is ~1 s of disk): its
+  /// result is deferred and comes from News().
+  Outcome Apply(const std::string& who, const wire::Replay& r, uint64_t session, uint64_t request,
+                Clock::time_point now);
+  /// A start whose index is ready (or failed): its result, for its session.
+  std::vector<std::pair<Outcome, uint64_t>> News(Clock::time_point now);
   /// `coxswain-server --replay FILE`: any path. Throws recording::RecordingError.
   Outcome StartFile(const std::string& who, const std::string& path, Clock::time_point now);
   /// "" if `c` may run now, else why not (the live world is held in replay).
@@ -45,8 +52,8 @@ class ReplayControl {
   std::vector<wire::Event> Publish(Clock::time_point now, uint64_t* tick);
 
  private:
-  Outcome Start(const std::string& who, const std::string& path, double speed, bool paused,
-                Clock::time_point now);
+  /// Makes `player` the replay (the live world held from now).
+  Outcome Activate(const std::string& who, std::unique_ptr<ReplayPlayer> player, double index_ms);
   Outcome Stop(const std::string& who, const std::string& why_event);
   Outcome TakeOver(const std::string& who, const wire::TakeOver& t);
   std::string Describe() const;
@@ -63,6 +70,14 @@ class ReplayControl {
   uint32_t marks_revision_{0};
   Clock::time_point last_sent_{}, marks_sent_{};
   bool marks_due_{true};
+  /// A start being indexed on its own thread.
+  struct Pending {
+    std::future<std::unique_ptr<ReplayPlayer>> player;
+    std::string who;
+    uint64_t session{0}, request{0};
+    Clock::time_point began{};
+  };
+  std::unique_ptr<Pending> pending_;
 };
 
 }  // namespace cox::app

@@ -437,6 +437,34 @@ TEST_F(Replay, ServerFlagReplaysAFileAndRefusesAForeignOneWithExitTwo) {
   EXPECT_EQ(s->replay().name(), "flag.coxrec");
 }
 
+TEST_F(Replay, TheInstructorProgramRunsEveryReplayCommand) {
+  Start(10.0);
+  RecordExercise("cli", 10.0);
+  const uint16_t port = server_->port();
+  auto ok = [&](const std::string& args) {
+    const auto r = Shell(InstructorCommand(port, args));
+    EXPECT_EQ(r.status, 0) << args << ": " << r.out;
+    return r.out;
+  };
+  EXPECT_NE(ok("replay start cli --paused").find("ok recording cli.coxrec"), std::string::npos);
+  ok("replay seek 5");
+  ok("replay step 3");
+  ok("replay back");
+  ok("replay speed 2");
+  const std::string state = ok("state");
+  EXPECT_NE(state.find("REPLAY cli.coxrec at"), std::string::npos) << state;
+  EXPECT_NE(state.find("paused"), std::string::npos) << state;
+  EXPECT_NE(ok("replay seek --event 1").find("ok"), std::string::npos);
+  ok("replay play");
+  // Refusals exit 1; a bad word is a usage error (exit 2).
+  EXPECT_EQ(Shell(InstructorCommand(port, "replay speed 99")).status, 1);
+  EXPECT_EQ(Shell(InstructorCommand(port, "wind --speed 10")).status, 1);
+  EXPECT_EQ(Shell(InstructorCommand(port, "replay step x")).status, 2);
+  ok("replay stop");
+  EXPECT_TRUE(instructor_->WaitFor([](const wire::State& s) { return !s.has_replay(); }, 10));
+  EXPECT_EQ(Shell(InstructorCommand(port, "replay stop")).status, 1);
+}
+
 TEST_F(Replay, TakeOverResumesLiveTrainingOnTheRecordedTracks) {
   Start(4.0);
   // The wind changes halfway (15 s): take over after it, so the 10 s that
