@@ -465,6 +465,38 @@ TEST_F(Replay, TheInstructorProgramRunsEveryReplayCommand) {
   EXPECT_EQ(Shell(InstructorCommand(port, "replay stop")).status, 1);
 }
 
+TEST_F(Replay, TakeOverClosesARunningRecordingAndStartsItsChild) {
+  Start(10.0);
+  RecordExercise("first", 6.0);
+  wire::Command start;
+  start.mutable_start_recording()->set_name("session");
+  ASSERT_TRUE(Run(start).ok());
+  ASSERT_TRUE(StartReplay("first", 1.0, true).ok());
+  ASSERT_TRUE(WaitReplay([](const wire::ReplayInfo& i) { return !i.playing(); }));
+  const auto took = Run(ReplayCmd([](wire::Replay* x) { x->mutable_take_over()->set_name(""); }));
+  ASSERT_TRUE(took.ok()) << took.reason();
+  // The running file is closed (complete, its stop event last), the child starts.
+  std::string child;
+  for (int i = 0; i < 200 && child.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const auto s = instructor_->LatestState();
+    if (s && !s->has_replay() && s->recording().rfind("first-takeover-", 0) == 0) child = s->recording();
+  }
+  ASSERT_FALSE(child.empty());
+  recording::RecordingReader live(dir_.File("session.coxrec"));
+  recording::Record rec;
+  std::string last_event;
+  while (live.Next(&rec)) {
+    wire::ServerMessage m;
+    if (rec.type == recording::RecordType::kEvent && m.ParseFromString(std::string(rec.payload())))
+      last_event = m.event().what();
+  }
+  EXPECT_TRUE(live.complete());
+  EXPECT_EQ(last_event, "recording stopped");
+  recording::RecordingReader c(dir_.File(child));
+  EXPECT_EQ(c.header().parent, "first.coxrec");
+}
+
 TEST_F(Replay, TakeOverResumesLiveTrainingOnTheRecordedTracks) {
   Start(4.0);
   // The wind changes halfway (15 s): take over after it, so the 10 s that
