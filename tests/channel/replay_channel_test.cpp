@@ -1,7 +1,8 @@
 // A visual channel during a replay (docs/replay.md): the real coxswain-server
 // replays a real recording file (--replay), the real coxswain-channel follows
 // the stream; paused at a recorded State, its frame is that State's view
-// (rendered here offline from the same recorded State), not another one.
+// (rendered here offline from the same recorded State), not another one;
+// playing at 1x, it draws frames between the recorded States (interpolated).
 // The top camera: the hull's heading and the ship's bearing show the pose.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -79,7 +80,7 @@ void WriteRecording(const std::string& path, double seconds) {
   }
 }
 
-TEST(ChannelReplay, PausedAtARecordedStateTheChannelShowsThatPose) {
+TEST(ChannelReplay, ShowsTheRecordedPoseWhenPausedAndFramesBetweenStatesWhenPlaying) {
   if (access(testing::kServerBin.c_str(), X_OK) != 0) {
     GTEST_SKIP() << testing::kServerBin << " not built (build the coxswain-server target)";
   }
@@ -157,6 +158,35 @@ TEST(ChannelReplay, PausedAtARecordedStateTheChannelShowsThatPose) {
   EXPECT_GT(other, 5.0 * same);
   std::printf("channel in replay: %.2f %% of pixels off the recorded State's view, %.2f %% off 4 s later\n",
               same, other);
+
+  // Playing, the channel draws frames between the recorded States (30 per
+  // sim second): their sim times fall between the recorded ones, in order.
+  ASSERT_TRUE(ines->SubscribeVideo("boat1-top-0"));
+  wire::Command play;
+  play.mutable_replay()->mutable_play();
+  ASSERT_TRUE(ines->Execute(play).ok());
+  std::vector<double> times;
+  uint64_t seq = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  while (std::chrono::steady_clock::now() < end) {
+    const auto f = ines->WaitVideo("boat1-top-0", seq, 1.0);
+    if (!f) continue;
+    seq = f->sequence();
+    if (f->sim_time_s() > t + 0.1) times.push_back(f->sim_time_s());
+  }
+  ASSERT_GT(times.size(), 20u);
+  int between = 0;
+  for (size_t i = 0; i < times.size(); ++i) {
+    const double k = times[i] * kRate;
+    if (std::abs(k - std::round(k)) > 0.2) ++between;
+    if (i > 0) {
+      EXPECT_GE(times[i], times[i - 1]) << "frame " << i;
+    }
+  }
+  EXPECT_GT(between, static_cast<int>(times.size()) / 5)
+      << between << " of " << times.size() << " frames between recorded States";
+  std::printf("channel in replay at 1x: %zu frames in 3 s, %d between recorded States\n",
+              times.size(), between);
 }
 
 }  // namespace
