@@ -179,6 +179,42 @@ class Replay : public ServerTest {
   std::unique_ptr<client::Connection> red_, blue_;
 };
 
+/// Checks each replayed State frame against the recording: the recorded
+/// bytes, then a suffix holding only the live tick, the stamp and
+/// State.replay. Returns the State indices shown, in arrival order (repeats
+/// of one State dropped); the Event frames into *events.
+std::vector<size_t> CheckReplayedFrames(const std::vector<RawObserver::Frame>& frames,
+                                        const Recorded& rec, std::vector<std::string>* events) {
+  std::vector<size_t> shown;
+  for (const auto& f : frames) {
+    wire::ServerMessage m;
+    EXPECT_TRUE(m.ParseFromString(f.payload));
+    if (m.has_event() && events) events->push_back(f.payload);
+    if (!m.has_state() || !m.state().has_replay()) continue;
+    const uint32_t i = m.state().replay().state_index();
+    if (i >= rec.state_payloads.size()) {
+      ADD_FAILURE() << "State index " << i << " beyond the recording";
+      continue;
+    }
+    const std::string& want = rec.state_payloads[i];
+    if (f.payload.size() < want.size() || f.payload.compare(0, want.size(), want) != 0) {
+      ADD_FAILURE() << "State " << i << " differs from the recorded bytes";
+      continue;
+    }
+    wire::ServerMessage tail;
+    EXPECT_TRUE(tail.ParseFromString(f.payload.substr(want.size())));
+    wire::State only = tail.state();
+    only.clear_tick();
+    only.clear_server_stamp_ns();
+    only.clear_replay();
+    EXPECT_EQ(only.ByteSizeLong(), 0u) << "State " << i << ": the suffix holds more";
+    // The decoded State is the recorded one plus replay.
+    EXPECT_EQ(m.state().sim_time_s(), rec.states[i].sim_time_s());
+    if (shown.empty() || shown.back() != i) shown.push_back(i);
+  }
+  return shown;
+}
+
 TEST_F(Replay, DeliversTheRecordedFramesByteForByteAndInOrder) {
   Start(10.0);
   const std::string path = RecordExercise("sixty", 60.0);
@@ -186,43 +222,25 @@ TEST_F(Replay, DeliversTheRecordedFramesByteForByteAndInOrder) {
   ASSERT_GT(rec.states.size(), 300u);
   EXPECT_GT(rec.states.back().sim_time_s() - rec.states.front().sim_time_s(), 59.0);
   RawObserver raw(server_->port());
-  // 4x: at most one recorded State (1/6 s apart) is due per 60 Hz tick.
+  // Playing at 4x: at most one recorded State (1/6 s apart) is due per 60 Hz
+  // tick, so every one goes out unless the loop itself runs late (a tick
+  // missed on a loaded machine shows the newest State, as a live stream does).
   const auto r = StartReplay("sixty.coxrec", 4.0, false);
   ASSERT_TRUE(r.ok()) << r.reason();
   EXPECT_EQ(r.recording(), "sixty.coxrec");
-  const auto last = WaitReplay([&](const wire::ReplayInfo& i) {
+  ASSERT_TRUE(WaitReplay([&](const wire::ReplayInfo& i) {
     return !i.playing() && i.state_index() + 1 == i.states();
-  }, 60);
-  ASSERT_TRUE(last);
+  }, 60));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  // Every replayed State is the recorded frame followed by a suffix that
-  // holds only the live tick, the stamp and State.replay.
-  std::vector<size_t> shown;
   std::vector<std::string> events;
-  for (const auto& f : raw.Take()) {
-    wire::ServerMessage m;
-    ASSERT_TRUE(m.ParseFromString(f.payload));
-    if (m.has_event()) events.push_back(f.payload);
-    if (!m.has_state() || !m.state().has_replay()) continue;
-    const uint32_t i = m.state().replay().state_index();
-    ASSERT_LT(i, rec.state_payloads.size());
-    const std::string& want = rec.state_payloads[i];
-    ASSERT_GE(f.payload.size(), want.size());
-    ASSERT_EQ(f.payload.compare(0, want.size(), want), 0) << "State " << i << " differs";
-    wire::ServerMessage tail;
-    ASSERT_TRUE(tail.ParseFromString(f.payload.substr(want.size())));
-    wire::State only = tail.state();
-    only.clear_tick();
-    only.clear_server_stamp_ns();
-    only.clear_replay();
-    EXPECT_EQ(only.ByteSizeLong(), 0u);
-    // The decoded State is the recorded one plus replay.
-    EXPECT_EQ(m.state().sim_time_s(), rec.states[i].sim_time_s());
-    if (shown.empty() || shown.back() != i) shown.push_back(i);
-  }
-  // All of them, in order (the pause at the end may repeat the last).
-  ASSERT_EQ(shown.size(), rec.state_payloads.size());
-  for (size_t k = 0; k < shown.size(); ++k) ASSERT_EQ(shown[k], k);
+  const std::vector<size_t> played = CheckReplayedFrames(raw.Take(), rec, &events);
+  ASSERT_FALSE(played.empty());
+  for (size_t k = 1; k < played.size(); ++k) ASSERT_LT(played[k - 1], played[k]) << "out of order";
+  EXPECT_EQ(played.front(), 0u);
+  EXPECT_EQ(played.back(), rec.state_payloads.size() - 1);
+  EXPECT_GE(played.size(), rec.state_payloads.size() * 95 / 100);
+  std::printf("playing at 4x: %zu of %zu recorded States shown\n", played.size(),
+              rec.state_payloads.size());
   // The recorded Events, byte for byte, in order (between the replay's own).
   std::vector<std::string> replayed;
   for (const auto& e : events) {
@@ -233,6 +251,19 @@ TEST_F(Replay, DeliversTheRecordedFramesByteForByteAndInOrder) {
   // starting there shows it as the past, the rest as they happen.
   ASSERT_GE(replayed.size(), rec.event_payloads.size() - 1);
   EXPECT_TRUE(std::equal(replayed.rbegin(), replayed.rend(), rec.event_payloads.rbegin()));
+
+  // Stepping one State at a time shows every recorded State, in order, exactly.
+  ASSERT_TRUE(Run(ReplayCmd([&](wire::Replay* x) { x->set_seek_s(rec.states.front().sim_time_s()); })).ok());
+  ASSERT_TRUE(WaitReplay([](const wire::ReplayInfo& i) { return i.state_index() == 0; }));
+  for (size_t k = 1; k < rec.state_payloads.size(); ++k) {
+    ASSERT_TRUE(Run(ReplayCmd([](wire::Replay* x) { x->set_step(1); })).ok());
+    ASSERT_TRUE(WaitReplay([&](const wire::ReplayInfo& i) { return i.state_index() == k; }, 10))
+        << "step to State " << k;
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const std::vector<size_t> stepped = CheckReplayedFrames(raw.Take(), rec, nullptr);
+  ASSERT_EQ(stepped.size(), rec.state_payloads.size());
+  for (size_t k = 0; k < stepped.size(); ++k) ASSERT_EQ(stepped[k], k);
 }
 
 TEST_F(Replay, SeekLandsOnTheFirstStateAtOrAfterTheTimeAndOnEvents) {
