@@ -53,6 +53,9 @@ class BoatBody {
   /// (> 0 starboard down) and trims it by pitch (> 0 bow up) about its CoM, at
   /// rest: the release of a decay test. The engine keeps its state.
   void Perturb(double dz_m, double roll_deg, double pitch_deg);
+  /// Puts the boat at a recorded state (pose, velocities, engine speed,
+  /// controls) at time t: a replay take-over.
+  void Restore(const BoatRestart& r, double t);
 
   void SetControls(const Controls& c);
   const Controls& controls() const { return controls_; }
