@@ -131,6 +131,8 @@ void BoatBody::Perturb(double dz_m, double roll_deg, double pitch_deg) {
   sb_->integ->initialize(st);
   accel_.setZero();
   ang_accel_b_.setZero();
+}
+
 void BoatBody::Restore(const BoatRestart& r, double t) {
   const Eigen::Quaterniond q = r.orientation.normalized();
   const Eigen::Matrix3d R = q.toRotationMatrix();

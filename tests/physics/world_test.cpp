@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include "math/units.h"
 #include "physics/world.h"
@@ -139,9 +140,11 @@ TEST(Engine, IdlesWithTheThrottleClosedAndRevsUpWhenOpened) {
   EXPECT_GT(w.Boat(id).engine_rpm, 3000.0);
 }
 
+// At the bollard a part-open throttle already lets the engine make its full
+// torque from 0.7 up (the air cap is above the curve there), so the sweep stops at 0.6.
 TEST(Engine, ThrustRisesWithThrottle) {
   double last = -1.0;
-  for (double thr : {0.2, 0.4, 0.6, 0.8, 1.0}) {
+  for (double thr : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6}) {
     World w;
     const BoatId id = AddAt(w, boat::DefaultBoatConfig(), 0, 0);
     w.SetControls(id, {thr, Gear::kForward, 0.0});
@@ -173,8 +176,9 @@ TEST(Engine, ReverseGearPullsTheBoatAstern) {
 }
 
 TEST(Engine, LiteralModeGivesTheSeedThrustAtFullThrottle) {
-  boat::BoatConfig c = boat::DefaultBoatConfig();
-  c.propeller.mode = boat::PropulsionMode::kLiteral;
+  // Seed 000 Table 2 and eq. 7-14 as printed.
+  const boat::BoatConfig c =
+      boat::LoadBoatConfig(std::string(COXSWAIN_SOURCE_DIR) + "/deploy/boats/brio620_table2.json");
   World w;
   const BoatId id = AddAt(w, c, 0, 0);
   w.SetControls(id, {1.0, Gear::kForward, 0.0});
@@ -230,7 +234,8 @@ TEST(WorldInput, OutOfRangeEnvironmentIsRefusedAndNothingChanges) {
   const BoatId id = AddAt(w, boat::DefaultBoatConfig(), 0, 0);
   w.SetControls(id, {7.0, Gear::kForward, 400.0});
   EXPECT_EQ(w.Boat(id).controls.throttle, 1.0);
-  EXPECT_EQ(w.Boat(id).controls.helm_deg, kMaxHelmDeg);
+  EXPECT_EQ(w.Boat(id).controls.helm_deg, boat::DefaultBoatConfig().engine.max_steering_deg)
+      << "clamped to the outboard's steering lock";
 }
 
 }  // namespace
