@@ -41,3 +41,15 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/channel/main.cpp)
   coxswain_program(coxswain-channel SOURCES channel/main.cpp
     LIBS coxswain_channel coxswain_client_common coxswain_protocol CLI11::CLI11)
 endif()
+
+# --- debrief (issue 11) ---
+# coxswain-debrief: a recording -> video with HUD, plots, CSV, summary. Links
+# the recording reader (no sockets, no physics) and the channel renderer.
+file(GLOB cox_debrief_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/debrief/*.cpp)
+list(REMOVE_ITEM cox_debrief_srcs ${CMAKE_CURRENT_SOURCE_DIR}/debrief/main.cpp)
+add_library(coxswain_debrief STATIC ${cox_debrief_srcs})
+target_include_directories(coxswain_debrief PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(coxswain_debrief PRIVATE ${COXSWAIN_WARNINGS})
+target_link_libraries(coxswain_debrief PUBLIC coxswain_channel coxswain_recording coxswain_plot)
+coxswain_program(coxswain-debrief SOURCES debrief/main.cpp
+  LIBS coxswain_debrief CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)

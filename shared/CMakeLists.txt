@@ -4,3 +4,5 @@ coxswain_module(coxswain_sea sea coxswain_math nlohmann_json::nlohmann_json)
 coxswain_module(coxswain_hull hull coxswain_math assimp::assimp)
 coxswain_module(coxswain_boat boat coxswain_hull nlohmann_json::nlohmann_json)
 coxswain_module(coxswain_course course nlohmann_json::nlohmann_json)
+# PNG line plots on OpenCV (sim and debrief plots, "plot/plot.h").
+coxswain_module(coxswain_plot plot opencv_core opencv_imgproc opencv_imgcodecs)

@@ -96,3 +96,16 @@ endif()
 coxswain_tests(recording coxswain_recording coxswain_server coxswain_client_common)
 # The crash and CLI tests run the real programs.
 add_dependencies(test_recording coxswain-server coxswain-instructor coxswain-recording)
+
+# --- debrief (issue 11) ---
+# coxswain-debrief on recordings of the real (in-process) server; debrief
+# jobs in the server with the web port's Range answers.
+coxswain_tests(debrief coxswain_debrief coxswain_server coxswain_client_common)
+if(TARGET test_debrief)
+  add_dependencies(test_debrief coxswain-debrief)
+endif()
+if(TARGET bench_debrief)
+  target_link_libraries(bench_debrief PRIVATE coxswain_debrief coxswain_server coxswain_client_common)
+  target_compile_definitions(bench_debrief PRIVATE COXSWAIN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(bench_debrief coxswain-debrief)
+endif()

@@ -216,6 +216,23 @@ std::optional<wire::RecordingList> Connection::ListRecordings(double timeout_s) 
   return Ask(m, &recording_lists_received_, &recording_list_, timeout_s);
 }
 
+std::optional<wire::DebriefJobs> Connection::ListDebriefs(double timeout_s) {
+  wire::ClientMessage m;
+  m.mutable_list_debriefs();
+  return Ask(m, &debrief_lists_received_, &debrief_jobs_, timeout_s);
+}
+
+std::optional<wire::DebriefJobs> Connection::WaitDebriefJobs(
+    const std::function<bool(const wire::DebriefJobs&)>& pred, double timeout_s) {
+  std::unique_lock lock(mu_);
+  std::optional<wire::DebriefJobs> got;
+  cv_.wait_until(lock, Deadline(timeout_s), [&] {
+    if (debrief_jobs_ && pred(*debrief_jobs_)) got = debrief_jobs_;
+    return got.has_value() || closed_;
+  });
+  return got;
+}
+
 std::shared_ptr<const wire::ChannelFrame> Connection::LatestVideo(const std::string& channel) const {
   std::lock_guard lock(mu_);
   auto it = video_.find(channel);
@@ -304,6 +321,10 @@ void Connection::Dispatch(wire::ServerMessage& m, uint64_t received_ns) {
     case wire::ServerMessage::kRecordingList:
       recording_list_ = m.recording_list();
       ++recording_lists_received_;
+      break;
+    case wire::ServerMessage::kDebriefJobs:
+      debrief_jobs_ = m.debrief_jobs();
+      ++debrief_lists_received_;
       break;
     case wire::ServerMessage::kEvent:
       // Bounded: a client that never takes events keeps the newest 1000.

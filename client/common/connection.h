@@ -100,6 +100,12 @@ class Connection {
   /// the list. nullopt on timeout (or for a role that may not list).
   std::optional<wire::RecordingList> ListRecordings(double timeout_s = 5.0);
   /// Newest frame received of `channel` (nullptr before the first).
+  /// Asks for the debrief jobs (ListDebriefs) and waits for the answer.
+  std::optional<wire::DebriefJobs> ListDebriefs(double timeout_s = 5.0);
+  /// Waits until the newest DebriefJobs the server sent (it sends one on
+  /// every change) satisfies pred; nullopt on timeout or close.
+  std::optional<wire::DebriefJobs> WaitDebriefJobs(
+      const std::function<bool(const wire::DebriefJobs&)>& pred, double timeout_s);
   std::shared_ptr<const wire::ChannelFrame> LatestVideo(const std::string& channel) const;
   /// Waits for a frame of `channel` with sequence > after. nullptr on timeout or close.
   std::shared_ptr<const wire::ChannelFrame> WaitVideo(const std::string& channel,
@@ -145,6 +151,8 @@ class Connection {
   std::optional<wire::ChannelList> channel_list_;
   uint64_t recording_lists_received_{0};
   std::optional<wire::RecordingList> recording_list_;
+  uint64_t debrief_lists_received_{0};
+  std::optional<wire::DebriefJobs> debrief_jobs_;
   uint64_t next_request_{1};
   std::thread reader_;
 };

@@ -60,7 +60,7 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
                                  "instructor_token", "max_frame_bytes", "max_queue_bytes",
                                  "max_clients", "io_threads", "scenario", "log_level",
                                  "motion", "recordings_dir", "record_on_start",
-                                 "record_state_rate_hz"};
+                                 "record_state_rate_hz", "debrief_program", "debrief_timeout_s"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = false;
     for (const char* k : kKnown) ok = ok || it.key() == k;
@@ -86,6 +86,8 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
   Get(j, src, "recordings_dir", &c.recordings_dir);
   Get(j, src, "record_on_start", &c.record_on_start);
   Get(j, src, "record_state_rate_hz", &c.record_state_rate_hz);
+  Get(j, src, "debrief_program", &c.debrief_program);
+  Get(j, src, "debrief_timeout_s", &c.debrief_timeout_s);
   // Motion platforms: a file name (resolved and loaded by LoadServerConfig)
   // or the motion config inline; its errors read "SOURCE: motion: FIELD: REASON".
   if (auto it = j.find("motion"); it != j.end()) {
@@ -167,6 +169,7 @@ void ValidateServerConfig(const ServerConfig& c, const std::string& src) {
   Range(src, "io_threads", c.io_threads, 1, 16);
   Range(src, "record_state_rate_hz", c.record_state_rate_hz, 1, 1000);
   if (c.recordings_dir.empty()) Fail(src, "recordings_dir", "must not be empty");
+  Range(src, "debrief_timeout_s", c.debrief_timeout_s, 1, 86400);
   static const char* kLevels[] = {"trace", "debug", "info", "warn", "error", "critical", "off"};
   bool ok = false;
   for (const char* l : kLevels) ok = ok || c.log_level == l;
@@ -194,7 +197,9 @@ json ServerConfigToJson(const ServerConfig& c) {
               {"motion", MotionToJson(c)},
               {"recordings_dir", c.recordings_dir},
               {"record_on_start", c.record_on_start},
-              {"record_state_rate_hz", c.record_state_rate_hz}};
+              {"record_state_rate_hz", c.record_state_rate_hz},
+              {"debrief_program", c.debrief_program},
+              {"debrief_timeout_s", c.debrief_timeout_s}};
 }
 
 }  // namespace cox::app

@@ -58,6 +58,11 @@ struct ServerConfig {
   bool record_on_start{false};        ///< start recording when the server starts
   double record_state_rate_hz{30.0};  ///< States per sim second in a recording, 1..1000
                                       ///< (at most the state rate: capped to it)
+  /// Debrief jobs (docs/debrief.md): the coxswain-debrief program ("" = beside
+  /// the server, in the build tree's client/, or on PATH; none found = no jobs)
+  /// and the wall-clock limit of one job.
+  std::string debrief_program;
+  double debrief_timeout_s{3600.0};
 };
 
 /// Loads a motion config file into c (c.motion, c.motion_file). Throws

@@ -74,6 +74,8 @@ int main(int argc, char** argv) {
                                 "start recording when the server starts (docs/recording.md)");
   auto* o_recrate = cli.add_option("--record-rate", flags.record_state_rate_hz,
                                    "States per sim second recorded (30, at most the state rate)");
+  auto* o_debrief = cli.add_option("--debrief-program", flags.debrief_program,
+                                   "coxswain-debrief for debrief jobs (default: beside the server or on PATH)");
   bool print_config = false;
   cli.add_flag("--print-config", print_config, "print the effective config and exit");
   CLI11_PARSE(cli, argc, argv);
@@ -99,6 +101,7 @@ int main(int argc, char** argv) {
     if (o_recdir->count()) cfg.recordings_dir = flags.recordings_dir;
     if (o_record->count()) cfg.record_on_start = flags.record_on_start;
     if (o_recrate->count()) cfg.record_state_rate_hz = flags.record_state_rate_hz;
+    if (o_debrief->count()) cfg.debrief_program = flags.debrief_program;
     cox::app::ValidateServerConfig(cfg, config_path.empty() ? "flags" : config_path);
   } catch (const std::exception& e) {
     std::cerr << "coxswain-server: " << e.what() << "\n";

@@ -1,6 +1,7 @@
 #include "app/server.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <spdlog/spdlog.h>
 
 #include "app/scenario.h"
@@ -41,6 +42,24 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
   ro.base.state_rate_hz = config_.state_rate_hz;
   recording_ = std::make_unique<RecordingControl>(ro);
   hub_->SetRecordingLister(recording_.get());
+  // Debrief jobs: coxswain-debrief as a child process, beside the loop.
+  {
+    std::error_code ec;
+    const std::string program = !config_.debrief_program.empty()
+                                    ? config_.debrief_program
+                                    : DebriefJobs::FindProgram(std::filesystem::read_symlink("/proc/self/exe", ec).string());
+    if (program.empty()) {
+      spdlog::warn("no coxswain-debrief found beside the server or on PATH: debrief jobs are refused");
+    } else {
+      DebriefJobsOptions dj;
+      dj.program = program;
+      dj.recordings_dir = config_.recordings_dir;
+      dj.timeout_s = config_.debrief_timeout_s;
+      debriefs_ = std::make_unique<DebriefJobs>(
+          dj, [hub = hub_.get()](std::shared_ptr<const std::string> f) { hub->Broadcast(std::move(f)); });
+      hub_->SetDebriefService(debriefs_.get());
+    }
+  }
   lo.record_on_start = config_.record_on_start;
   loop_ =
       std::make_unique<RealtimeLoop>(*world_, queue_, *hub_, lo, motion_.get(), recording_.get());
@@ -98,6 +117,7 @@ void Server::Stop() {
   // then the recording's end marker, then the sessions, then io.
   loop_->Stop();
   recording_->Shutdown();
+  if (debriefs_) debriefs_->Stop();  // a running job is cancelled
   listener_->Stop();
   if (web_) web_->Stop();
   hub_->CloseAll();

@@ -11,6 +11,7 @@
 
 #include "app/command_queue.h"
 #include "app/config.h"
+#include "app/debrief_jobs.h"
 #include "app/motion_output.h"
 #include "app/realtime_loop.h"
 #include "app/recording_control.h"
@@ -50,6 +51,7 @@ class Server {
   std::unique_ptr<MotionOutput> motion_;  ///< used by the loop thread only once started
   std::unique_ptr<net::Hub> hub_;
   std::unique_ptr<RecordingControl> recording_;
+  std::unique_ptr<DebriefJobs> debriefs_;  ///< null when no coxswain-debrief was found
   std::unique_ptr<RealtimeLoop> loop_;
   std::shared_ptr<net::Listener> listener_;
   std::unique_ptr<web::WebListener> web_;  ///< null when web_port is -1

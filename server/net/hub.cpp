@@ -23,7 +23,8 @@ bool SameSecret(const std::string& a, const std::string& b) {
 std::string BoatList(const SnapshotPtr& s) {
   if (!s || s->boats.empty()) return "there are no boats yet";
   std::string out = "boats are";
-  for (const auto& b : s->boats) out += " " + std::to_string(b.id) + " '" + b.name + "',";
+  // Built with append: GCC 12 warns falsely (-Wrestrict) on chained operator+.
+  for (const auto& b : s->boats) out.append(" ").append(std::to_string(b.id)).append(" '").append(b.name).append("',");
   out.pop_back();
   return out;
 }
@@ -314,6 +315,32 @@ wire::ServerMessage Hub::ListRecordings(wire::Role role) {
   }
   wire::ServerMessage m;
   *m.mutable_recording_list() = recordings_ ? recordings_->ListRecordings() : wire::RecordingList{};
+  return m;
+}
+
+wire::ServerMessage Hub::Debrief(const std::string& who, const wire::Command& c) {
+  wire::ServerMessage m;
+  if (!debriefs_) {
+    wire::CommandResult* r = m.mutable_result();
+    r->set_request_id(c.request_id());
+    r->set_ok(false);
+    r->set_code(wire::ERROR_INVALID);
+    r->set_reason("this server runs no debrief jobs (no coxswain-debrief program configured)");
+    return m;
+  }
+  *m.mutable_result() = debriefs_->HandleDebrief(who, c);
+  return m;
+}
+
+wire::ServerMessage Hub::ListDebriefs(wire::Role role) {
+  if (role != wire::ROLE_INSTRUCTOR && role != wire::ROLE_OBSERVER) {
+    // Built with append: GCC 12 warns falsely (-Wrestrict) on chained operator+.
+    std::string why = "the debrief jobs are for instructors and observers; a ";
+    why.append(wire::RoleName(role)).append(" may not ask for them");
+    return wire::MakeError(wire::ERROR_UNAUTHORISED, why);
+  }
+  wire::ServerMessage m;
+  *m.mutable_debrief_jobs() = debriefs_ ? debriefs_->DebriefJobList() : wire::DebriefJobs{};
   return m;
 }
 

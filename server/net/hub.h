@@ -42,6 +42,18 @@ class RecordingLister {
   virtual wire::RecordingList ListRecordings() = 0;
 };
 
+/// Runs debrief jobs (the server's DebriefJobs, app/debrief_jobs.h).
+/// Thread-safe: called on the io threads, never on the real-time loop.
+class DebriefService {
+ public:
+  virtual ~DebriefService() = default;
+  /// An instructor's MakeDebrief or CancelDebrief (role already checked):
+  /// the CommandResult to send back (request_id set).
+  virtual wire::CommandResult HandleDebrief(const std::string& who, const wire::Command& c) = 0;
+  /// Every job of this server run.
+  virtual wire::DebriefJobs DebriefJobList() = 0;
+};
+
 struct HubOptions {
   std::string instructor_token;          ///< "" = instructors refused
   size_t max_frame_bytes{1u << 20};      ///< largest accepted client frame [bytes]
@@ -105,6 +117,13 @@ class Hub {
   /// RecordingList, or Error{ERROR_UNAUTHORISED} for a trainee or channel.
   wire::ServerMessage ListRecordings(wire::Role role);
 
+  /// Set before sessions start; null = this server runs no debrief jobs.
+  void SetDebriefService(DebriefService* d) { debriefs_ = d; }
+  /// An instructor's MakeDebrief / CancelDebrief: the answer to send back.
+  wire::ServerMessage Debrief(const std::string& who, const wire::Command& c);
+  /// The answer to a ListDebriefs from a session of `role` (instructors and observers).
+  wire::ServerMessage ListDebriefs(wire::Role role);
+
  private:
   Admission AdmitTrainee(const wire::Hello& hello, uint64_t session);
 
@@ -112,6 +131,7 @@ class Hub {
   HubOptions options_;
   CommandSink* sink_;
   RecordingLister* recordings_{nullptr};
+  DebriefService* debriefs_{nullptr};
   ClaimRegistry claims_;
   std::atomic<uint64_t> next_session_{1};
 

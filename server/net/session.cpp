@@ -97,6 +97,9 @@ bool Session::HandlePayload(std::string_view payload) {
     case wire::ClientMessage::kListRecordings:
       Send(hub_.ListRecordings(role_));
       break;
+    case wire::ClientMessage::kListDebriefs:
+      Send(hub_.ListDebriefs(role_));
+      break;
     case wire::ClientMessage::kPing: {
       wire::ServerMessage pong;
       pong.mutable_pong()->set_client_stamp_ns(m.ping().client_stamp_ns());
@@ -164,6 +167,13 @@ void Session::HandleCommand(const wire::Command& command) {
                          std::string("instructor commands need the instructor role; a ") +
                              wire::RoleName(role_) + " may not send them; nothing changed",
                          command.request_id()));
+    return;
+  }
+  // Debrief jobs run beside the loop (app/debrief_jobs.h): answered here,
+  // on the io thread, so the real-time loop never sees them.
+  if (command.cmd_case() == wire::Command::kMakeDebrief ||
+      command.cmd_case() == wire::Command::kCancelDebrief) {
+    Send(hub_.Debrief(who_, command));
     return;
   }
   hub_.sink().PushCommand(id_, who_, command);

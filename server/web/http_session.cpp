@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "net/tcp_session.h"
+#include "web/file_range_body.h"
 #include "web/static_files.h"
 #include "web/ws_session.h"
 
@@ -116,6 +117,11 @@ void HttpSession::Handle() {
     SendText(404, "no WebSocket at " + std::string(path) + "; the wire protocol is at /ws\n");
     return;
   }
+  constexpr std::string_view kDebrief = "/debrief/";
+  if (path.substr(0, kDebrief.size()) == kDebrief) {
+    ServeDebrief(path.substr(kDebrief.size()));
+    return;
+  }
   constexpr std::string_view kRecordings = "/recordings/";
   if (path.substr(0, kRecordings.size()) == kRecordings) {
     ServeRecording(path.substr(kRecordings.size()));
@@ -175,6 +181,31 @@ void HttpSession::ServeRecording(std::string_view name) {
   SendFile(full.string(), true, std::string(name));
 }
 
+void HttpSession::ServeDebrief(std::string_view rest) {
+  const auto& req = parser_->get();
+  if (options_->recordings_dir.empty()) {
+    SendText(404, "this server serves no debriefs\n");
+    return;
+  }
+  // FOLDER/FILE, both plain names: never a path out of the debrief folder.
+  const size_t slash = rest.find('/');
+  const std::string_view folder = rest.substr(0, slash);
+  const std::string_view name = slash == std::string_view::npos ? std::string_view() : rest.substr(slash + 1);
+  if (!IsDebriefName(folder) || !IsDebriefName(name)) {
+    spdlog::warn("http {}: refused debrief target '{}'", remote_, std::string(req.target()));
+    SendText(400, "bad request: a debrief output is /debrief/FOLDER/FILE with names of letters, "
+                  "digits, '.', '_' and '-'\n");
+    return;
+  }
+  const fs::path full = fs::path(options_->recordings_dir) / "debrief" / std::string(folder) / std::string(name);
+  std::error_code fec;
+  if (!fs::is_regular_file(full, fec)) {
+    SendText(404, "no debrief output " + std::string(folder) + "/" + std::string(name) + "\n");
+    return;
+  }
+  SendFile(full.string(), true, "");
+}
+
 void HttpSession::SendFile(const std::string& full, bool no_cache, const std::string& attachment) {
   const auto& req = parser_->get();
   http::file_body::value_type body;
@@ -185,6 +216,12 @@ void HttpSession::SendFile(const std::string& full, bool no_cache, const std::st
     return;
   }
   const auto size = body.size();
+  // A Range request (a <video> seeking): 206 with that part, 416 past the end.
+  ByteRange range;
+  const auto range_it = req.find(http::field::range);
+  const RangeKind kind = range_it == req.end()
+                             ? RangeKind::kNone
+                             : ParseRange(std::string_view(range_it->value().data(), range_it->value().size()), size, &range);
   const std::string type(attachment.empty() ? MimeType(fs::path(full).filename().string())
                                             : std::string_view("application/octet-stream"));
   const auto set_headers = [&](auto& res) {
@@ -196,18 +233,56 @@ void HttpSession::SendFile(const std::string& full, bool no_cache, const std::st
     if (!attachment.empty()) {
       res.set(http::field::content_disposition, "attachment; filename=\"" + attachment + "\"");
     }
-    res.content_length(size);
+    res.set(http::field::accept_ranges, "bytes");
     res.keep_alive(req.keep_alive());
   };
+  if (kind == RangeKind::kUnsatisfiable) {
+    http::response<http::string_body> res{http::status::range_not_satisfiable, req.version()};
+    set_headers(res);
+    res.set(http::field::content_type, "text/plain; charset=utf-8");
+    res.set(http::field::content_range, "bytes */" + std::to_string(size));
+    res.body() = "range " + std::string(range_it->value()) + " is past the end of the " +
+                 std::to_string(size) + "-byte file\n";
+    res.prepare_payload();
+    if (req.method() == http::verb::head) res.body().clear();
+    Write(std::move(res));
+    return;
+  }
+  if (kind == RangeKind::kRange) {
+    const uint64_t length = range.last - range.first + 1;
+    const std::string content_range = "bytes " + std::to_string(range.first) + "-" +
+                                      std::to_string(range.last) + "/" + std::to_string(size);
+    if (req.method() == http::verb::head) {
+      http::response<http::empty_body> res{http::status::partial_content, req.version()};
+      set_headers(res);
+      res.set(http::field::content_range, content_range);
+      res.content_length(length);
+      Write(std::move(res));
+      return;
+    }
+    FileRangeBody::value_type part;
+    part.file = std::move(body.file());
+    part.offset = range.first;
+    part.length = length;
+    http::response<FileRangeBody> res{std::piecewise_construct, std::make_tuple(std::move(part)),
+                                      std::make_tuple(http::status::partial_content, req.version())};
+    set_headers(res);
+    res.set(http::field::content_range, content_range);
+    res.content_length(length);
+    Write(std::move(res));
+    return;
+  }
   if (req.method() == http::verb::head) {
     http::response<http::empty_body> res{http::status::ok, req.version()};
     set_headers(res);
+    res.content_length(size);
     Write(std::move(res));
     return;
   }
   http::response<http::file_body> res{std::piecewise_construct, std::make_tuple(std::move(body)),
                                       std::make_tuple(http::status::ok, req.version())};
   set_headers(res);
+  res.content_length(size);
   Write(std::move(res));
 }
 

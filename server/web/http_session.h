@@ -37,6 +37,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void ServeFile();
   /// GET /recordings/NAME: the recording file, as a download.
   void ServeRecording(std::string_view name);
+  // /debrief/FOLDER/FILE: a debrief job's output (docs/debrief.md), with Range.
+  void ServeDebrief(std::string_view rest);
   /// Sends a regular file (GET) or its headers (HEAD); `attachment` names the
   /// download, `no_cache` makes the browser revalidate.
   void SendFile(const std::string& full, bool no_cache, const std::string& attachment);

@@ -1,6 +1,7 @@
 #include "web/static_files.h"
 
 #include <array>
+#include <cctype>
 #include <utility>
 
 namespace cox::web {
@@ -73,8 +74,56 @@ std::optional<std::string> FileForTarget(std::string_view target, std::string* w
   return out;
 }
 
+bool IsDebriefName(std::string_view name) {
+  if (name.empty() || name.size() > 128 || name.front() == '.') return false;
+  for (char c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-') return false;
+  }
+  return true;
+}
+
+RangeKind ParseRange(std::string_view h, uint64_t size, ByteRange* out) {
+  constexpr std::string_view kBytes = "bytes=";
+  if (h.substr(0, kBytes.size()) != kBytes) return RangeKind::kNone;
+  h.remove_prefix(kBytes.size());
+  if (h.find(',') != std::string_view::npos) return RangeKind::kNone;
+  const size_t dash = h.find('-');
+  if (dash == std::string_view::npos) return RangeKind::kNone;
+  const auto num = [](std::string_view s, uint64_t* v) {
+    if (s.empty() || s.size() > 19) return false;
+    *v = 0;
+    for (char c : s) {
+      if (c < '0' || c > '9') return false;
+      *v = *v * 10 + static_cast<uint64_t>(c - '0');
+    }
+    return true;
+  };
+  uint64_t a = 0, b = 0;
+  const std::string_view first = h.substr(0, dash), last = h.substr(dash + 1);
+  if (first.empty()) {
+    // The last n bytes.
+    if (!num(last, &b)) return RangeKind::kNone;
+    if (b == 0 || size == 0) return RangeKind::kUnsatisfiable;
+    out->first = b >= size ? 0 : size - b;
+    out->last = size - 1;
+    return RangeKind::kRange;
+  }
+  if (!num(first, &a)) return RangeKind::kNone;
+  if (last.empty()) {
+    b = size ? size - 1 : 0;
+  } else if (!num(last, &b) || b < a) {
+    return RangeKind::kNone;
+  }
+  if (a >= size) return RangeKind::kUnsatisfiable;
+  out->first = a;
+  out->last = b >= size ? size - 1 : b;
+  return RangeKind::kRange;
+}
+
 std::string_view MimeType(std::string_view path) {
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 16> kTypes{{
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 18> kTypes{{
+      {".mp4", "video/mp4"},
+      {".csv", "text/csv; charset=utf-8"},
       {".html", "text/html; charset=utf-8"},
       {".htm", "text/html; charset=utf-8"},
       {".js", "text/javascript; charset=utf-8"},

@@ -2,6 +2,7 @@
 /// The pure part of serving the built web console: what a request target
 /// names inside web_root, and its Content-Type. No sockets, no files.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -20,6 +21,20 @@ std::optional<std::string> FileForTarget(std::string_view target, std::string* w
 /// characters, not starting with '.', ending in ".coxrec" (as the server
 /// names them), so /recordings/NAME never leaves the recordings folder.
 bool IsRecordingName(std::string_view name);
+
+/// True if `name` can be a debrief folder or output file: [A-Za-z0-9._-],
+/// 1..128 characters, not starting with '.'.
+bool IsDebriefName(std::string_view name);
+
+/// A byte range of a file of `size` bytes from a Range header ("bytes=a-b",
+/// "bytes=a-", "bytes=-n"): [first, last], both inclusive.
+struct ByteRange {
+  uint64_t first{0}, last{0};
+};
+enum class RangeKind { kNone, kRange, kUnsatisfiable };
+/// kNone for no header, another unit or several ranges (the whole file is
+/// sent); kUnsatisfiable for a range past the end (answered 416).
+RangeKind ParseRange(std::string_view header, uint64_t size, ByteRange* out);
 
 /// Content-Type for a file name by its extension (.html .js .mjs .css .svg
 /// .png .json .map .wasm .ico .woff2 .txt ...); application/octet-stream

@@ -8,13 +8,14 @@ import { Role } from "./gen/coxswain_pb.ts";
 import { Store, stats } from "./model/store.ts";
 import { Connection, type LinkStatus } from "./net/connection.ts";
 import { BoatsPanel } from "./ui/boats.ts";
-import { el } from "./ui/dom.ts";
+import { button, el } from "./ui/dom.ts";
 import { EnvironmentPanel } from "./ui/environment.ts";
 import { EventsPanel } from "./ui/events.ts";
 import { Feedback, refusalText } from "./ui/feedback.ts";
 import { clock, fmt } from "./ui/format.ts";
 import { MapView } from "./ui/map.ts";
 import { PlatformPanel } from "./ui/platform.ts";
+import { DebriefPanel } from "./ui/debrief.ts";
 import { RecordingsPanel } from "./ui/recordings.ts";
 import { SessionPanel } from "./ui/session.ts";
 import { VideoPanel } from "./ui/video.ts";
@@ -30,6 +31,9 @@ const roleBadge = el("span", { class: "role", "data-testid": "role" }, "");
 const simClock = el("span", { class: "simclock", "data-testid": "sim-clock" }, "");
 const health = el("span", { class: "health", "data-testid": "loop-health" }, "");
 const recordings = new RecordingsPanel(getConn, fb);
+const debrief = new DebriefPanel(getConn, fb);
+recordings.body.append(debrief.root);
+recordings.rowActions.push((r) => button("🎬", "Make a debrief video of this recording", "recording-make-video", () => debrief.select(r)));
 const logout = el("button", { "data-testid": "logout", title: "Leave and log in again" }, "Log out") as HTMLButtonElement;
 const header = el("header", {}, el("h1", {}, "coxswain"), el("span", { class: "sub" }, "instructor console"),
   roleBadge, status, simClock, health, recordings.indicator, logout);
@@ -86,6 +90,7 @@ function setEnabled(on: boolean): void {
   session.setEnabled(on);
   boats.setEnabled(on);
   recordings.setEnabled(on);
+  debrief.setEnabled(on);
   observerNote.hidden = on;
 }
 
@@ -111,6 +116,7 @@ function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
       roleBadge.className = `role ${instructor ? "instructor" : "observer"}`;
       setEnabled(instructor);
       video.resubscribe();
+      debrief.refresh();
       store.log({ simTime: store.state?.simTimeS ?? 0, who: w.server, what: "connected", oldValue: "",
                   newValue: `${instructor ? "instructor" : "observer"} session ${w.sessionId}`, kind: "info" });
     },
@@ -124,7 +130,8 @@ function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
     event: (e) => store.onEvent(e),
     channelList: (l) => { store.channels = l; video.onList(l); },
     channelFrame: (f) => video.onFrame(f),
-    recordingList: (l) => recordings.onList(l),
+    recordingList: (l) => { recordings.onList(l); debrief.onList(l); },
+    debriefJobs: (l) => debrief.onJobs(l),
     error: (code, reason) => {
       fb.toast(`server: ${refusalText({ code, reason })}`, "refused");
       store.log({ simTime: store.state?.simTimeS ?? 0, who: "server", what: "error", oldValue: "", newValue: reason, kind: "error" });

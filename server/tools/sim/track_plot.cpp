@@ -1,8 +1,9 @@
 #include "sim/track_plot.h"
 
+#include "plot/plot.h"
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
@@ -11,47 +12,9 @@
 namespace cox::tools {
 namespace {
 
-const cv::Scalar kInk(40, 40, 40), kGrid(225, 225, 225), kTrack(200, 90, 20), kMark(30, 30, 200);
-
-// "Nice" tick step for a range: 1, 2 or 5 times a power of ten.
-double TickStep(double range, int ticks) {
-  const double raw = range / std::max(1, ticks);
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (raw <= m * p) return m * p;
-  }
-  return 10.0 * p;
-}
-
-struct Panel {
-  cv::Rect box;
-  double x0, x1, y0, y1;
-  cv::Point Map(double x, double y) const {
-    return {box.x + static_cast<int>((x - x0) / (x1 - x0) * box.width),
-            box.y + box.height - static_cast<int>((y - y0) / (y1 - y0) * box.height)};
-  }
-};
-
-void DrawAxes(cv::Mat& img, const Panel& p, const std::string& xl, const std::string& yl,
-              const std::string& title) {
-  char buf[32];
-  const double sx = TickStep(p.x1 - p.x0, 8), sy = TickStep(p.y1 - p.y0, 6);
-  for (double x = std::ceil(p.x0 / sx) * sx; x <= p.x1; x += sx) {
-    cv::line(img, p.Map(x, p.y0), p.Map(x, p.y1), kGrid, 1);
-    std::snprintf(buf, sizeof buf, "%g", x);
-    cv::putText(img, buf, p.Map(x, p.y0) + cv::Point(-10, 18), cv::FONT_HERSHEY_SIMPLEX, 0.4, kInk, 1, cv::LINE_AA);
-  }
-  for (double y = std::ceil(p.y0 / sy) * sy; y <= p.y1; y += sy) {
-    cv::line(img, p.Map(p.x0, y), p.Map(p.x1, y), kGrid, 1);
-    std::snprintf(buf, sizeof buf, "%g", y);
-    cv::putText(img, buf, p.Map(p.x0, y) + cv::Point(-45, 4), cv::FONT_HERSHEY_SIMPLEX, 0.4, kInk, 1, cv::LINE_AA);
-  }
-  cv::rectangle(img, p.box, kInk, 1);
-  cv::putText(img, xl, {p.box.x + p.box.width / 2 - 20, p.box.y + p.box.height + 36},
-              cv::FONT_HERSHEY_SIMPLEX, 0.5, kInk, 1, cv::LINE_AA);
-  cv::putText(img, yl, {p.box.x - 55, p.box.y - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.5, kInk, 1, cv::LINE_AA);
-  cv::putText(img, title, {p.box.x, p.box.y - 26}, cv::FONT_HERSHEY_SIMPLEX, 0.6, kInk, 1, cv::LINE_AA);
-}
+using plot::DrawAxes;
+using plot::Panel;
+const cv::Scalar kTrack(200, 90, 20), kMark(30, 30, 200);
 
 }  // namespace
 
@@ -95,7 +58,7 @@ void WriteTrackPlot(const physics::ManoeuvreResult& r, const std::string& path) 
     cv::line(img, speed.Map(s[i - 1].t_s, s[i - 1].speed_kn), speed.Map(s[i].t_s, s[i].speed_kn), kTrack, 2, cv::LINE_AA);
     cv::line(img, pitch.Map(s[i - 1].t_s, s[i - 1].pitch_deg), pitch.Map(s[i].t_s, s[i].pitch_deg), kMark, 2, cv::LINE_AA);
   }
-  if (!cv::imwrite(path, img)) throw std::runtime_error("cannot write plot '" + path + "'");
+  plot::WritePng(img, path);
 }
 
 }  // namespace cox::tools

@@ -16,6 +16,7 @@ import {
   type ChannelFrame,
   type ChannelList,
   type CommandResult,
+  type DebriefJobs,
   type RecordingList,
   type Event as WireEvent,
   type Refused,
@@ -42,6 +43,7 @@ export interface Handlers {
   channelList(l: ChannelList): void;
   channelFrame(f: ChannelFrame): void;
   recordingList(l: RecordingList): void;
+  debriefJobs?(l: DebriefJobs): void;
   /// An Error the server sent that answers no command (or a refused one).
   error(code: ErrorCode, reason: string): void;
 }
@@ -215,6 +217,9 @@ export class Connection {
         break;
       case "recordingList":
         this.on.recordingList(body.value);
+        break;
+      case "debriefJobs":
+        this.on.debriefJobs?.(body.value);
         break;
       default:
         break;

@@ -2,7 +2,7 @@
 // on the server, a REC indicator while it runs, and the recordings in the
 // server's folder (ListRecordings, refreshed every 5 s and after a change):
 // name, start, sim duration, size, boats, and whether it ended cleanly.
-import type { RecordingList, State } from "../gen/coxswain_pb.ts";
+import type { RecordingInfo, RecordingList, State } from "../gen/coxswain_pb.ts";
 import type { Connection } from "../net/connection.ts";
 import { button, el, panel } from "./dom.ts";
 import type { Feedback } from "./feedback.ts";
@@ -11,6 +11,10 @@ import { bytes, clock } from "./format.ts";
 export class RecordingsPanel {
   readonly root: HTMLElement;
   readonly indicator: HTMLElement;
+  /// Where other views add themselves under the list (the debrief form).
+  readonly body: HTMLElement;
+  /// Extra buttons in each row (Make video, ...), made per recording.
+  readonly rowActions: ((r: RecordingInfo) => HTMLElement)[] = [];
   private name: HTMLInputElement;
   private startBtn: HTMLButtonElement;
   private stopBtn: HTMLButtonElement;
@@ -22,6 +26,7 @@ export class RecordingsPanel {
   constructor(private readonly conn: () => Connection | null, private readonly fb: Feedback) {
     const [p, body] = panel("Recordings", "recordings");
     this.root = p;
+    this.body = body;
     this.indicator = el("span", { class: "rec", "data-testid": "rec-indicator", hidden: true }, "● REC");
     this.name = el("input", { type: "text", placeholder: "name (empty = date + scenario)", "data-testid": "record-name",
                               title: "Letters, digits, . _ - ; .coxrec is appended" }) as HTMLInputElement;
@@ -44,7 +49,7 @@ export class RecordingsPanel {
       el("div", { class: "actions" }, this.startBtn, this.stopBtn, this.status),
       el("table", { class: "recordings", "data-testid": "recordings-table" },
         el("thead", {}, el("tr", {}, ...["Name", "Sim time", "Size", "Boats", ""].map((h) => el("th", {}, h)))), this.table),
-      el("p", { class: "hint" }, "Debrief videos of a recording come with the debrief tool (docs/recording.md)."));
+      el("p", { class: "hint" }, "Debrief videos: 🎬 on a recording, or coxswain-debrief (docs/debrief.md)."));
     window.setInterval(() => this.refresh(), 5000);
   }
 
@@ -82,7 +87,7 @@ export class RecordingsPanel {
         el("td", {}, `${clock(r.simStartS)} +${clock(r.durationS)}`),
         el("td", {}, bytes(Number(r.sizeBytes))),
         el("td", {}, r.boats.join(", ")),
-        el("td", { class: "rec-state" }, state));
+        el("td", { class: "rec-state" }, state, ...this.rowActions.map((f) => f(r))));
     }));
     if (!l.recordings.length) this.table.append(el("tr", {}, el("td", { colspan: 5, class: "hint" }, "No recordings yet.")));
   }
