@@ -109,14 +109,15 @@ void WriteTrackPlot(const Exercise& ex, uint32_t focus, double from_s, double to
   for (const BoatSeries& s : all) {
     if (s.size() == 0) continue;
     const cv::Scalar c = plot::BoatColour(s.id);
-    plot::DrawSeries(img, p, s.x, s.y, c, s.id == focus ? 3 : 2);
-    // seed 000 Fig. 3-4: a marker every 0.25 s shows the speed along the track.
+    // seed 000 Fig. 3-4: a marker every 0.25 s shows the speed along the
+    // track (darker, under the line, which stays the boat's colour).
     double next = s.t.front();
     for (size_t i = 0; i < s.size(); ++i) {
       if (s.t[i] + 1e-6 < next) continue;
-      cv::circle(img, p.Map(s.x[i], s.y[i]), 2, 0.5 * c, cv::FILLED, cv::LINE_AA);
+      cv::circle(img, p.Map(s.x[i], s.y[i]), 3, 0.55 * c, cv::FILLED, cv::LINE_AA);
       next += 0.25;
     }
+    plot::DrawSeries(img, p, s.x, s.y, c, s.id == focus ? 2 : 1);
     cv::circle(img, p.Map(s.x.back(), s.y.back()), 6, c, cv::FILLED, cv::LINE_AA);
     names.push_back(s.name);
     colours.push_back(c);

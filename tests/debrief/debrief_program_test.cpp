@@ -144,13 +144,19 @@ TEST_F(DebriefProgram, TheTrackPlotShowsEachBoatInItsConsoleColour) {
   ASSERT_EQ(r.status, 0) << r.err;
   const cv::Mat track = cv::imread(dir_.File("out/track.png"));
   ASSERT_FALSE(track.empty());
-  // red is boat 1, blue boat 2 (scenario order); both tracks are drawn.
+  // red is boat 1, blue boat 2 (scenario order); both tracks are drawn in
+  // their colours (counted below the legend; port buoys are a paler red).
+  const cv::Mat area = track(cv::Rect(0, 160, track.cols, track.rows - 160));
   for (uint32_t id : {1u, 2u}) {
     const cv::Scalar c = plot::BoatColour(id);
     cv::Mat mask;
-    cv::inRange(track, c - cv::Scalar(12, 12, 12), c + cv::Scalar(12, 12, 12), mask);
-    EXPECT_GT(cv::countNonZero(mask), 200) << "boat " << id << "'s colour is missing";
+    cv::inRange(area, c - cv::Scalar(10, 10, 10), c + cv::Scalar(10, 10, 10), mask);
+    EXPECT_GT(cv::countNonZero(mask), 120) << "boat " << id << "'s colour is missing";
   }
+  // A third colour nobody has is not there.
+  cv::Mat none;
+  cv::inRange(area, plot::BoatColour(5) - cv::Scalar(10, 10, 10), plot::BoatColour(5) + cv::Scalar(10, 10, 10), none);
+  EXPECT_LT(cv::countNonZero(none), 10);
   EXPECT_FALSE(cv::imread(dir_.File("out/telemetry.png")).empty());
 }
 
@@ -250,7 +256,9 @@ TEST_F(DebriefProgram, DamagedFilesNeverCrashIt) {
     const auto r = Debrief("'" + f + "' --no-video --out " + dir_.File("out" + std::to_string(i)) + " --quiet");
     EXPECT_EQ(r.signal, 0) << "case " << i << " crashed\n" << r.err;
     EXPECT_TRUE(r.status == 0 || r.status == 2) << "case " << i << ": " << r.status << "\n" << r.err;
-    if (r.status == 2) EXPECT_NE(r.err.find(f + ": "), std::string::npos) << r.err;
+    if (r.status == 2) {
+      EXPECT_NE(r.err.find(f + ": "), std::string::npos) << r.err;
+    }
   }
 }
 
