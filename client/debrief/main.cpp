@@ -45,6 +45,7 @@ struct Options {
   double fps{30.0};
   std::string out;
   bool no_video{false};
+  int sea_segments{192};
   std::string preset{"veryfast"};
   int crf{23};
   int threads{0};
@@ -206,6 +207,7 @@ int Run(const Options& o) {
     vo.from_s = from;
     vo.to_s = to;
     vo.boat_id = boat->id;
+    vo.sea_segments = o.sea_segments;
     vo.mp4.fps = o.fps;
     vo.mp4.preset = o.preset;
     vo.mp4.crf = o.crf;
@@ -261,6 +263,8 @@ int main(int argc, char** argv) {
   app.add_option("--fps", o.fps, "video frames per sim second")->capture_default_str();
   app.add_option("--out", o.out, "output folder (default: RECORDING-debrief beside the recording)");
   app.add_flag("--no-video", o.no_video, "plots, CSV and summary only");
+  app.add_option("--sea-segments", o.sea_segments, "sea grid segments per ring (detail against speed)")
+      ->capture_default_str()->check(CLI::Range(32, 512));
   app.add_option("--preset", o.preset, "x264 preset (ultrafast .. veryslow)")->capture_default_str();
   app.add_option("--crf", o.crf, "x264 quality, 0..51 (lower = better)")->capture_default_str()->check(CLI::Range(0, 51));
   app.add_option("--threads", o.threads, "x264 threads (0 = ffmpeg's choice)")->capture_default_str()->check(CLI::Range(0, 64));

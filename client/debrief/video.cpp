@@ -116,7 +116,9 @@ VideoStats MakeVideo(const Exercise& ex, const VideoOptions& o,
   const boat::BoatConfig boat_cfg = boat::DefaultBoatConfig();
   const bool quad = o.layout == Layout::kQuad;
   const int rw = quad ? o.width_px / 2 : o.width_px, rh = quad ? o.height_px / 2 : o.height_px;
-  channel::Renderer renderer(rw, rh, boat::BuildHull(boat_cfg));
+  channel::RenderSettings rs;
+  rs.ring_segments = o.sea_segments;
+  channel::Renderer renderer(rw, rh, boat::BuildHull(boat_cfg), rs);
   std::vector<channel::CameraDef> cams;
   const auto cam = [&](channel::CameraMode m) {
     cams.push_back(Camera(m, o.boat_id, rw, rh, boat_cfg.helm_point_m));

@@ -30,6 +30,9 @@ struct VideoOptions {
   uint32_t boat_id{1};
   Mp4Options mp4;
   size_t queue_frames{4};  ///< rendered frames waiting for the encoder thread
+  /// Sea grid segments per ring (channel::RenderSettings): the renderer's
+  /// cost is mostly triangles on llvmpipe; 192 is the live channel's.
+  int sea_segments{192};
 };
 
 struct VideoStats {

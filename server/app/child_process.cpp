@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -44,6 +45,10 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ChildLimi
   if (pid_ == 0) {
     setpgid(0, 0);
     setpriority(PRIO_PROCESS, 0, lim.nice);
+    if (lim.idle_priority) {
+      sched_param sp{};
+      sched_setscheduler(0, SCHED_IDLE, &sp);
+    }
     setrlimit(RLIMIT_CPU, &cpu);
     const int in = open("/dev/null", O_RDONLY);
     const int errf = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

@@ -13,7 +13,11 @@
 namespace cox::app {
 
 struct ChildLimits {
-  int nice{10};                 ///< added CPU niceness (0..19): the loop always comes first
+  /// SCHED_IDLE: the child (its threads and its own children, e.g. ffmpeg)
+  /// runs only on CPU time nothing else wants, so the real-time loop's
+  /// wake-ups are never delayed by it (measured: tests/bench/debrief_bench.cpp).
+  bool idle_priority{true};
+  int nice{19};                 ///< CPU niceness (0..19), for when SCHED_IDLE is refused
   double cpu_limit_s{7200.0};   ///< RLIMIT_CPU, all threads together [s]
   std::string log_path;         ///< stderr goes here ("" = /dev/null)
 };

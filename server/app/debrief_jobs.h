@@ -27,7 +27,7 @@ struct DebriefJobsOptions {
   size_t max_queued{8};        ///< waiting jobs; more are refused
   size_t max_kept{50};         ///< finished jobs kept in the list
   double timeout_s{3600.0};    ///< wall clock per job, then it is killed
-  int nice{10};                ///< CPU niceness of the child
+  int nice{19};                ///< CPU niceness of the child (it also runs SCHED_IDLE)
   int max_width{1920}, max_height{1080};
 };
 
@@ -43,8 +43,8 @@ class DebriefJobs : public net::DebriefService {
   wire::CommandResult HandleDebrief(const std::string& who, const wire::Command& c) override;
   wire::DebriefJobs DebriefJobList() override;
 
-  /// The folder (in recordings_dir/debrief) the default program would be:
-  /// coxswain-debrief beside `server_exe`, or in ../client (the build tree), else on PATH.
+  /// The default program: coxswain-debrief beside `server_exe`, or in
+  /// ../client (the build tree), else on PATH; "" if none is found.
   static std::string FindProgram(const std::string& server_exe);
 
  private:

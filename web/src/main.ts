@@ -33,7 +33,7 @@ const health = el("span", { class: "health", "data-testid": "loop-health" }, "")
 const recordings = new RecordingsPanel(getConn, fb);
 const debrief = new DebriefPanel(getConn, fb);
 recordings.body.append(debrief.root);
-recordings.rowActions.push((r) => button("🎬", "Make a debrief video of this recording", "recording-make-video", () => debrief.select(r)));
+recordings.rowActions.push((r) => button("Video…", "Make a debrief video of this recording", "recording-make-video", () => debrief.select(r)));
 const logout = el("button", { "data-testid": "logout", title: "Leave and log in again" }, "Log out") as HTMLButtonElement;
 const header = el("header", {}, el("h1", {}, "coxswain"), el("span", { class: "sub" }, "instructor console"),
   roleBadge, status, simClock, health, recordings.indicator, logout);

@@ -58,7 +58,7 @@ export class DebriefPanel {
     this.from = number("debrief-from", "Start, sim time [s]");
     this.to = number("debrief-to", "End, sim time [s]");
     this.status = el("span", { class: "status", "data-testid": "debrief-status" });
-    this.makeBtn = button("🎬 Make video", "Render the debrief video, plots and summary on the server (a background job)",
+    this.makeBtn = button("Make video", "Render the debrief video, plots and summary on the server (a background job)",
                           "debrief-make", () => this.make());
     this.jobs = el("div", { class: "debrief-jobs", "data-testid": "debrief-jobs" });
     this.viewer = el("div", { class: "debrief-viewer", "data-testid": "debrief-viewer", hidden: true });
@@ -98,8 +98,9 @@ export class DebriefPanel {
   private fillRecording(): void {
     const r = this.list.find((x) => x.name === this.recording.value);
     this.boat.replaceChildren(...(r?.boats ?? []).map((b) => el("option", { value: b }, b)));
-    this.from.value = r ? r.simStartS.toFixed(1) : "";
-    this.to.value = r ? r.simEndS.toFixed(1) : "";
+    // Rounded outwards: the whole recording (coxswain-debrief clamps to it).
+    this.from.value = r ? (Math.floor(r.simStartS * 10) / 10).toFixed(1) : "";
+    this.to.value = r ? (Math.ceil(r.simEndS * 10) / 10).toFixed(1) : "";
   }
 
   private make(): void {
@@ -160,7 +161,7 @@ export class DebriefPanel {
     const links = el("div", { class: "actions" }, ...j.files.map((f) =>
       el("a", { href: url(f), download: `${j.recording.replace(/\.coxrec$/, "")}-${f}`, "data-testid": `debrief-file-${f}` }, `⬇ ${f}`)));
     this.viewer.replaceChildren(
-      el("h4", {}, `#${j.id} ${j.recording} · ${j.boat || "first boat"} · ${j.camera}`), video, links,
+      ...[el("h4", {}, `#${j.id} ${j.recording} · ${j.boat || "first boat"} · ${j.camera}`), video, links].filter((e): e is HTMLElement => e !== null),
       el("div", { class: "debrief-plots" },
         has("track.png") ? el("img", { src: url("track.png"), alt: "track plot", "data-testid": "debrief-track" }) : null,
         has("telemetry.png") ? el("img", { src: url("telemetry.png"), alt: "telemetry plot", "data-testid": "debrief-telemetry" }) : null),

@@ -49,7 +49,7 @@ export class RecordingsPanel {
       el("div", { class: "actions" }, this.startBtn, this.stopBtn, this.status),
       el("table", { class: "recordings", "data-testid": "recordings-table" },
         el("thead", {}, el("tr", {}, ...["Name", "Sim time", "Size", "Boats", ""].map((h) => el("th", {}, h)))), this.table),
-      el("p", { class: "hint" }, "Debrief videos: 🎬 on a recording, or coxswain-debrief (docs/debrief.md)."));
+      el("p", { class: "hint" }, "Debrief videos: Video… on a recording, or coxswain-debrief (docs/debrief.md)."));
     window.setInterval(() => this.refresh(), 5000);
   }
 
