@@ -1,5 +1,5 @@
 // Debrief video in the console: the instructor records an exercise, presses
-// 🎬 on the recording, makes the video; the page shows the job's progress,
+// "Video…" on the recording, makes the video; the page shows the job's progress,
 // then plays the MP4 in a <video> that Chromium decodes (readyState >= 2),
 // with the right duration, and a seek lands (the web port answers Range
 // requests); the track and telemetry plots and the summary sit beside it.
