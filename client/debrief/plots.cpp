@@ -176,17 +176,18 @@ void DrawLivePlots(cv::Mat& img, const BoatSeries& s, double t_s, double window_
   const std::vector<double> t = Slice(s.t, win);
   const double t0 = t_s - window_s, t1 = t_s;
   const int left = static_cast<int>(48 * k), right = static_cast<int>(14 * k);
-  const int ph = (img.rows - static_cast<int>(96 * k)) / 3;
+  // Three panels, each with its title above and its tick labels below.
+  const int ph = (img.rows - static_cast<int>(140 * k)) / 3;
   struct Row {
     const char* title;
     std::vector<const std::vector<double>*> y;
     std::vector<cv::Scalar> c;
     double min_span;
   };
-  const Row rows[3] = {{"speed kn", {&s.speed_kn}, {kSpeed}, 5.0},
+  const Row rows[3] = {{"speed kn (last minute)", {&s.speed_kn}, {kSpeed}, 5.0},
                        {"rpm", {&s.rpm}, {kRpm}, 500.0},
                        {"throttle % / helm deg", {&s.throttle_pct, &s.helm_deg}, {kThrottle, kHelm}, 20.0}};
-  int top = static_cast<int>(26 * k);
+  int top = static_cast<int>(30 * k);
   for (const Row& r : rows) {
     std::vector<double> all;
     std::vector<std::vector<double>> ys;
@@ -199,7 +200,7 @@ void DrawLivePlots(cv::Mat& img, const BoatSeries& s, double t_s, double window_
     const Panel p{{left, top, img.cols - left - right, ph}, t0, t1, lo, hi};
     plot::DrawAxes(img, p, "", "", r.title, st);
     for (size_t i = 0; i < ys.size(); ++i) plot::DrawSeries(img, p, t, ys[i], r.c[i], 2);
-    top += ph + static_cast<int>(32 * k);
+    top += ph + static_cast<int>(46 * k);
   }
 }
 

@@ -153,7 +153,6 @@ VideoStats MakeVideo(const Exercise& ex, const VideoOptions& o,
         if (quad) {
           cv::Mat q = j.img(cv::Rect(rw, rh, rw, rh));
           DrawLivePlots(q, series, j.t_s);
-          Label(q, "last 60 s");
         }
         HudData h;
         h.sim_time_s = j.t_s;
