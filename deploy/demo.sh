@@ -6,6 +6,9 @@
 #     ferry, two autopilot trainees on the seed 000 corridor, and an instructor who raises
 #     the wind and the swell live; prints the world the instructor sees. Meanwhile the web
 #     console is at http://127.0.0.1:8080/ (token demo-token) to watch or change it live.
+#     The server records the exercise (out/recordings/);
+#  3. makes its debrief with coxswain-debrief: red's chase-camera MP4 with the HUD, track
+#     and telemetry plots, CSV and summary in out/debrief/.
 # Environment: DEMO_PORT (default 7700), DEMO_WEB_PORT (8080), DEMO_SECONDS (default 40).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,7 +30,8 @@ web_port=${DEMO_WEB_PORT:-8080}
 seconds=${DEMO_SECONDS:-40}
 export COXSWAIN_TOKEN=${COXSWAIN_TOKEN:-demo-token}
 "$bin/server/coxswain-server" --port "$port" --listen 127.0.0.1 \
-  --web-port "$web_port" --scenario deploy/scenarios/two_boats.json --log-level warn &
+  --web-port "$web_port" --scenario deploy/scenarios/two_boats.json --log-level warn \
+  --recordings-dir out/recordings --record &
 server=$!
 echo "   web console: http://127.0.0.1:$web_port/ (instructor token: $COXSWAIN_TOKEN)"
 trap 'kill $server $red $blue 2>/dev/null || true' EXIT
@@ -51,4 +55,8 @@ kill $red $blue 2>/dev/null || true
 kill -INT $server
 wait $server || true
 trap - EXIT
-echo "demo: manoeuvre plots and CSV in out/, helm logs in out/helm-*.log"
+echo "== 3. debrief of the recording (red, chase camera; docs/debrief.md)"
+rec=$(ls -t out/recordings/*.coxrec | head -1)
+"$bin/client/coxswain-debrief" "$rec" --boat red --camera chase --out out/debrief
+echo "demo: manoeuvre plots and CSV in out/, helm logs in out/helm-*.log, the recording in"
+echo "      out/recordings/, its debrief video, plots, CSV and summary in out/debrief/"
