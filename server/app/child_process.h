@@ -14,10 +14,12 @@ namespace cox::app {
 
 struct ChildLimits {
   /// SCHED_IDLE: the child (its threads and its own children, e.g. ffmpeg)
-  /// runs only on CPU time nothing else wants, so the real-time loop's
-  /// wake-ups are never delayed by it (measured: tests/bench/debrief_bench.cpp).
-  bool idle_priority{true};
-  int nice{19};                 ///< CPU niceness (0..19), for when SCHED_IDLE is refused
+  /// runs only on CPU time nothing else wants. Off by default: on a machine
+  /// kept busy by other work such a child starves (it may not even reach
+  /// exec); nice 19 alone already left the loop's jitter unchanged
+  /// (tests/bench/debrief_bench.cpp).
+  bool idle_priority{false};
+  int nice{19};                 ///< CPU niceness (0..19), inherited by its threads and children
   double cpu_limit_s{7200.0};   ///< RLIMIT_CPU, all threads together [s]
   std::string log_path;         ///< stderr goes here ("" = /dev/null)
 };

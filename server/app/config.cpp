@@ -60,7 +60,8 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
                                  "instructor_token", "max_frame_bytes", "max_queue_bytes",
                                  "max_clients", "io_threads", "scenario", "log_level",
                                  "motion", "recordings_dir", "record_on_start",
-                                 "record_state_rate_hz", "debrief_program", "debrief_timeout_s"};
+                                 "record_state_rate_hz", "debrief_program", "debrief_timeout_s",
+                                 "debrief_sched_idle"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = false;
     for (const char* k : kKnown) ok = ok || it.key() == k;
@@ -88,6 +89,7 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
   Get(j, src, "record_state_rate_hz", &c.record_state_rate_hz);
   Get(j, src, "debrief_program", &c.debrief_program);
   Get(j, src, "debrief_timeout_s", &c.debrief_timeout_s);
+  Get(j, src, "debrief_sched_idle", &c.debrief_sched_idle);
   // Motion platforms: a file name (resolved and loaded by LoadServerConfig)
   // or the motion config inline; its errors read "SOURCE: motion: FIELD: REASON".
   if (auto it = j.find("motion"); it != j.end()) {
@@ -199,7 +201,8 @@ json ServerConfigToJson(const ServerConfig& c) {
               {"record_on_start", c.record_on_start},
               {"record_state_rate_hz", c.record_state_rate_hz},
               {"debrief_program", c.debrief_program},
-              {"debrief_timeout_s", c.debrief_timeout_s}};
+              {"debrief_timeout_s", c.debrief_timeout_s},
+              {"debrief_sched_idle", c.debrief_sched_idle}};
 }
 
 }  // namespace cox::app

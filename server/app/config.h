@@ -63,6 +63,7 @@ struct ServerConfig {
   /// and the wall-clock limit of one job.
   std::string debrief_program;
   double debrief_timeout_s{3600.0};
+  bool debrief_sched_idle{false};  ///< run jobs SCHED_IDLE too (besides nice 19)
 };
 
 /// Loads a motion config file into c (c.motion, c.motion_file). Throws

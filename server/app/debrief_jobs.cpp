@@ -307,6 +307,7 @@ void DebriefJobs::RunJob(uint64_t id) {
   }
   ChildLimits lim;
   lim.nice = opts_.nice;
+  lim.idle_priority = opts_.sched_idle;
   lim.cpu_limit_s = 2.5 * opts_.timeout_s;  // all threads together; the wall limit comes first
   lim.log_path = (out / "debrief.log").string();
   Update(id, [&](wire::DebriefJob& j) { j.set_folder("debrief/" + folder + "/"); }, true);

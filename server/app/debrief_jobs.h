@@ -27,7 +27,8 @@ struct DebriefJobsOptions {
   size_t max_queued{8};        ///< waiting jobs; more are refused
   size_t max_kept{50};         ///< finished jobs kept in the list
   double timeout_s{3600.0};    ///< wall clock per job, then it is killed
-  int nice{19};                ///< CPU niceness of the child (it also runs SCHED_IDLE)
+  int nice{19};                ///< CPU niceness of the child
+  bool sched_idle{false};      ///< also SCHED_IDLE (only idle CPU time; may starve on a busy machine)
   int max_width{1920}, max_height{1080};
 };
 

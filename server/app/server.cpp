@@ -55,6 +55,7 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
       dj.program = program;
       dj.recordings_dir = config_.recordings_dir;
       dj.timeout_s = config_.debrief_timeout_s;
+      dj.sched_idle = config_.debrief_sched_idle;
       debriefs_ = std::make_unique<DebriefJobs>(
           dj, [hub = hub_.get()](std::shared_ptr<const std::string> f) { hub->Broadcast(std::move(f)); });
       hub_->SetDebriefService(debriefs_.get());

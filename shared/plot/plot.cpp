@@ -113,7 +113,7 @@ void WritePng(const cv::Mat& img, const std::string& path) {
   } catch (const cv::Exception&) {
     ok = false;
   }
-  if (!ok) throw std::runtime_error(path + ": cannot write the plot");
+  if (!ok) throw std::runtime_error(path + ": cannot write plot");
 }
 
 }  // namespace cox::plot

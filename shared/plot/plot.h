@@ -54,7 +54,7 @@ void Range(const std::vector<double>& v, double min_span, double pad, double* lo
 /// The console's colour of boat `id` (BGR), the same palette as the web map.
 cv::Scalar BoatColour(uint32_t id);
 
-/// Writes img as PNG; throws std::runtime_error "PATH: cannot write the plot".
+/// Writes img as PNG; throws std::runtime_error "PATH: cannot write plot".
 void WritePng(const cv::Mat& img, const std::string& path);
 
 }  // namespace cox::plot
