@@ -61,6 +61,12 @@ struct ServerConfig {
   /// --replay FILE (flag only): replay this recording from the start, the
   /// live world held (docs/replay.md). "" = live.
   std::string replay_file;
+  /// Debrief jobs (docs/debrief.md): the coxswain-debrief program ("" = beside
+  /// the server, in the build tree's client/, or on PATH; none found = no jobs)
+  /// and the wall-clock limit of one job.
+  std::string debrief_program;
+  double debrief_timeout_s{3600.0};
+  bool debrief_sched_idle{false};  ///< run jobs SCHED_IDLE too (besides nice 19)
 };
 
 /// Loads a motion config file into c (c.motion, c.motion_file). Throws

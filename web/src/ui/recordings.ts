@@ -11,6 +11,8 @@ import { bytes, clock } from "./format.ts";
 export class RecordingsPanel {
   readonly root: HTMLElement;
   readonly indicator: HTMLElement;
+  /// Where other views add themselves under the list (the debrief form).
+  readonly body: HTMLElement;
   private name: HTMLInputElement;
   private startBtn: HTMLButtonElement;
   private stopBtn: HTMLButtonElement;
@@ -18,12 +20,13 @@ export class RecordingsPanel {
   private table: HTMLTableSectionElement;
   private active = "";
   private canChange = false;
-  /// Buttons for a row (Replay, ...), added by their own modules.
+  /// Buttons for a row (Replay, Video…), added by their own modules.
   readonly rowActions: ((r: RecordingInfo, enabled: boolean) => HTMLElement)[] = [];
 
   constructor(private readonly conn: () => Connection | null, private readonly fb: Feedback) {
     const [p, body] = panel("Recordings", "recordings");
     this.root = p;
+    this.body = body;
     this.indicator = el("span", { class: "rec", "data-testid": "rec-indicator", hidden: true }, "● REC");
     this.name = el("input", { type: "text", placeholder: "name (empty = date + scenario)", "data-testid": "record-name",
                               title: "Letters, digits, . _ - ; .coxrec is appended" }) as HTMLInputElement;
@@ -46,7 +49,7 @@ export class RecordingsPanel {
       el("div", { class: "actions" }, this.startBtn, this.stopBtn, this.status),
       el("table", { class: "recordings", "data-testid": "recordings-table" },
         el("thead", {}, el("tr", {}, ...["Name", "Sim time", "Size", "Boats", "", ""].map((h) => el("th", {}, h)))), this.table),
-      el("p", { class: "hint" }, "Debrief videos of a recording come with the debrief tool (docs/recording.md)."));
+      el("p", { class: "hint" }, "Debrief videos: Video… on a recording, or coxswain-debrief (docs/debrief.md)."));
     window.setInterval(() => this.refresh(), 5000);
   }
 
