@@ -73,8 +73,10 @@ inline Eigen::Vector3d WaterDrag(const BoatModel& m, const HotCube& hc, const Ei
     // ventilated, no pressure, no suction - once the speed passes 2.5 times
     // the wave speed of its depth sqrt(g d), the transom-clearing Froude
     // number of planing hulls.
-    const double fn = speed / std::sqrt(kGravity_mps2 * std::max(depth, 0.02));
-    const double recover = m.hydro.pressure_recovery * std::clamp(1.0 - fn / 2.5, 0.0, 1.0);
+    // (1 - (Fn / 2.5)^2, in Fn^2 = u^2 / (g d): no square root in the hot loop.)
+    const double fn2 = speed * speed / (kGravity_mps2 * std::max(depth, 0.02));
+    const double recover =
+        (1.0 - hz) > 0.0 ? m.hydro.pressure_recovery * std::clamp(1.0 - fn2 / 6.25, 0.0, 1.0) : 0.0;
     out = -(hc.facet_q * wet * (m.hydro.trailing_face_factor * hz * law +
                                 recover * (1.0 - hz) * un * un)) * n;
   }
