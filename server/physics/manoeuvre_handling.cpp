@@ -29,9 +29,11 @@ double HoldUntilSteady(Runner& r, const Controls& c) {
   }
 }
 
-// Planing hump of the displacement Froude number Fn = V / sqrt(g vol^(1/3)):
-// from 1 (the bow wave's length is the boat's) to 3 (fully planing). Speeds
-// between are where a planing hull may have two steady speeds at one throttle.
+// Planing hump in the displacement Froude number Fn = V / sqrt(g vol^(1/3)):
+// from 1 (the bow wave's length is the boat's) to 3.5, where a planing hull's
+// trim has fallen back and it runs fully on its bottom (Savitsky's planing
+// regime starts at 3; the trim settles by 3.5). In between, a planing hull may
+// have two steady speeds at one throttle and its speed climbs steeply.
 void HumpRange_kn(const ManoeuvreOptions& opt, double* lo, double* hi) {
   boat::BoatConfig c = opt.boat;
   if (opt.cube_size_m > 0.0) c.hull.cube_size_m = opt.cube_size_m;
@@ -39,7 +41,7 @@ void HumpRange_kn(const ManoeuvreOptions& opt, double* lo, double* hi) {
   const double vol = m.mass_kg / m.hydro.water_density_kgpm3;
   const double v1 = std::sqrt(kGravity_mps2 * std::cbrt(vol));
   *lo = MpsToKnots(1.0 * v1);
-  *hi = MpsToKnots(3.0 * v1);
+  *hi = MpsToKnots(3.5 * v1);
 }
 
 }  // namespace

@@ -88,7 +88,7 @@ struct EngineConfig {
   ThrottleLaw throttle_law{ThrottleLaw::kAir};
   /// Air opening against throttle: A = T^throttle_progression (throttle cams open
   /// progressively, so the first half of the lever is fine low-speed control).
-  double throttle_progression{1.3};
+  double throttle_progression{1.2};
   /// Most air the idle governor may add, as a fraction of full opening.
   double idle_air{0.04};
   double idle_rpm{750.0};       ///< idle governor target
