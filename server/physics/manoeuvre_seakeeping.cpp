@@ -139,12 +139,25 @@ ManoeuvreResult Drift(const ManoeuvreOptions& opt) {
   w.from_deg = opt.wind_from_deg;
   Runner r(opt, SwellSea(opt), w);
   r.Run(60.0, kIdle);
-  const BoatState a = r.Now();
+  // Positions averaged over 12 s at each end (whole periods of a 6 s swell,
+  // many of a sea state), so the orbital excursion does not count as drift.
+  constexpr double kWindow_s = 12.0;
+  auto mean_pos = [&] {
+    Eigen::Vector2d sum(0, 0);
+    int n = 0;
+    for (auto it = r.samples().rbegin(); it != r.samples().rend() && it->t_s > r.time() - kWindow_s; ++it) {
+      sum += Eigen::Vector2d(it->x_m, it->y_m);
+      ++n;
+    }
+    return Eigen::Vector2d(sum / std::max(n, 1));
+  };
+  r.Run(kWindow_s, kIdle);
+  const Eigen::Vector2d a = mean_pos();
   const double ta = r.time();
   r.Run(120.0, kIdle);
-  const BoatState b = r.Now();
+  const Eigen::Vector2d b = mean_pos();
   const double dt = r.time() - ta;
-  const Eigen::Vector2d v((b.position_m.x() - a.position_m.x()) / dt, (b.position_m.y() - a.position_m.y()) / dt);
+  const Eigen::Vector2d v = (b - a) / dt;
   // Travel directions (unit, world x east / y north) of the waves and the wind.
   auto toward = [](double from_deg) {
     const double to = DegToRad(from_deg + 180.0);

@@ -126,11 +126,12 @@ TEST_F(DebriefProgram, FramesShowTheSeaAndTheHudSpeedFollowsTheBoat) {
   cv::meanStdDev(fast(cv::Rect(0, 0, 640, 200)), mean, dev);
   EXPECT_GT(dev[0] + dev[1] + dev[2], 20.0) << "a flat frame";
   EXPECT_GT(mean[0] + mean[1] + mean[2], 60.0) << "a black frame";
-  // The speed box: the same while red stands still, different once it planes.
+  // The speed box: nearly the same while red lies in neutral (it rides the
+  // swell's orbits, 0.0-0.4 kn, so a digit may change), very different once it planes.
   const cv::Rect box = debrief::LayoutFor(still_a.size()).speed_box;
   const double same = MeanAbsDiff(still_a(box), still_b(box));
   const double changed = MeanAbsDiff(still_a(box), fast(box));
-  EXPECT_LT(same, 3.0);
+  EXPECT_LT(same, 8.0);
   EXPECT_GT(changed, 3.0 * std::max(same, 1.0));
   // The summary says red went from standing to planing.
   const auto s = nlohmann::json::parse(ReadFileBytes(dir_.File("out/summary.json")));

@@ -90,6 +90,9 @@ inline ExerciseTimes RecordExercise(app::Server& server, const std::string& name
   auto bob = ConnectAs(server.port(), wire::ROLE_TRAINEE, "bob", "blue");
   alice->SendControls(0.0, wire::GEAR_NEUTRAL, 0.0);
   bob->SendControls(0.6, wire::GEAR_FORWARD, 15.0);
+  // Let the boats settle from their spawn (a freshly floated hull trims and
+  // rocks for a second or two) before the recording starts.
+  AfterSimS(*ines, 3.0);
   wire::Command start;
   start.mutable_start_recording()->set_name(name);
   const auto r = ines->Execute(start);

@@ -58,7 +58,7 @@ TEST_F(Server, TwoTraineesDriveTwoBoatsEachOnlyItsOwn) {
   EXPECT_EQ(r1->gear(), wire::GEAR_FORWARD);
   EXPECT_EQ(r1->owner(), "alice");
   EXPECT_GT(Horizontal(*b0, *b1), 2.0);
-  EXPECT_DOUBLE_EQ(b1->helm_deg(), 40.0);
+  EXPECT_DOUBLE_EQ(b1->helm_deg(), 35.0) << "40 asked, clamped to the outboard's steering lock";
   EXPECT_EQ(b1->owner(), "bob");
   // Blue turned to starboard, red held its course.
   EXPECT_GT(std::abs(b1->heading_deg() - b0->heading_deg()), 10.0);

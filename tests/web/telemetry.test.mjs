@@ -50,6 +50,10 @@ test("the boats table and plots show the trainee's boat under way", async () => 
   const row = await page.getByTestId("boats-table").locator("tr", { hasText: "red" }).textContent();
   assert.match(row, /tina@helm1/);
   assert.equal(await page.getByTestId("boat-plots").locator("canvas").count() >= 5, true);
+  // The boat planes within seconds; the plots keep a few samples a second, so wait for them.
+  await page.waitForFunction(() => (window.coxswain.store.telemetry.get(
+    window.coxswain.store.state.boats.find((b) => b.name === "red").id)?.speedKn.length ?? 0) > 10,
+                             null, { timeout: 30000 }).catch(() => {});
   const samples = await page.evaluate(() => window.coxswain.store.telemetry.get(
     window.coxswain.store.state.boats.find((b) => b.name === "red").id).speedKn.length);
   assert.ok(samples > 10, `${samples} telemetry samples`);
