@@ -273,7 +273,6 @@ ManoeuvreResult Turn(const ManoeuvreOptions& opt) {
   res.figures["speed_at_entry_kn"] = r.Now().speed_kn;
   const double t0 = r.time();
   const BoatState start = r.Now();
-  const size_t i0 = r.samples().size();
   double prev = start.heading_deg, turned = 0.0, reach = 0.0, t360 = -1, tactical = 0.0;
   size_t i90 = 0, i450 = 0;
   r.Run(150.0, Controls{throttle, Gear::kForward, helm}, [&](const BoatState& s) {
@@ -305,7 +304,6 @@ ManoeuvreResult Turn(const ManoeuvreOptions& opt) {
   res.figures["turned_deg"] = turned;
   res.figures["boat_length_m"] = BoatLength_m(opt);
   res.figures["boat_lengths"] = res.figures["diameter_m"] / res.figures["boat_length_m"];
-  (void)i0;
   if (t360 < 0) res.notes.push_back("did not complete 360 degrees in 150 s");
   res.samples = std::move(r.samples());
   return res;

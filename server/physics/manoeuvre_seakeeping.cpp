@@ -30,12 +30,6 @@ sea::SeaParams SwellSea(const ManoeuvreOptions& opt) {
   return sp;
 }
 
-// Release test: float 20 s, displace, sample `seconds` of the free motion.
-struct Release {
-  std::vector<double> t, x;
-  double rest{0};
-};
-
 }  // namespace
 
 ManoeuvreResult Swell(const ManoeuvreOptions& opt) {

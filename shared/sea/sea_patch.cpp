@@ -140,24 +140,8 @@ double SeaPatch::Height(double x, double y) const {
 }
 
 void SeaPatch::Lookup(double x, double y, double* height_m, Eigen::Vector3d* velocity_mps) const {
-  if (calm_ || nx_ < 2) {
-    *height_m = calm_height_;
-    *velocity_mps = current_;
-    return;
-  }
-  int i = 0, j = 0;
-  double fx = 0, fy = 0;
-  Locate(x, x0_, inv_h_, nx_, &i, &fx);
-  Locate(y, y0_, inv_h_, ny_, &j, &fy);
-  const size_t k = static_cast<size_t>(j) * nx_ + i;
-  // Bilinear weights of the four corners.
-  const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
-  const size_t k10 = k + 1, k01 = k + nx_, k11 = k + nx_ + 1;
-  *height_m = w00 * z_[k] + w10 * z_[k10] + w01 * z_[k01] + w11 * z_[k11];
-  for (int c = 0; c < 3; ++c) {
-    (*velocity_mps)[c] = w00 * vel_[3 * k + c] + w10 * vel_[3 * k10 + c] + w01 * vel_[3 * k01 + c] +
-                         w11 * vel_[3 * k11 + c] + current_[c];
-  }
+  double sx = 0.0, sy = 0.0;
+  Lookup(x, y, height_m, velocity_mps, &sx, &sy);
 }
 
 }  // namespace cox::sea

@@ -33,13 +33,12 @@ TEST(Propeller, OpenWaterEfficiencyStaysBelowTheActuatorDiscLimitAndPeaksNear07)
 }
 
 // Engine and propeller alone at a fixed boat speed; returns rpm after `seconds`.
-double RunEngine(double throttle, double speed_mps, double seconds, EngineState* s, double* t90 = nullptr) {
+double RunEngine(double throttle, double speed_mps, double seconds, EngineState* s) {
   const boat::BoatConfig b = boat::DefaultBoatConfig();
   const double dt = 1.0 / 240.0;
   for (double t = 0.0; t < seconds; t += dt) {
     StepEngine(b.engine, b.propeller, {throttle, Gear::kForward, 0.0}, speed_mps, true, 1025.0, dt, s);
   }
-  (void)t90;
   return s->rpm();
 }
 
