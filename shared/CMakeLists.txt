@@ -4,3 +4,5 @@ coxswain_module(coxswain_sea sea coxswain_math nlohmann_json::nlohmann_json)
 coxswain_module(coxswain_hull hull coxswain_math assimp::assimp)
 coxswain_module(coxswain_boat boat coxswain_hull nlohmann_json::nlohmann_json)
 coxswain_module(coxswain_course course nlohmann_json::nlohmann_json)
+# Drills of a scenario's exercise section: gates, speed windows, weights ("exercise/drill.h").
+coxswain_module(coxswain_drills exercise coxswain_course nlohmann_json::nlohmann_json)

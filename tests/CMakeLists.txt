@@ -59,6 +59,9 @@ if(TARGET bench_physics)
   set_target_properties(bench_physics PROPERTIES CXX_STANDARD 17)
 endif()
 coxswain_tests(protocol coxswain_protocol)
+# Drills and scoring: pure runs on synthetic tracks, scenario files, and the
+# helm's autopilot driving the World's boats through the seed 000 drills.
+coxswain_tests(exercise coxswain_exercise coxswain_server coxswain_helm)
 coxswain_tests(net coxswain_net coxswain_client_common)
 target_link_libraries(test_net PRIVATE coxswain_server coxswain_helm coxswain_instructor)
 # The CLI tests run the real programs.

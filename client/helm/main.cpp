@@ -56,6 +56,9 @@ int main(int argc, char** argv) {
   src->require_option(0, 1);
   cli.add_option("--speed", speed_kn, "autopilot speed [kn] (10)")->check(CLI::Range(0.0, 60.0));
   cli.add_flag("--loop", loop, "autopilot: go round the waypoints forever");
+  double arrive_m = 12.0;
+  cli.add_option("--arrive", arrive_m, "autopilot: a waypoint is reached within this many metres (12)")
+      ->check(CLI::Range(1.0, 100.0));
   cli.add_option("--rate", rate_hz, "controls per second, 30..60 (50)")->check(CLI::Range(30.0, 60.0));
   cli.add_option("--duration", duration_s, "stop after this many wall seconds (0 = until q / Ctrl-C)");
   cli.add_option("--print-rate", print_hz, "state lines per second (2; 0 = none)");
@@ -83,6 +86,7 @@ int main(int argc, char** argv) {
     } else if (!autopilot.empty()) {
       helm::AutopilotGains g;
       g.loop = loop;
+      g.arrive_radius_m = arrive_m;
       pilot.emplace(helm::ParseWaypoints(autopilot), speed_kn, g);
     } else if (!joystick.empty()) {
       stick = std::make_unique<helm::JoystickInput>(joystick);

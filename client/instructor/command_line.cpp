@@ -76,6 +76,7 @@ std::string CommandHelp() {
          "  traffic-move ID --waypoints x,y:x,y [same options]      traffic-remove ID\n"
          "  scenario FILE [--server-path]      (default: send the local file's contents)\n"
          "  record start [--name NAME]      record stop      recordings [--json]\n"
+         "  drill start DRILL [--boat BOAT]      drill stop [--boat BOAT]   (no --boat = every boat)\n"
          "  state [--json]      events [SECONDS]      wait SECONDS      help\n"
          "BOAT is an id or a name.\n";
 }
@@ -181,6 +182,10 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
   } else if (verb == "record") {
     app.add_option("action", onoff, "start|stop")->required();
     app.add_option("--name", name, "file name ([A-Za-z0-9._-]; default: date + scenario)");
+  } else if (verb == "drill") {
+    app.add_option("action", onoff, "start|stop")->required();
+    app.add_option("drill", name, "drill name (start)");
+    app.add_option("--boat", boat, "id or name (default: every boat)");
   } else if (verb == "state" || verb == "recordings") {
     app.add_flag("--json", p.json);
   } else if (verb == "events" || verb == "wait") {
@@ -297,6 +302,18 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
       cmd.mutable_stop_recording();
     } else {
       throw std::invalid_argument("record: say start [--name NAME] or stop\n" + CommandHelp());
+    }
+  } else if (verb == "drill") {
+    uint32_t id = 0;
+    if (!boat.empty()) SetBoat(boat, &id, &p);
+    if (onoff == "start" && !name.empty()) {
+      cmd.mutable_start_drill()->set_drill(name);
+      if (!boat.empty()) cmd.mutable_start_drill()->add_boat_ids(id);
+    } else if (onoff == "stop" && name.empty()) {
+      cmd.mutable_stop_drill();
+      if (!boat.empty()) cmd.mutable_stop_drill()->add_boat_ids(id);
+    } else {
+      throw std::invalid_argument("drill: say start DRILL [--boat BOAT] or stop [--boat BOAT]\n" + CommandHelp());
     }
   } else if (verb == "recordings") {
     p.kind = Parsed::Kind::kRecordings;

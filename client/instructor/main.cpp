@@ -3,6 +3,7 @@
 //   coxswain-instructor state --json
 //   coxswain-instructor < drill.txt          (one command per line)
 // Exit status: 0 all applied, 1 a command was refused, 2 usage, 3 cannot connect.
+#include <algorithm>
 #include <google/protobuf/util/json_util.h>
 
 #include <CLI/CLI.hpp>
@@ -64,6 +65,16 @@ void PrintState(const wire::State& s, bool json) {
       for (double l : p.lengths_m()) std::printf(" %.4f", l);
       std::printf(" m (stroke %.3f..%.3f)\n", p.min_length_m(), p.max_length_m());
     }
+  }
+  // The scoreboard: every boat's latest run of each drill.
+  for (const auto& d : s.scoreboard()) {
+    static const char* const kStatus[] = {"ready", "running", "finished", "timed out", "stopped"};
+    std::printf("drill %-12s %-8s #%u %-9s %5.1f %%  gates %u/%d, %u missed, %u wrong way, "
+                "%u buoy + %u boat contacts, %u exits, %.1f s, speed RMS %.2f kn\n",
+                d.drill().c_str(), d.boat_name().c_str(), d.attempt(),
+                kStatus[std::min<int>(d.status(), 4)], d.total_pct(), d.gates_passed(), d.gates_size(),
+                d.gates_missed(), d.wrong_way(), d.buoy_contacts(), d.boat_contacts(),
+                d.corridor_exits(), d.elapsed_s(), d.speed_rms_kn());
   }
   for (const auto& t : s.traffic()) {
     std::printf("traffic %u '%s' %gx%g m at (%.1f, %.1f) hdg %.0f, %.1f m/s\n", t.id(),
@@ -154,6 +165,8 @@ int Run(client::Connection& c, instructor::Parsed p, bool quiet) {
     }
     if (p.command.has_reset_boat()) p.command.mutable_reset_boat()->set_boat_id(id);
     if (p.command.has_remove_boat()) p.command.mutable_remove_boat()->set_boat_id(id);
+    if (p.command.has_start_drill()) p.command.mutable_start_drill()->set_boat_ids(0, id);
+    if (p.command.has_stop_drill()) p.command.mutable_stop_drill()->set_boat_ids(0, id);
   }
   const wire::CommandResult r = c.Execute(p.command, 30.0);
   if (!r.ok()) {

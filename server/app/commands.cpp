@@ -177,6 +177,8 @@ Outcome CommandProcessor::Apply(const std::string& who, const wire::Command& c, 
       case wire::Command::kStopRecording:
         o = StopRecording(session, c.request_id());
         break;
+      case wire::Command::kStartDrill: o = StartDrill(c.start_drill()); break;
+      case wire::Command::kStopDrill: o = StopDrill(c.stop_drill()); break;
       default: o = Refusal(wire::ERROR_INVALID, "empty or unknown command (newer client?)");
     }
   } catch (const Refused& r) {
@@ -309,6 +311,7 @@ Outcome CommandProcessor::Spawn(const wire::SpawnBoat& c) {
   if (!c.boat_file().empty()) def.config = boat::LoadBoatConfig(c.boat_file());
   const physics::BoatId id = world_.AddBoat(def);
   world_.TakeEvents();  // our own event says it better
+  control_.exercise.SetHull(id, def.config);
   Outcome o = Changed("boat spawned", "",
                       fmt::format("boat {} '{}' at {} ({})", id, name, Describe(def.spawn),
                                   c.boat_file().empty() ? "default boat" : c.boat_file()),
@@ -325,6 +328,7 @@ Outcome CommandProcessor::Remove(const wire::RemoveBoat& c) {
   const std::string name = world_.Boat(c.boat_id()).name;
   world_.RemoveBoat(c.boat_id());
   world_.TakeEvents();
+  control_.exercise.BoatRemoved(c.boat_id(), world_.time_s());
   claims_.BoatRemoved(c.boat_id());
   Outcome o = Changed("boat removed", fmt::format("boat {} '{}'", c.boat_id(), name), "",
                       c.boat_id());
@@ -428,16 +432,42 @@ Outcome CommandProcessor::ApplyScenario(const std::string& who, const Scenario& 
                                   Describe(world_.params().wind),
                                   DescribeWaves(world_.params().sea)));
   std::vector<uint32_t> ids;
+  control_.exercise.Load(s.exercise, s.course);
   for (const auto& b : s.boats) {
     ids.push_back(world_.AddBoat(b.def));
     o.result.add_boat_ids(ids.back());
+    control_.exercise.SetHull(ids.back(), b.def.config);
   }
   for (const auto& t : s.traffic) o.result.add_traffic_ids(world_.AddTraffic(t));
   world_.TakeEvents();
   claims_.RetainOnly(ids);
+  // exercise.start: every boat is ready for that drill as soon as it loads.
+  if (s.exercise && !s.exercise->start.empty() && !s.boats.empty()) {
+    const std::string why = control_.exercise.Start(s.exercise->start, {}, world_, claims_);
+    if (!why.empty()) throw ScenarioError(s.name + ": exercise.start: " + why);
+  }
   scenario_ = s.name;
   o.boats_changed = true;
   return o;
+}
+
+// ---------------------------------------------------------------- drills
+
+Outcome CommandProcessor::StartDrill(const wire::StartDrill& c) {
+  const std::vector<uint32_t> boats(c.boat_ids().begin(), c.boat_ids().end());
+  if (const std::string why = control_.exercise.Start(c.drill(), boats, world_, claims_); !why.empty()) {
+    throw Refused{why.rfind("no boat", 0) == 0 ? wire::ERROR_NOT_FOUND : wire::ERROR_INVALID, why};
+  }
+  std::string who;
+  for (uint32_t b : boats) who += fmt::format("{}{}", who.empty() ? "boat " : ", ", b);
+  return Changed("drill start", "", fmt::format("'{}' for {}", c.drill(), who.empty() ? "every boat" : who));
+}
+
+Outcome CommandProcessor::StopDrill(const wire::StopDrill& c) {
+  const std::vector<uint32_t> boats(c.boat_ids().begin(), c.boat_ids().end());
+  const int n = control_.exercise.Stop(boats, world_.time_s());
+  if (n == 0) throw Refused{wire::ERROR_INVALID, "no drill is running for those boats"};
+  return Changed("drill stop", "", fmt::format("{} drill{} stopped", n, n == 1 ? "" : "s"));
 }
 
 std::vector<wire::Event> CommandProcessor::WorldEvents() {

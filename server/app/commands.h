@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/exercise_control.h"
 #include "app/scenario.h"
 #include "coxswain.pb.h"
 #include "net/claims.h"
@@ -23,6 +24,7 @@ struct LoopControl {
   double time_scale{1.0};   ///< sim seconds per wall second, kMinTimeScale..kMaxTimeScale
   course::Course course;    ///< the scenario's buoys (State.course)
   uint32_t course_revision{0};  ///< +1 whenever `course` is replaced
+  ExerciseControl exercise;     ///< the scenario's drills and the scoreboard
 };
 inline constexpr double kMinTimeScale = 0.01;
 inline constexpr double kMaxTimeScale = 100.0;
@@ -48,6 +50,10 @@ class CommandProcessor {
   Outcome ApplyScenario(const std::string& who, const Scenario& scenario);
   /// Turns the World's own events (resets for bad numbers, ...) into wire events.
   std::vector<wire::Event> WorldEvents();
+  /// Samples the exercise after physics steps.
+  void UpdateExercise() { control_.exercise.Update(world_, claims_); }
+  /// The exercise's news (gates, contacts, drill ends) as Events.
+  std::vector<wire::Event> ExerciseEvents() { return control_.exercise.TakeEvents(&seq_); }
 
   /// Recording (null = none): StartRecording / StopRecording go there.
   void SetRecording(RecordingControl* recording) { recording_ = recording; }
@@ -71,6 +77,8 @@ class CommandProcessor {
   Outcome MoveTraffic(const wire::MoveTraffic& c);
   Outcome RemoveTraffic(const wire::RemoveTraffic& c);
   Outcome Load(const wire::LoadScenario& c);
+  Outcome StartDrill(const wire::StartDrill& c);
+  Outcome StopDrill(const wire::StopDrill& c);
   Outcome StartRecording(const wire::StartRecording& c, uint64_t session, uint64_t request);
   Outcome StopRecording(uint64_t session, uint64_t request);
 

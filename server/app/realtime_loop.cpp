@@ -151,6 +151,13 @@ void RealtimeLoop::Run() {
         spdlog::warn("physics: {} (boat {})", e.new_value(), e.boat_id());
         BroadcastEvent(e);
       }
+      // The drills sample the boats once per batch of steps (the gates are
+      // crossed by the track's segments, so the batch size does not matter).
+      if (steps > 0) processor_.UpdateExercise();
+    }
+    for (const auto& e : processor_.ExerciseEvents()) {
+      spdlog::info("exercise: {}", e.new_value());
+      BroadcastEvent(e);
     }
 
     // 3. State at the state rate; missed frames are skipped, not bunched.

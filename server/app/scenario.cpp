@@ -133,7 +133,7 @@ physics::TrafficDef ParseTraffic(const json& t, const std::string& src, const st
 }  // namespace
 
 Scenario ParseScenario(const json& j, const std::string& src, const std::string& base_dir) {
-  OnlyKeys(j, src, "", {"name", "environment", "boats", "traffic", "course"});
+  OnlyKeys(j, src, "", {"name", "environment", "boats", "traffic", "course", "exercise"});
   Scenario s;
   s.name = Text(j, src, "", "name", s.name);
   if (auto it = j.find("environment"); it != j.end()) ParseEnvironment(*it, src, &s);
@@ -156,6 +156,14 @@ Scenario ParseScenario(const json& j, const std::string& src, const std::string&
       throw ScenarioError(e.what());
     }
     if (s.course.name.empty()) s.course.name = s.name;
+  }
+  // After the course: gates name its buoys.
+  if (auto it = j.find("exercise"); it != j.end()) {
+    try {
+      s.exercise = exercise::ParseExercise(*it, s.course, src, "exercise");
+    } catch (const exercise::ExerciseError& e) {
+      throw ScenarioError(e.what());
+    }
   }
   return s;
 }

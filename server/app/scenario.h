@@ -10,7 +10,8 @@
 ///                   "spawn": {"x_m", "y_m", "heading_deg"}} ],
 ///     "traffic": [ {"name", "length_m", "beam_m", "height_m", "speed_mps", "loop",
 ///                   "waypoints": [{"x_m", "y_m"}]} ],
-///     "course": <shared/course/course.h: buoys and/or a corridor> }
+///     "course": <shared/course/course.h: buoys and/or a corridor>,
+///     "exercise": <shared/exercise/drill.h: drills on the course, penalty weights> }
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "course/course.h"
+#include "exercise/drill.h"
 #include "physics/world_types.h"
 
 namespace cox::app {
@@ -43,6 +45,7 @@ struct Scenario {
   std::vector<ScenarioBoat> boats;
   std::vector<physics::TrafficDef> traffic;
   course::Course course;  ///< no buoys when the scenario has no "course"
+  std::optional<exercise::Exercise> exercise;  ///< drills (docs/exercise.md)
 };
 
 /// Parses a scenario; boat files are loaded (relative to base_dir) and

@@ -57,7 +57,11 @@ void BuildState(const physics::World& world, const LoopControl& control,
   out->Clear();
   out->set_sim_time_s(world.time_s());
   out->set_course_revision(control.course_revision);
-  if (with_course) wire::ToWire(control.course, out->mutable_course());
+  if (with_course) {
+    wire::ToWire(control.course, out->mutable_course());
+    control.exercise.DrillsToWire(out->mutable_course());
+  }
+  control.exercise.ScoreboardToWire(out);
   // Environment: the full sea parameters, so clients regenerate the surface.
   const physics::WorldParams& p = world.params();
   auto* env = out->mutable_environment();

@@ -1,0 +1,115 @@
+#pragma once
+/// The exercise of the loaded scenario: which boat runs which drill, the
+/// scoreboard (one entry per boat and drill, the latest attempt) and touches
+/// between hulls, buoys and vessels. Pure: the loop passes the boats each
+/// update; what happened comes back as news for the event log. No clock, no I/O.
+///
+/// Touches are geometric: a buoy (a circle of Exercise::buoy_radius_m) inside
+/// a hull's outline, or two outlines overlapping. They are counted and
+/// reported here; they do not push the boats apart (that is the physics').
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exercise/drill.h"
+#include "exercise/scoring.h"
+
+namespace cox::exercise {
+
+/// A hull's outline seen from above: a rectangle along its heading.
+struct Outline {
+  double cx_m{0}, cy_m{0};       ///< world centre
+  double heading_deg{0};         ///< nautical
+  double half_length_m{3.1}, half_beam_m{1.25};
+};
+
+struct BoatInput {
+  uint32_t id{0};
+  std::string name;
+  std::string trainee;           ///< identity at the helm ("" = nobody)
+  Outline outline;
+  double vx_mps{0}, vy_mps{0};   ///< world velocity (east, north)
+  double speed_kn{0}, throttle{0}, helm_deg{0};
+};
+
+/// Traffic: touched like a boat, never scored.
+struct VesselInput {
+  uint32_t id{0};
+  std::string name;
+  Outline outline;
+  double vx_mps{0}, vy_mps{0};
+};
+
+struct ExerciseNews {
+  uint32_t boat{0};
+  std::string what;              ///< "gate passed", "buoy contact", "drill finished", ...
+  std::string text;              ///< for people: who, what, where, how fast
+  double t_s{0};
+  double relative_speed_mps{0};  ///< contacts
+  std::string other;             ///< contacts: the buoy, boat or vessel touched
+  int entry{-1};                 ///< scoreboard entry it concerns (-1 = none); drill ends carry it
+};
+
+struct BoardEntry {
+  uint32_t boat{0};
+  std::string boat_name;
+  std::string trainee;           ///< who was at the helm when the run started
+  uint32_t attempt{1};           ///< 1 for the first run of this drill by this boat
+  DrillRun run;
+};
+
+inline constexpr double kTouchRelease_m = 0.3;  ///< a touch ends once apart by this (no chatter)
+
+class ExerciseSession {
+ public:
+  /// A new scenario: its exercise (none = no drills) and course; clears the board.
+  void Load(std::optional<Exercise> exercise, const course::Course& course);
+  const std::optional<Exercise>& exercise() const { return exercise_; }
+
+  /// Starts `drill` for `boats` at sim time t_s (a boat running another drill
+  /// stops it first). Returns "" or why not (no such drill).
+  std::string Start(const std::string& drill, const std::vector<BoatInput>& boats, double t_s,
+                    std::vector<ExerciseNews>* news);
+  /// Stops the runs of these boats (empty = every boat). Returns how many stopped.
+  int Stop(const std::vector<uint32_t>& boats, double t_s, std::vector<ExerciseNews>* news);
+  /// A boat left the world: its run stops (the board keeps it).
+  void BoatRemoved(uint32_t boat, double t_s, std::vector<ExerciseNews>* news);
+
+  /// One update: touches first, then every running drill samples its boat.
+  void Update(double t_s, const std::vector<BoatInput>& boats, const std::vector<VesselInput>& vessels,
+              std::vector<ExerciseNews>* news);
+
+  const std::vector<BoardEntry>& board() const { return board_; }
+  /// Bumped whenever the board changes shape (entries added); clients redraw.
+  uint32_t revision() const { return revision_; }
+
+ private:
+  struct Touch {
+    uint32_t boat{0};
+    int kind{0};                 ///< 0 buoy, 1 boat, 2 vessel
+    uint32_t other{0};           ///< buoy index, boat id or vessel id
+    bool seen{false};
+  };
+  int ActiveEntry(uint32_t boat) const;
+  void RunNews(int entry, const std::vector<DrillNews>& dn, std::vector<ExerciseNews>* news);
+  void Touches(double t_s, const std::vector<BoatInput>& boats, const std::vector<VesselInput>& vessels,
+               std::vector<ExerciseNews>* news);
+  void Touched(const BoatInput& b, int kind, uint32_t other, const std::string& other_name,
+               double rel_mps, double t_s, std::vector<ExerciseNews>* news);
+
+  std::optional<Exercise> exercise_;
+  course::Course course_;
+  std::vector<BoardEntry> board_;
+  std::vector<Touch> touches_;
+  std::vector<DrillNews> scratch_;
+  uint32_t revision_{0};
+};
+
+/// Distance from point (x, y) to the outline (0 inside).
+double DistanceToOutline(const Outline& o, double x_m, double y_m);
+/// Do two outlines, each grown by `margin_m`, overlap? (separating axes)
+bool OutlinesOverlap(const Outline& a, const Outline& b, double margin_m);
+
+}  // namespace cox::exercise
