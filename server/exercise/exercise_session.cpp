@@ -148,8 +148,11 @@ void ExerciseSession::Update(double t_s, const std::vector<BoatInput>& boats,
     s.speed_kn = b.speed_kn;
     s.throttle = b.throttle;
     s.helm_deg = b.helm_deg;
+    // The trainee is whoever holds the helm before the clock starts (or first takes it after).
+    BoardEntry& e = board_[static_cast<size_t>(i)];
+    if (!b.trainee.empty() && (e.run.status() == RunStatus::kReady || e.trainee.empty())) e.trainee = b.trainee;
     scratch_.clear();
-    board_[static_cast<size_t>(i)].run.Sample(s, &scratch_);
+    e.run.Sample(s, &scratch_);
     RunNews(i, scratch_, news);
   }
 }

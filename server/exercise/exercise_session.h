@@ -55,7 +55,7 @@ struct ExerciseNews {
 struct BoardEntry {
   uint32_t boat{0};
   std::string boat_name;
-  std::string trainee;           ///< who was at the helm when the run started
+  std::string trainee;           ///< who held the helm when the clock started
   uint32_t attempt{1};           ///< 1 for the first run of this drill by this boat
   DrillRun run;
 };

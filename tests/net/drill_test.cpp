@@ -1,0 +1,128 @@
+// Scored drills over the real server: the seed 000 drills scenario, the real
+// coxswain-instructor starting a drill and the real coxswain-helm's autopilot
+// driving it; the scoreboard in the State and the gates and the final score
+// in the Events.
+#include <gtest/gtest.h>
+
+#include "test_server.h"
+
+namespace cox::testing {
+namespace {
+
+constexpr const char* kScenario = COXSWAIN_SOURCE_DIR "/deploy/scenarios/seed000_drills.json";
+/// Waypoints abeam P2..P9, alternately 10 m east and west of the port line (x = -10).
+constexpr const char* kSlalom = "0,70:-20,100:0,130:-20,160:0,190:-20,220:0,250:-20,280:-20,330";
+
+class DrillServer : public ServerTest {
+ protected:
+  std::string Instructor(const std::string& args) { return InstructorCommand(server_->port(), args); }
+  std::string Helm(const std::string& args) {
+    std::string cmd = COXSWAIN_BINARY_DIR "/client/coxswain-helm -q -p ";
+    cmd.append(std::to_string(server_->port())).append(" ").append(args);
+    return cmd;
+  }
+  void LoadDrills() {
+    wire::Command cmd;
+    cmd.mutable_load_scenario()->set_path(kScenario);
+    const auto r = Run(cmd);
+    ASSERT_TRUE(r.ok()) << r.reason();
+  }
+  static const wire::DrillScore* Score(const wire::State& s, const std::string& boat, const std::string& drill) {
+    for (const auto& d : s.scoreboard()) {
+      if (d.boat_name() == boat && d.drill() == drill) return &d;
+    }
+    return nullptr;
+  }
+};
+
+TEST_F(DrillServer, AutopilotHelmsRunTheSlalomAndTheOneOffTheCourseMissesItsGates) {
+  StartServer(4.0);
+  LoadDrills();
+  // The course carries the drills' gates for the console's map.
+  auto first = instructor_->WaitFor([](const wire::State& s) { return s.has_course(); }, 20.0);
+  ASSERT_TRUE(first);
+  ASSERT_EQ(first->course().drills_size(), 6);
+  EXPECT_EQ(first->course().drills(2).name(), "slalom");
+  EXPECT_EQ(first->course().drills(2).gates_size(), 7);
+
+  ASSERT_EQ(Shell(Instructor("drill start slalom --boat red")).status, 0);
+  ASSERT_EQ(Shell(Instructor("drill start slalom --boat blue")).status, 0);
+  auto ready = instructor_->WaitFor([](const wire::State& s) { return s.scoreboard_size() == 2; }, 20.0);
+  ASSERT_TRUE(ready);
+  EXPECT_EQ(Score(*ready, "red", "slalom")->status(), wire::DRILL_READY);
+
+  // Red weaves round the port buoys; blue goes straight up outside the starboard line.
+  std::string both = Helm(std::string("-i alice -b red --speed 10 --arrive 6 --duration 22 --autopilot ") + kSlalom);
+  both.append(" & ").append(Helm("-i bob -b blue --speed 10 --duration 22 --autopilot 20,60:20,400"));
+  both.append("; wait");
+  const auto helms = Shell(both);
+  EXPECT_EQ(helms.status, 0) << helms.out;
+  ASSERT_EQ(Shell(Instructor("drill stop --boat blue")).status, 0);
+
+  auto s = instructor_->WaitFor(
+      [](const wire::State& st) {
+        const auto* b = Score(st, "blue", "slalom");
+        return b && b->status() == wire::DRILL_STOPPED;
+      },
+      20.0);
+  ASSERT_TRUE(s);
+  const wire::DrillScore* red = Score(*s, "red", "slalom");
+  const wire::DrillScore* blue = Score(*s, "blue", "slalom");
+  ASSERT_TRUE(red && blue);
+  EXPECT_EQ(red->status(), wire::DRILL_FINISHED);
+  EXPECT_EQ(red->gates_passed(), 7u);
+  EXPECT_EQ(red->gates_missed(), 0u);
+  EXPECT_EQ(red->buoy_contacts(), 0u);
+  EXPECT_EQ(red->boat_contacts(), 0u);
+  EXPECT_EQ(red->trainee(), "alice");
+  ASSERT_EQ(red->gates_size(), 7);
+  for (const auto& g : red->gates()) EXPECT_EQ(g.status(), wire::GATE_PASSED);
+  EXPECT_GT(red->total_pct(), 90.0);
+  EXPECT_EQ(blue->gates_passed(), 0u);
+  EXPECT_EQ(blue->gates_missed(), 7u);
+  EXPECT_LT(blue->total_pct(), red->total_pct() - 50.0);
+
+  // The Events told the story: seven gates, and red's end with its score.
+  int gates = 0;
+  bool red_finished = false;
+  for (const auto& e : instructor_->TakeEvents()) {
+    if (e.who() != "exercise") continue;
+    gates += e.what() == "gate passed" ? 1 : 0;
+    if (e.what() == "drill finished" && e.has_drill_score() && e.drill_score().boat_name() == "red") {
+      red_finished = true;
+      EXPECT_DOUBLE_EQ(e.drill_score().total_pct(), red->total_pct());
+    }
+  }
+  EXPECT_EQ(gates, 7);
+  EXPECT_TRUE(red_finished);
+}
+
+TEST_F(DrillServer, ABadDrillFieldIsRefusedByNameAndTheLoadedDrillsStay) {
+  StartServer();
+  LoadDrills();
+  wire::Command cmd;
+  cmd.mutable_load_scenario()->set_json(R"({"name": "bad", "boats": [{"name": "green"}],
+      "course": {"corridor": {}},
+      "exercise": {"drills": [{"name": "x", "gates": [{"between": ["P1", "Q7"], "direction_deg": 0}]}]}})");
+  const auto r = Run(cmd);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.code(), wire::ERROR_INVALID);
+  EXPECT_NE(r.reason().find("exercise.drills[0].gates[0].between[1]: no buoy named \"Q7\""), std::string::npos)
+      << r.reason();
+  // An unknown drill is refused naming the ones there are.
+  wire::Command start;
+  start.mutable_start_drill()->set_drill("loop-the-loop");
+  const auto r2 = Run(start);
+  EXPECT_FALSE(r2.ok());
+  EXPECT_NE(r2.reason().find("slalom"), std::string::npos) << r2.reason();
+  // Nothing changed: the seed 000 boats and drills are still there.
+  auto s = instructor_->WaitFor([](const wire::State& st) { return st.has_course(); }, 20.0);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->course().drills_size(), 6);
+  ASSERT_EQ(s->boats_size(), 2);
+  EXPECT_EQ(s->boats(0).name(), "red");
+  EXPECT_EQ(s->scoreboard_size(), 0);
+}
+
+}  // namespace
+}  // namespace cox::testing
