@@ -16,6 +16,7 @@ import { clock, fmt } from "./ui/format.ts";
 import { MapView } from "./ui/map.ts";
 import { PlatformPanel } from "./ui/platform.ts";
 import { RecordingsPanel } from "./ui/recordings.ts";
+import { ScoreboardPanel } from "./ui/scoreboard.ts";
 import { SessionPanel } from "./ui/session.ts";
 import { VideoPanel } from "./ui/video.ts";
 
@@ -41,6 +42,7 @@ const session = new SessionPanel(getConn, fb);
 const platform = new PlatformPanel();
 const video = new VideoPanel(getConn);
 const events = new EventsPanel(store);
+const scoreboard = new ScoreboardPanel(getConn, fb);
 const observerNote = el("div", { class: "observer-note", "data-testid": "observer-note", hidden: true },
   "Observer: you can watch everything; log in with the instructor token to change anything.");
 
@@ -57,7 +59,7 @@ const app = el("div", { class: "app", hidden: true, "data-testid": "console" },
   header,
   el("main", {},
     el("div", { class: "col left" }, observerNote, env.root, session.root),
-    el("div", { class: "col centre" }, map.root, boats.root),
+    el("div", { class: "col centre" }, map.root, scoreboard.root, boats.root),
     el("div", { class: "col right" }, platform.root, video.root, recordings.root, events.root)));
 document.body.append(app);
 
@@ -86,6 +88,7 @@ function setEnabled(on: boolean): void {
   session.setEnabled(on);
   boats.setEnabled(on);
   recordings.setEnabled(on);
+  scoreboard.setEnabled(on);
   observerNote.hidden = on;
 }
 
@@ -163,6 +166,7 @@ store.subscribe(() => {
   platform.update(store.boat(map.selected));
   session.update(s, conn?.role === Role.INSTRUCTOR);
   recordings.update(s);
+  scoreboard.update(s, store.course);
   stats.panels.add(performance.now() - t0);
 });
 

@@ -1,7 +1,8 @@
 // The live map: the sea seen from above, east to the right, north up. Boats
 // drawn at their size (never smaller than a few pixels) pointing along their
 // heading with their track behind them, traffic vessels as their boxes,
-// course buoys red (port) and green (starboard), a wind arrow and a scale
+// course buoys red (port) and green (starboard), the selected boat's drill
+// gates (ui/gates.ts), a wind arrow and a scale
 // bar. Wheel zooms about the cursor, dragging pans, "follow" keeps a boat in
 // the centre. Boat names are DOM labels over the canvas (crisp text, and a
 // browser test can find every boat by its label).
@@ -10,6 +11,7 @@ import { BuoySide } from "../gen/coxswain_pb.ts";
 import { stats, type Store } from "../model/store.ts";
 import { el } from "./dom.ts";
 import { boatColour, fmt, kMpsToKn } from "./format.ts";
+import { drawGates } from "./gates.ts";
 
 const kBoatLengthM = 6.2;
 const kBoatBeamM = 2.4;
@@ -187,6 +189,9 @@ export class MapView {
     this.drawGrid(g, w, h);
     this.drawShadowReach(g, s);
     for (const buoy of this.store.course?.buoys ?? []) this.drawBuoy(g, buoy.xM, buoy.yM, buoy.side);
+    // The selected boat's drill: gates green when passed, red when missed.
+    const gates = drawGates(g, (x, y) => this.toScreen(x, y), this.store.course, s, this.selected);
+    if (this.root.dataset.gates !== gates) this.root.dataset.gates = gates;
     for (const t of s.traffic) this.drawTraffic(g, t);
     const labels: { key: string; text: string; x: number; y: number; cls: string; id: number }[] = [];
     for (const b of s.boats) {

@@ -1,0 +1,93 @@
+// The scoreboard in a real browser against the real server: the instructor
+// starts the slalom from the console for red, the real coxswain-helm's
+// autopilot drives it, and the scoreboard counts the gates up to a finished
+// run while the gates on the map turn green; blue, stopped without passing
+// a gate, shows its gates missed (red on the map) and a lower score.
+import assert from "node:assert/strict";
+import { spawn } from "node:child_process";
+import { readFileSync } from "node:fs";
+import { join } from "node:path";
+import { after, before, test } from "node:test";
+import { TestServer, bin, launchBrowser, openConsole, screenshot, source } from "./harness.mjs";
+
+const kSlalom = "0,70:-20,100:0,130:-20,160:0,190:-20,220:0,250:-20,280:-20,330";
+let server;
+let browser;
+
+before(async () => {
+  const scenario = JSON.parse(readFileSync(join(source, "deploy", "scenarios", "seed000_drills.json"), "utf8"));
+  server = await new TestServer("scoreboard", { scenario, timeScale: 4 }).start();
+  browser = await launchBrowser();
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.stop();
+});
+
+/// coxswain-helm on autopilot for `seconds` wall seconds; resolves with its exit code.
+function helm(identity, boat, waypoints, seconds) {
+  const p = spawn(join(bin, "client", "coxswain-helm"),
+    ["-q", "-p", String(server.port), "-i", identity, "-b", boat, "--speed", "10", "--arrive", "6",
+     "--duration", String(seconds), "--autopilot", waypoints], { stdio: "ignore" });
+  return new Promise((r) => p.once("exit", r));
+}
+
+test("a drill started from the console is scored live and its gates turn green on the map", async () => {
+  const page = await openConsole(browser, server, "web-test-token");
+  await page.getByTestId("console").waitFor({ state: "visible", timeout: 20000 });
+  // The scenario's drills reach the picker with the course.
+  await page.locator('[data-testid="drill-select"] option[value="slalom"]').waitFor({ state: "attached", timeout: 20000 });
+  await page.getByTestId("drill-select").selectOption("slalom");
+  await page.locator('[data-testid="drill-boat"] option', { hasText: "red" }).waitFor({ state: "attached" });
+  await page.getByTestId("drill-boat").selectOption({ label: "red" });
+  await page.getByTestId("drill-start").click();
+  await page.getByTestId("drill-status").getByText("applied").waitFor({ timeout: 10000 });
+  await page.getByTestId("drill-boat").selectOption({ label: "blue" });
+  await page.getByTestId("drill-start").click();
+  const red = page.locator('tr.drill-row[data-boat="red"][data-drill="slalom"]');
+  await red.waitFor({ timeout: 10000 });
+  assert.equal(await red.getAttribute("data-status"), "ready");
+
+  // Select red on the map: its slalom's seven gates are drawn, the first is next.
+  await page.locator(".map-label.boat", { hasText: "red" }).dispatchEvent("click");  // the labels may overlap
+  await page.waitForFunction(() => document.querySelector('[data-testid="map"]').dataset.gates?.split(",").length === 7,
+                             null, { timeout: 10000 });
+  const drive = helm("alice", "red", kSlalom, 22);
+  // Mid-run: some gates green already, the drill running.
+  await page.waitForFunction(() => (document.querySelector('[data-testid="map"]').dataset.gates ?? "").startsWith("passed,passed"),
+                             null, { timeout: 30000 });
+  assert.equal(await red.getAttribute("data-status"), "running");
+  await screenshot(page, "scoreboard-running");
+  assert.equal(await drive, 0);
+  await page.waitForFunction(() => document.querySelector('tr.drill-row[data-boat="red"]')?.dataset.status === "finished",
+                             null, { timeout: 20000 });
+  assert.equal(await red.getByTestId("gates-passed").textContent(), "7/7");
+  const gates = await page.evaluate(() => document.querySelector('[data-testid="map"]').dataset.gates);
+  assert.equal(gates, "passed,passed,passed,passed,passed,passed,passed");
+  const redScore = Number(await red.getAttribute("data-score"));
+  assert.ok(redScore > 90, `red scored ${redScore}`);
+
+  // Blue never went: stop it; its gates are missed and it scores lower.
+  await page.getByTestId("drill-boat").selectOption({ label: "blue" });
+  await page.getByTestId("drill-stop").click();
+  const blue = page.locator('tr.drill-row[data-boat="blue"][data-drill="slalom"]');
+  await page.waitForFunction(() => document.querySelector('tr.drill-row[data-boat="blue"]')?.dataset.status === "stopped",
+                             null, { timeout: 10000 });
+  assert.equal(await blue.getByTestId("gates-passed").textContent(), "0/7");
+  assert.ok(Number(await blue.getAttribute("data-score")) < redScore - 50);
+  await page.locator(".map-label.boat", { hasText: "blue" }).dispatchEvent("click");  // the labels may overlap
+  await page.waitForFunction(() => document.querySelector('[data-testid="map"]').dataset.gates?.split(",").every((g) => g === "missed"),
+                             null, { timeout: 10000 });
+  // A row opens the breakdown of its score.
+  await blue.click();
+  await page.getByTestId("score-detail").getByText("gates missed").waitFor({ timeout: 5000 });
+  // The server agrees with what the console shows.
+  const st = await server.fresh();
+  const entry = st.scoreboard.find((d) => d.boat_name === "red");
+  assert.equal(entry.gates_passed, 7);
+  await page.locator(".map-label.boat", { hasText: "red" }).dispatchEvent("click");  // the labels may overlap
+  await screenshot(page, "scoreboard");
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
