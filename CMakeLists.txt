@@ -27,6 +27,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Boost 1.74 REQUIRED COMPONENTS system)
 find_package(Threads REQUIRED)
 find_package(Protobuf REQUIRED)
+find_package(SQLite3 REQUIRED)  # trainee results (server/results)
 
 add_subdirectory(shared)
 add_subdirectory(protocol)

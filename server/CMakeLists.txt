@@ -10,6 +10,8 @@ coxswain_module(coxswain_motion_udp motion_udp coxswain_motion Boost::system Thr
 # --- networked server (issue 3) below this line ---
 # Drill runs and their scores, the scoreboard, touches (pure: "exercise/scoring.h").
 coxswain_module(coxswain_exercise exercise coxswain_drills)
+# Trainee results in SQLite, versioned schema ("results/results_store.h").
+coxswain_module(coxswain_results results coxswain_proto SQLite::SQLite3)
 # Recording files: format, writer thread, reader, summaries ("recording/reader.h"); no sockets.
 coxswain_module(coxswain_recording recording coxswain_protocol nlohmann_json::nlohmann_json
   spdlog::spdlog Boost::system Threads::Threads)
@@ -30,6 +32,6 @@ target_compile_options(coxswain_server PRIVATE ${COXSWAIN_WARNINGS})
 # the default web_root.
 target_compile_definitions(coxswain_server PRIVATE
   COXSWAIN_WEB_ROOT="${COXSWAIN_WEB_DIST}" COXSWAIN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(coxswain_server PUBLIC coxswain_exercise coxswain_web coxswain_net coxswain_recording coxswain_physics coxswain_boat
+target_link_libraries(coxswain_server PUBLIC coxswain_results coxswain_exercise coxswain_web coxswain_net coxswain_recording coxswain_physics coxswain_boat
   coxswain_motion coxswain_motion_udp nlohmann_json::nlohmann_json spdlog::spdlog)
 coxswain_program(coxswain-server SOURCES app/main.cpp LIBS coxswain_server CLI11::CLI11)

@@ -62,6 +62,8 @@ coxswain_tests(protocol coxswain_protocol)
 # Drills and scoring: pure runs on synthetic tracks, scenario files, and the
 # helm's autopilot driving the World's boats through the seed 000 drills.
 coxswain_tests(exercise coxswain_exercise coxswain_server coxswain_helm)
+# Trainee results in SQLite (versioned schema, queries, reopening).
+coxswain_tests(results coxswain_results SQLite::SQLite3)
 coxswain_tests(net coxswain_net coxswain_client_common)
 target_link_libraries(test_net PRIVATE coxswain_server coxswain_helm coxswain_instructor)
 # The CLI tests run the real programs.

@@ -216,6 +216,12 @@ std::optional<wire::RecordingList> Connection::ListRecordings(double timeout_s) 
   return Ask(m, &recording_lists_received_, &recording_list_, timeout_s);
 }
 
+std::optional<wire::ResultList> Connection::ListResults(const wire::ListResults& q, double timeout_s) {
+  wire::ClientMessage m;
+  *m.mutable_list_results() = q;
+  return Ask(m, &result_lists_received_, &result_list_, timeout_s);
+}
+
 std::shared_ptr<const wire::ChannelFrame> Connection::LatestVideo(const std::string& channel) const {
   std::lock_guard lock(mu_);
   auto it = video_.find(channel);
@@ -304,6 +310,10 @@ void Connection::Dispatch(wire::ServerMessage& m, uint64_t received_ns) {
     case wire::ServerMessage::kRecordingList:
       recording_list_ = m.recording_list();
       ++recording_lists_received_;
+      break;
+    case wire::ServerMessage::kResultList:
+      result_list_ = m.result_list();
+      ++result_lists_received_;
       break;
     case wire::ServerMessage::kEvent:
       // Bounded: a client that never takes events keeps the newest 1000.

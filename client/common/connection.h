@@ -99,6 +99,8 @@ class Connection {
   /// Instructor / observer: asks for the server's recordings and waits for
   /// the list. nullopt on timeout (or for a role that may not list).
   std::optional<wire::RecordingList> ListRecordings(double timeout_s = 5.0);
+  /// Asks for stored trainee results; nullopt on timeout.
+  std::optional<wire::ResultList> ListResults(const wire::ListResults& q, double timeout_s = 5.0);
   /// Newest frame received of `channel` (nullptr before the first).
   std::shared_ptr<const wire::ChannelFrame> LatestVideo(const std::string& channel) const;
   /// Waits for a frame of `channel` with sequence > after. nullptr on timeout or close.
@@ -145,6 +147,8 @@ class Connection {
   std::optional<wire::ChannelList> channel_list_;
   uint64_t recording_lists_received_{0};
   std::optional<wire::RecordingList> recording_list_;
+  uint64_t result_lists_received_{0};
+  std::optional<wire::ResultList> result_list_;
   uint64_t next_request_{1};
   std::thread reader_;
 };

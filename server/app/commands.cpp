@@ -286,6 +286,7 @@ Outcome CommandProcessor::Reset(const wire::ResetBoat& c) {
   } else {
     world_.ResetBoat(c.boat_id());
   }
+  control_.exercise.BoatReset(c.boat_id());
   const physics::BoatState now = world_.Boat(c.boat_id());
   return Changed("boat reset", Describe(was),
                  Describe(physics::Pose2{now.position_m.x(), now.position_m.y(), now.heading_deg}), c.boat_id());

@@ -55,6 +55,8 @@ class CommandProcessor {
   /// The exercise's news (gates, contacts, drill ends) as Events.
   std::vector<wire::Event> ExerciseEvents() { return control_.exercise.TakeEvents(&seq_); }
 
+  /// Name of the scenario loaded last.
+  const std::string& scenario() const { return scenario_; }
   /// Recording (null = none): StartRecording / StopRecording go there.
   void SetRecording(RecordingControl* recording) { recording_ = recording; }
   /// Results and events for recording starts, stops and failures the

@@ -59,7 +59,7 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
                                  "max_catchup_steps", "time_scale", "start_paused",
                                  "instructor_token", "max_frame_bytes", "max_queue_bytes",
                                  "max_clients", "io_threads", "scenario", "log_level",
-                                 "motion", "recordings_dir", "record_on_start",
+                                 "motion", "recordings_dir", "results_file", "record_on_start",
                                  "record_state_rate_hz"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = false;
@@ -84,6 +84,7 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
   Get(j, src, "scenario", &c.scenario);
   Get(j, src, "log_level", &c.log_level);
   Get(j, src, "recordings_dir", &c.recordings_dir);
+  Get(j, src, "results_file", &c.results_file);
   Get(j, src, "record_on_start", &c.record_on_start);
   Get(j, src, "record_state_rate_hz", &c.record_state_rate_hz);
   // Motion platforms: a file name (resolved and loaded by LoadServerConfig)
@@ -129,6 +130,9 @@ ServerConfig LoadServerConfig(const std::string& path) {
     c.web_root = (std::filesystem::path(path).parent_path() / c.web_root).string();
   }
   // Recordings likewise: a config and its recordings folder move together.
+  if (!c.results_file.empty() && std::filesystem::path(c.results_file).is_relative()) {
+    c.results_file = (std::filesystem::path(path).parent_path() / c.results_file).string();
+  }
   if (std::filesystem::path(c.recordings_dir).is_relative()) {
     c.recordings_dir = (std::filesystem::path(path).parent_path() / c.recordings_dir).string();
   }
@@ -193,6 +197,7 @@ json ServerConfigToJson(const ServerConfig& c) {
               {"log_level", c.log_level},
               {"motion", MotionToJson(c)},
               {"recordings_dir", c.recordings_dir},
+              {"results_file", c.results_file},
               {"record_on_start", c.record_on_start},
               {"record_state_rate_hz", c.record_state_rate_hz}};
 }

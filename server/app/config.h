@@ -55,6 +55,9 @@ struct ServerConfig {
   /// Recordings (docs/recording.md): the folder (created if missing; in a
   /// config file relative to that file, else to the working directory).
   std::string recordings_dir{"recordings"};
+  /// Trainee results (docs/exercise.md): an SQLite file, created if missing
+  /// (relative like recordings_dir); "" = keep no results.
+  std::string results_file{"results.sqlite"};
   bool record_on_start{false};        ///< start recording when the server starts
   double record_state_rate_hz{30.0};  ///< States per sim second in a recording, 1..1000
                                       ///< (at most the state rate: capped to it)

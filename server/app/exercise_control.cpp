@@ -80,6 +80,7 @@ void ExerciseControl::Load(const std::optional<exercise::Exercise>& e, const cou
 
 void ExerciseControl::SetHull(physics::BoatId id, const boat::BoatConfig& config) {
   Hull h;
+  h.type = config.name;
   try {
     // The voxel hull's bounding box: right for RIBs, boxes and meshes alike.
     const hull::VoxelHull v = boat::BuildHull(config);
@@ -94,7 +95,7 @@ void ExerciseControl::SetHull(physics::BoatId id, const boat::BoatConfig& config
 }
 
 void ExerciseControl::BoatRemoved(physics::BoatId id, double t_s) {
-  hulls_.erase(id);
+  // The outline stays: a removed boat's last run still names its type.
   session_.BoatRemoved(id, t_s, &news_);
 }
 
@@ -185,7 +186,7 @@ std::vector<wire::Event> ExerciseControl::TakeEvents(uint64_t* seq) {
     const auto& board = session_.board();
     if (n.what.rfind("drill ", 0) == 0 && n.what != "drill ready" && n.what != "drill started" &&
         n.entry >= 0 && static_cast<size_t>(n.entry) < board.size()) {
-      ToWire(board[static_cast<size_t>(n.entry)], e.mutable_drill_score());
+      Fill(board[static_cast<size_t>(n.entry)], e.mutable_drill_score());
     }
     out.push_back(std::move(e));
   }
@@ -233,8 +234,13 @@ void ExerciseControl::DrillsToWire(wire::Course* out) const {
   w->set_reversal(x.reversal);
 }
 
+void ExerciseControl::Fill(const exercise::BoardEntry& e, wire::DrillScore* out) const {
+  ToWire(e, out);
+  if (auto it = hulls_.find(e.boat); it != hulls_.end()) out->set_boat_type(it->second.type);
+}
+
 void ExerciseControl::ScoreboardToWire(wire::State* out) const {
-  for (const exercise::BoardEntry& e : session_.board()) ToWire(e, out->add_scoreboard());
+  for (const exercise::BoardEntry& e : session_.board()) Fill(e, out->add_scoreboard());
 }
 
 }  // namespace cox::app

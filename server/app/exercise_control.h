@@ -24,6 +24,7 @@ class ExerciseControl {
   /// A boat's outline, from its hull's bounding box (spawn, scenario).
   void SetHull(physics::BoatId id, const boat::BoatConfig& config);
   void BoatRemoved(physics::BoatId id, double t_s);
+  void BoatReset(physics::BoatId id) { session_.BoatReset(id); }
 
   /// Starts a drill for `boats` (empty = every boat). Returns "" or why not.
   std::string Start(const std::string& drill, const std::vector<uint32_t>& boats,
@@ -51,7 +52,10 @@ class ExerciseControl {
 
   struct Hull {
     double aft_m{-0.3}, fwd_m{5.9}, half_beam_m{1.25};  ///< hull-frame extents (x aft/fwd)
+    std::string type;                                    ///< the boat config's name
   };
+  /// ToWire plus what only this class knows (the boat type).
+  void Fill(const exercise::BoardEntry& e, wire::DrillScore* out) const;
   exercise::ExerciseSession session_;
   std::map<physics::BoatId, Hull> hulls_;
   std::vector<exercise::ExerciseNews> news_;

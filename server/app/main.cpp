@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
                                 "start recording when the server starts (docs/recording.md)");
   auto* o_recrate = cli.add_option("--record-rate", flags.record_state_rate_hz,
                                    "States per sim second recorded (30, at most the state rate)");
+  auto* o_results = cli.add_option("--results", flags.results_file,
+                                   "trainee results SQLite file (default results.sqlite, created by the "
+                                   "first result; \"\" = keep none)");
   bool print_config = false;
   cli.add_flag("--print-config", print_config, "print the effective config and exit");
   CLI11_PARSE(cli, argc, argv);
@@ -99,6 +102,7 @@ int main(int argc, char** argv) {
     if (o_recdir->count()) cfg.recordings_dir = flags.recordings_dir;
     if (o_record->count()) cfg.record_on_start = flags.record_on_start;
     if (o_recrate->count()) cfg.record_state_rate_hz = flags.record_state_rate_hz;
+    if (o_results->count()) cfg.results_file = flags.results_file;
     cox::app::ValidateServerConfig(cfg, config_path.empty() ? "flags" : config_path);
   } catch (const std::exception& e) {
     std::cerr << "coxswain-server: " << e.what() << "\n";

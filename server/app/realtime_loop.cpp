@@ -158,6 +158,10 @@ void RealtimeLoop::Run() {
     for (const auto& e : processor_.ExerciseEvents()) {
       spdlog::info("exercise: {}", e.new_value());
       BroadcastEvent(e);
+      // A drill that ended is a trainee result (written on the results thread).
+      if (results_ && e.has_drill_score()) {
+        results_->Offer(MakeResult(e, processor_.scenario(), recording_ ? recording_->active() : ""));
+      }
     }
 
     // 3. State at the state rate; missed frames are skipped, not bunched.

@@ -16,6 +16,7 @@
 #include "app/commands.h"
 #include "app/motion_output.h"
 #include "app/recording_control.h"
+#include "app/results_control.h"
 #include "net/hub.h"
 #include "physics/world.h"
 
@@ -51,6 +52,8 @@ class RealtimeLoop {
                MotionOutput* motion = nullptr, RecordingControl* recording = nullptr);
   ~RealtimeLoop();
 
+  /// Drills that end go to `results` (null = kept nowhere). Before Start().
+  void SetResults(ResultsControl* results) { results_ = results; }
   /// Applies a scenario before the loop starts. Throws ScenarioError.
   void ApplyScenario(const Scenario& s);
   void Start();
@@ -74,6 +77,7 @@ class RealtimeLoop {
   LoopOptions options_;
   MotionOutput* motion_{nullptr};
   RecordingControl* recording_{nullptr};
+  ResultsControl* results_{nullptr};
   LoopControl control_;
   CommandProcessor processor_;
   int catchup_cap_{60};

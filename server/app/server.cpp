@@ -42,8 +42,13 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
   recording_ = std::make_unique<RecordingControl>(ro);
   hub_->SetRecordingLister(recording_.get());
   lo.record_on_start = config_.record_on_start;
+  if (!config_.results_file.empty()) {
+    results_ = std::make_unique<ResultsControl>(config_.results_file);
+    hub_->SetResultsLister(results_.get());
+  }
   loop_ =
       std::make_unique<RealtimeLoop>(*world_, queue_, *hub_, lo, motion_.get(), recording_.get());
+  loop_->SetResults(results_.get());
   if (!config_.scenario.empty()) loop_->ApplyScenario(LoadScenarioFile(config_.scenario));
   listener_ = std::make_shared<net::Listener>(ioc_, *hub_, config_.listen_address, config_.port);
   if (config_.web_port != kWebDisabled) {
@@ -98,6 +103,7 @@ void Server::Stop() {
   // then the recording's end marker, then the sessions, then io.
   loop_->Stop();
   recording_->Shutdown();
+  if (results_) results_->Shutdown();  // what ended is written before the server is gone
   listener_->Stop();
   if (web_) web_->Stop();
   hub_->CloseAll();

@@ -14,6 +14,7 @@
 #include "app/motion_output.h"
 #include "app/realtime_loop.h"
 #include "app/recording_control.h"
+#include "app/results_control.h"
 #include "net/hub.h"
 #include "net/listener.h"
 #include "physics/world.h"
@@ -50,6 +51,7 @@ class Server {
   std::unique_ptr<MotionOutput> motion_;  ///< used by the loop thread only once started
   std::unique_ptr<net::Hub> hub_;
   std::unique_ptr<RecordingControl> recording_;
+  std::unique_ptr<ResultsControl> results_;  ///< null when results_file is ""
   std::unique_ptr<RealtimeLoop> loop_;
   std::shared_ptr<net::Listener> listener_;
   std::unique_ptr<web::WebListener> web_;  ///< null when web_port is -1

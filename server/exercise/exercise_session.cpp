@@ -128,6 +128,11 @@ int ExerciseSession::Stop(const std::vector<uint32_t>& boats, double t_s,
   return stopped;
 }
 
+void ExerciseSession::BoatReset(uint32_t boat) {
+  const int i = ActiveEntry(boat);
+  if (i >= 0) board_[static_cast<size_t>(i)].run.Jump();
+}
+
 void ExerciseSession::BoatRemoved(uint32_t boat, double t_s, std::vector<ExerciseNews>* news) {
   Stop({boat}, t_s, news);
   touches_.erase(std::remove_if(touches_.begin(), touches_.end(),

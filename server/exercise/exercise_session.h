@@ -74,6 +74,8 @@ class ExerciseSession {
                     std::vector<ExerciseNews>* news);
   /// Stops the runs of these boats (empty = every boat). Returns how many stopped.
   int Stop(const std::vector<uint32_t>& boats, double t_s, std::vector<ExerciseNews>* news);
+  /// A boat was reset (moved): its track restarts, crossing nothing.
+  void BoatReset(uint32_t boat);
   /// A boat left the world: its run stops (the board keeps it).
   void BoatRemoved(uint32_t boat, double t_s, std::vector<ExerciseNews>* news);
 

@@ -94,6 +94,9 @@ class DrillRun {
   /// A contact with a buoy (boat = false) or a boat or vessel (boat = true);
   /// counted while running.
   void Contact(bool boat);
+  /// The boat was put somewhere else (a reset): the next sample starts a new
+  /// track, so the jump crosses no gate.
+  void Jump() { have_last_ = false; }
   /// Ends the run (instructor): the gates left are missed.
   void Stop(double t_s, std::vector<DrillNews>* news);
 

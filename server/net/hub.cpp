@@ -23,7 +23,8 @@ bool SameSecret(const std::string& a, const std::string& b) {
 std::string BoatList(const SnapshotPtr& s) {
   if (!s || s->boats.empty()) return "there are no boats yet";
   std::string out = "boats are";
-  for (const auto& b : s->boats) out += " " + std::to_string(b.id) + " '" + b.name + "',";
+  // Built with append: GCC 12 warns falsely (-Wrestrict) on chained operator+.
+  for (const auto& b : s->boats) out.append(" ").append(std::to_string(b.id)).append(" '").append(b.name).append("',");
   out.pop_back();
   return out;
 }
@@ -314,6 +315,23 @@ wire::ServerMessage Hub::ListRecordings(wire::Role role) {
   }
   wire::ServerMessage m;
   *m.mutable_recording_list() = recordings_ ? recordings_->ListRecordings() : wire::RecordingList{};
+  return m;
+}
+
+wire::ServerMessage Hub::ListResults(wire::Role role, const wire::ListResults& q) {
+  if (role != wire::ROLE_INSTRUCTOR && role != wire::ROLE_OBSERVER) {
+    // Built with append: GCC 12 warns falsely (-Wrestrict) on char* + std::string.
+    std::string why = "trainee results are for instructors and observers; a ";
+    why.append(wire::RoleName(role)).append(" may not ask for them");
+    return wire::MakeError(wire::ERROR_UNAUTHORISED, why);
+  }
+  wire::ServerMessage m;
+  if (results_) {
+    *m.mutable_result_list() = results_->ListResults(q);
+  } else {
+    *m.mutable_result_list()->mutable_query() = q;
+    m.mutable_result_list()->set_problem("this server keeps no results (results_file is empty)");
+  }
   return m;
 }
 

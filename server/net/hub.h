@@ -42,6 +42,14 @@ class RecordingLister {
   virtual wire::RecordingList ListRecordings() = 0;
 };
 
+/// Answers ListResults (the server's trainee results, app/results_control.h).
+/// Thread-safe: called on the io threads, never on the real-time loop.
+class ResultsLister {
+ public:
+  virtual ~ResultsLister() = default;
+  virtual wire::ResultList ListResults(const wire::ListResults& q) = 0;
+};
+
 struct HubOptions {
   std::string instructor_token;          ///< "" = instructors refused
   size_t max_frame_bytes{1u << 20};      ///< largest accepted client frame [bytes]
@@ -101,6 +109,9 @@ class Hub {
 
   /// Set before sessions start; null = no recordings (an empty list).
   void SetRecordingLister(RecordingLister* lister) { recordings_ = lister; }
+  void SetResultsLister(ResultsLister* lister) { results_ = lister; }
+  /// The answer to a ListResults from a session of `role` (instructors and observers).
+  wire::ServerMessage ListResults(wire::Role role, const wire::ListResults& q);
   /// The answer to a ListRecordings from a session of `role`: a
   /// RecordingList, or Error{ERROR_UNAUTHORISED} for a trainee or channel.
   wire::ServerMessage ListRecordings(wire::Role role);
@@ -112,6 +123,7 @@ class Hub {
   HubOptions options_;
   CommandSink* sink_;
   RecordingLister* recordings_{nullptr};
+  ResultsLister* results_{nullptr};
   ClaimRegistry claims_;
   std::atomic<uint64_t> next_session_{1};
 

@@ -97,6 +97,9 @@ bool Session::HandlePayload(std::string_view payload) {
     case wire::ClientMessage::kListRecordings:
       Send(hub_.ListRecordings(role_));
       break;
+    case wire::ClientMessage::kListResults:
+      Send(hub_.ListResults(role_, m.list_results()));
+      break;
     case wire::ClientMessage::kPing: {
       wire::ServerMessage pong;
       pong.mutable_pong()->set_client_stamp_ns(m.ping().client_stamp_ns());

@@ -4,6 +4,8 @@
 // in the Events.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "test_server.h"
 
 namespace cox::testing {
@@ -122,6 +124,68 @@ TEST_F(DrillServer, ABadDrillFieldIsRefusedByNameAndTheLoadedDrillsStay) {
   ASSERT_EQ(s->boats_size(), 2);
   EXPECT_EQ(s->boats(0).name(), "red");
   EXPECT_EQ(s->scoreboard_size(), 0);
+}
+
+TEST_F(DrillServer, AFinishedDrillIsStoredAndSurvivesAServerRestart) {
+  const auto dir = std::filesystem::temp_directory_path() / ("cox-results-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  app::ServerConfig c;
+  c.results_file = (dir / "results.sqlite").string();
+  StartServer(c, 4.0);
+  // A dash: two lines across the boat's way, 20 and 40 m ahead; ready as it loads.
+  Load(R"({"name": "dash", "boats": [{"name": "red"}],
+           "course": {"buoys": [{"name": "a", "x_m": -10, "y_m": 20}, {"name": "b", "x_m": 10, "y_m": 20},
+                                {"name": "c", "x_m": -10, "y_m": 40}, {"name": "d", "x_m": 10, "y_m": 40}]},
+           "exercise": {"start": "dash", "drills": [{"name": "dash", "gates": [
+             {"between": ["a", "b"], "direction_deg": 0}, {"between": ["c", "d"], "direction_deg": 0}]}]}})");
+  auto alice = Connect(wire::ROLE_TRAINEE, "alice", "red");
+  ASSERT_TRUE(alice->WaitState(0));
+  alice->SendControls(0.6, wire::GEAR_FORWARD, 0.0);
+  auto done = instructor_->WaitFor(
+      [](const wire::State& s) { return s.scoreboard_size() == 1 && s.scoreboard(0).status() == wire::DRILL_FINISHED; },
+      60.0);
+  ASSERT_TRUE(done);
+  EXPECT_EQ(done->scoreboard(0).boat_type(), "Duarry Brio 620 + Suzuki DF140");
+  // Written on the results thread: poll until it is there.
+  std::optional<wire::ResultList> list;
+  for (int i = 0; i < 50; ++i) {
+    list = instructor_->ListResults({});
+    if (list && list->results_size() == 1) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_TRUE(list);
+  ASSERT_EQ(list->results_size(), 1) << list->problem();
+  EXPECT_EQ(list->store(), "sqlite:" + c.results_file);
+
+  // A new server on the same file: the result is still there, whole.
+  alice.reset();
+  instructor_.reset();
+  server_->Stop();
+  server_.reset();
+  StartServer(c, 4.0);
+  wire::ListResults q;
+  q.set_trainee("alice");
+  const auto after = instructor_->ListResults(q);
+  ASSERT_TRUE(after);
+  ASSERT_EQ(after->results_size(), 1) << after->problem();
+  const wire::DrillResult& r = after->results(0);
+  EXPECT_EQ(r.trainee(), "alice");
+  EXPECT_EQ(r.boat(), "red");
+  EXPECT_EQ(r.drill(), "dash");
+  EXPECT_EQ(r.scenario(), "dash");
+  EXPECT_EQ(r.status(), wire::DRILL_FINISHED);
+  EXPECT_DOUBLE_EQ(r.total_pct(), done->scoreboard(0).total_pct());
+  EXPECT_EQ(r.score().gates_passed(), 2u);
+  // A visual channel may not read them.
+  auto bob = Connect(wire::ROLE_CHANNEL, "cam");
+  ASSERT_TRUE(bob->WaitState(0));
+  wire::ClientMessage m;
+  m.mutable_list_results();
+  bob->Send(m);
+  const auto err = bob->WaitError(5.0);
+  ASSERT_TRUE(err);
+  EXPECT_EQ(err->code(), wire::ERROR_UNAUTHORISED);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,0 +1,122 @@
+#include "app/results_control.h"
+
+#include <chrono>
+#include <filesystem>
+#include <ctime>
+#include <spdlog/spdlog.h>
+
+namespace cox::app {
+
+namespace {
+
+std::string NowIso() {
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t t = std::chrono::system_clock::to_time_t(now);
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[40];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+  char out[48];
+  std::snprintf(out, sizeof out, "%s.%03dZ", buf, static_cast<int>(ms));
+  return out;
+}
+
+}  // namespace
+
+wire::DrillResult MakeResult(const wire::Event& e, const std::string& scenario, const std::string& recording) {
+  const wire::DrillScore& s = e.drill_score();
+  wire::DrillResult r;
+  r.set_finished(NowIso());
+  r.set_sim_time_s(e.sim_time_s());
+  r.set_trainee(s.trainee());
+  r.set_boat(s.boat_name());
+  r.set_boat_type(s.boat_type());
+  r.set_scenario(scenario);
+  r.set_drill(s.drill());
+  r.set_attempt(s.attempt());
+  r.set_status(s.status());
+  r.set_total_pct(s.total_pct());
+  r.set_elapsed_s(s.elapsed_s());
+  r.set_recording(recording);
+  *r.mutable_score() = s;
+  return r;
+}
+
+ResultsControl::ResultsControl(const std::string& path) : path_(path) {
+  thread_ = std::thread([this] { Run(); });
+}
+
+results::ResultsStore* ResultsControl::Store(bool create) {
+  if (!store_ && (create || std::filesystem::exists(path_))) {
+    store_ = std::make_unique<results::ResultsStore>(path_);
+    spdlog::info("results: {} (schema version {})", path_, store_->schema_version());
+  }
+  return store_.get();
+}
+
+ResultsControl::~ResultsControl() { Shutdown(); }
+
+void ResultsControl::Offer(wire::DrillResult r) {
+  {
+    std::lock_guard lock(mu_);
+    queue_.push_back(std::move(r));
+  }
+  cv_.notify_one();
+}
+
+void ResultsControl::Shutdown() {
+  {
+    std::lock_guard lock(mu_);
+    stop_ = true;
+  }
+  cv_.notify_one();
+  if (thread_.joinable()) thread_.join();
+}
+
+uint64_t ResultsControl::written() const {
+  std::lock_guard lock(mu_);
+  return written_;
+}
+
+void ResultsControl::Run() {
+  for (;;) {
+    wire::DrillResult r;
+    {
+      std::unique_lock lock(mu_);
+      cv_.wait(lock, [this] { return stop_ || !queue_.empty(); });
+      if (queue_.empty()) return;  // stopping, everything written
+      r = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    try {
+      std::lock_guard lock(store_mu_);
+      const int64_t id = Store(true)->Insert(r);
+      spdlog::info("results: #{} {} '{}' on {}: {:.1f} %", id, r.trainee().empty() ? r.boat() : r.trainee(),
+                   r.drill(), r.boat(), r.total_pct());
+    } catch (const std::exception& ex) {
+      // A full disk loses this result, not the server.
+      spdlog::error("results: {} ({} '{}' lost)", ex.what(), r.boat(), r.drill());
+      continue;
+    }
+    std::lock_guard lock(mu_);
+    ++written_;
+  }
+}
+
+wire::ResultList ResultsControl::ListResults(const wire::ListResults& q) {
+  wire::ResultList out;
+  *out.mutable_query() = q;
+  out.set_store(where());
+  try {
+    std::lock_guard lock(store_mu_);
+    if (results::ResultsStore* st = Store(false)) {
+      for (auto& r : st->Query(q)) *out.add_results() = std::move(r);
+    }
+  } catch (const std::exception& ex) {
+    out.set_problem(ex.what());
+  }
+  return out;
+}
+
+}  // namespace cox::app
