@@ -16,6 +16,7 @@ import { clock, fmt } from "./ui/format.ts";
 import { MapView } from "./ui/map.ts";
 import { PlatformPanel } from "./ui/platform.ts";
 import { RecordingsPanel } from "./ui/recordings.ts";
+import { ResultsPanel } from "./ui/results.ts";
 import { ScoreboardPanel } from "./ui/scoreboard.ts";
 import { SessionPanel } from "./ui/session.ts";
 import { VideoPanel } from "./ui/video.ts";
@@ -43,6 +44,7 @@ const platform = new PlatformPanel();
 const video = new VideoPanel(getConn);
 const events = new EventsPanel(store);
 const scoreboard = new ScoreboardPanel(getConn, fb);
+const results = new ResultsPanel(getConn);
 const observerNote = el("div", { class: "observer-note", "data-testid": "observer-note", hidden: true },
   "Observer: you can watch everything; log in with the instructor token to change anything.");
 
@@ -59,7 +61,7 @@ const app = el("div", { class: "app", hidden: true, "data-testid": "console" },
   header,
   el("main", {},
     el("div", { class: "col left" }, observerNote, env.root, session.root),
-    el("div", { class: "col centre" }, map.root, scoreboard.root, boats.root),
+    el("div", { class: "col centre" }, map.root, scoreboard.root, boats.root, results.root),
     el("div", { class: "col right" }, platform.root, video.root, recordings.root, events.root)));
 document.body.append(app);
 
@@ -114,6 +116,7 @@ function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
       roleBadge.className = `role ${instructor ? "instructor" : "observer"}`;
       setEnabled(instructor);
       video.resubscribe();
+      results.refresh();
       store.log({ simTime: store.state?.simTimeS ?? 0, who: w.server, what: "connected", oldValue: "",
                   newValue: `${instructor ? "instructor" : "observer"} session ${w.sessionId}`, kind: "info" });
     },
@@ -128,6 +131,7 @@ function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
     channelList: (l) => { store.channels = l; video.onList(l); },
     channelFrame: (f) => video.onFrame(f),
     recordingList: (l) => recordings.onList(l),
+    resultList: (l) => results.onList(l),
     error: (code, reason) => {
       fb.toast(`server: ${refusalText({ code, reason })}`, "refused");
       store.log({ simTime: store.state?.simTimeS ?? 0, who: "server", what: "error", oldValue: "", newValue: reason, kind: "error" });
@@ -167,6 +171,7 @@ store.subscribe(() => {
   session.update(s, conn?.role === Role.INSTRUCTOR);
   recordings.update(s);
   scoreboard.update(s, store.course);
+  results.update(store.course);
   stats.panels.add(performance.now() - t0);
 });
 

@@ -17,6 +17,7 @@ import {
   type ChannelList,
   type CommandResult,
   type RecordingList,
+  type ResultList,
   type Event as WireEvent,
   type Refused,
   type State,
@@ -42,6 +43,7 @@ export interface Handlers {
   channelList(l: ChannelList): void;
   channelFrame(f: ChannelFrame): void;
   recordingList(l: RecordingList): void;
+  resultList(l: ResultList): void;
   /// An Error the server sent that answers no command (or a refused one).
   error(code: ErrorCode, reason: string): void;
 }
@@ -215,6 +217,9 @@ export class Connection {
         break;
       case "recordingList":
         this.on.recordingList(body.value);
+        break;
+      case "resultList":
+        this.on.resultList(body.value);
         break;
       default:
         break;
