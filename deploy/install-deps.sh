@@ -12,6 +12,8 @@ PACKAGES=(
   libboost-dev libboost-system-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   # wire schema
   libprotobuf-dev protobuf-compiler
+  # trainee results (server/results)
+  libsqlite3-dev
   # hull meshes (OBJ / STL)
   libassimp-dev
   # rendering, encoding, plots, video checks

@@ -101,3 +101,7 @@ endif()
 coxswain_tests(recording coxswain_recording coxswain_server coxswain_client_common)
 # The crash and CLI tests run the real programs.
 add_dependencies(test_recording coxswain-server coxswain-instructor coxswain-recording)
+# Scoring's cost per loop wake-up (tests/bench/exercise_bench.cpp).
+if(TARGET bench_exercise)
+  target_link_libraries(bench_exercise PRIVATE coxswain_exercise)
+endif()
