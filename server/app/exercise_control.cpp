@@ -183,11 +183,7 @@ std::vector<wire::Event> ExerciseControl::TakeEvents(uint64_t* seq) {
       e.set_relative_speed_mps(n.relative_speed_mps);
     }
     // A drill's end carries the final score.
-    const auto& board = session_.board();
-    if (n.what.rfind("drill ", 0) == 0 && n.what != "drill ready" && n.what != "drill started" &&
-        n.entry >= 0 && static_cast<size_t>(n.entry) < board.size()) {
-      Fill(board[static_cast<size_t>(n.entry)], e.mutable_drill_score());
-    }
+    if (n.ended) Fill(*n.ended, e.mutable_drill_score());
     out.push_back(std::move(e));
   }
   news_.clear();

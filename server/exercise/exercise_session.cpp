@@ -203,6 +203,7 @@ void ExerciseSession::RunNews(int entry, const std::vector<DrillNews>& dn, std::
         break;
       case DrillNews::Kind::kEnded: {
         const Score s = e.run.score();
+        n.ended = e;
         n.what = "drill " + std::string(StatusName(e.run.status()));
         n.text = Format("%s: drill '%s' %s: %.1f %% (%d of %zu gates, %d missed, %d wrong way, "
                         "%d buoy and %d boat contacts, %.1f s)",

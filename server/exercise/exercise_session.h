@@ -42,6 +42,14 @@ struct VesselInput {
   double vx_mps{0}, vy_mps{0};
 };
 
+struct BoardEntry {
+  uint32_t boat{0};
+  std::string boat_name;
+  std::string trainee;           ///< who held the helm when the clock started
+  uint32_t attempt{1};           ///< 1 for the first run of this drill by this boat
+  DrillRun run;
+};
+
 struct ExerciseNews {
   uint32_t boat{0};
   std::string what;              ///< "gate passed", "buoy contact", "drill finished", ...
@@ -49,15 +57,8 @@ struct ExerciseNews {
   double t_s{0};
   double relative_speed_mps{0};  ///< contacts
   std::string other;             ///< contacts: the buoy, boat or vessel touched
-  int entry{-1};                 ///< scoreboard entry it concerns (-1 = none); drill ends carry it
-};
-
-struct BoardEntry {
-  uint32_t boat{0};
-  std::string boat_name;
-  std::string trainee;           ///< who held the helm when the clock started
-  uint32_t attempt{1};           ///< 1 for the first run of this drill by this boat
-  DrillRun run;
+  int entry{-1};                 ///< scoreboard entry it concerns at the time (-1 = none)
+  std::optional<BoardEntry> ended;  ///< a drill's end: the entry as it ended (the board may change after)
 };
 
 inline constexpr double kTouchRelease_m = 0.3;  ///< a touch ends once apart by this (no chatter)

@@ -98,10 +98,16 @@ TEST(DrillRun, TheTimeLimitEndsTheRunAndMissesTheGatesLeft) {
   d.time_limit_s = 5.0;
   DrillRun run(d, Weights{}, 0.0);
   std::vector<DrillNews> news;
-  Drive(&run, 0, 10, 0, 10, 40, 3, &news);  // 30 m after the first gate at 3 kn: > 5 s
+  Drive(&run, 0, 10, 8, 10, 40, 3, &news);  // 30 m after the first gate at 3 kn: > 5 s
   EXPECT_EQ(run.status(), RunStatus::kTimedOut);
   EXPECT_EQ(run.score().gates_missed, 1);
   EXPECT_NEAR(run.score().elapsed_s, 5.0, 1e-9);
+  // Never started within the limit: timed out from being made ready, every gate missed.
+  DrillRun late(d, Weights{}, 0.0);
+  news.clear();
+  Drive(&late, 0, 30, 0, 30, 40, 3, &news);
+  EXPECT_EQ(late.status(), RunStatus::kTimedOut);
+  EXPECT_EQ(late.score().gates_missed, 2);
 }
 
 TEST(DrillRun, SpeedWindowsScoreTheRmsErrorBeyondTheTolerance) {
