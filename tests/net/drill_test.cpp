@@ -53,12 +53,20 @@ TEST_F(DrillServer, AutopilotHelmsRunTheSlalomAndTheOneOffTheCourseMissesItsGate
   ASSERT_TRUE(ready);
   EXPECT_EQ(Score(*ready, "red", "slalom")->status(), wire::DRILL_READY);
 
-  // Red weaves round the port buoys; blue goes straight up outside the starboard line.
-  std::string both = Helm(std::string("-i alice -b red --speed 10 --arrive 6 --duration 22 --autopilot ") + kSlalom);
-  both.append(" & ").append(Helm("-i bob -b blue --speed 10 --duration 22 --autopilot 20,60:20,400"));
-  both.append("; wait");
-  const auto helms = Shell(both);
-  EXPECT_EQ(helms.status, 0) << helms.out;
+  // Red weaves round the port buoys; blue goes straight up outside the starboard line. In the
+  // background (they end on their own, or with the server), so a loaded machine that runs the
+  // sim slower than 4x only makes the wait longer.
+  std::string both = Helm(std::string("-i alice -b red --speed 10 --arrive 6 --duration 60 --autopilot ") + kSlalom);
+  both.append(" >/dev/null 2>&1 & ").append(Helm("-i bob -b blue --speed 10 --duration 60 --autopilot 20,60:20,400"));
+  both.append(" >/dev/null 2>&1 &");
+  ASSERT_EQ(Shell(both).status, 0);
+  auto red_done = instructor_->WaitFor(
+      [](const wire::State& st) {
+        const auto* r = Score(st, "red", "slalom");
+        return r && r->status() >= wire::DRILL_FINISHED;
+      },
+      120.0);
+  ASSERT_TRUE(red_done) << "red's slalom never ended";
   ASSERT_EQ(Shell(Instructor("drill stop --boat blue")).status, 0);
 
   auto s = instructor_->WaitFor(

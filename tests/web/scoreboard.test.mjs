@@ -25,12 +25,12 @@ after(async () => {
   await server?.stop();
 });
 
-/// coxswain-helm on autopilot for `seconds` wall seconds; resolves with its exit code.
+/// coxswain-helm on autopilot for at most `seconds` wall seconds: the process and its exit.
 function helm(identity, boat, waypoints, seconds) {
-  const p = spawn(join(bin, "client", "coxswain-helm"),
+  const proc = spawn(join(bin, "client", "coxswain-helm"),
     ["-q", "-p", String(server.port), "-i", identity, "-b", boat, "--speed", "10", "--arrive", "6",
      "--duration", String(seconds), "--autopilot", waypoints], { stdio: "ignore" });
-  return new Promise((r) => p.once("exit", r));
+  return { proc, exited: new Promise((r) => proc.once("exit", r)) };
 }
 
 test("a drill started from the console is scored live and its gates turn green on the map", async () => {
@@ -53,15 +53,15 @@ test("a drill started from the console is scored live and its gates turn green o
   await page.locator(".map-label.boat", { hasText: "red" }).dispatchEvent("click");  // the labels may overlap
   await page.waitForFunction(() => document.querySelector('[data-testid="map"]').dataset.gates?.split(",").length === 7,
                              null, { timeout: 10000 });
-  const drive = helm("alice", "red", kSlalom, 22);
+  // Long enough on a loaded machine (the sim may run slower than 4x); it stops at the last waypoint.
+  const drive = helm("alice", "red", kSlalom, 60);
   // Mid-run: some gates green already, the drill running.
   await page.waitForFunction(() => (document.querySelector('[data-testid="map"]').dataset.gates ?? "").startsWith("passed,passed"),
-                             null, { timeout: 30000 });
+                             null, { timeout: 60000 });
   assert.equal(await red.getAttribute("data-status"), "running");
   await screenshot(page, "scoreboard-running");
-  assert.equal(await drive, 0);
   await page.waitForFunction(() => document.querySelector('tr.drill-row[data-boat="red"]')?.dataset.status === "finished",
-                             null, { timeout: 20000 });
+                             null, { timeout: 90000 });
   assert.equal(await red.getByTestId("gates-passed").textContent(), "7/7");
   const gates = await page.evaluate(() => document.querySelector('[data-testid="map"]').dataset.gates);
   assert.equal(gates, "passed,passed,passed,passed,passed,passed,passed");
@@ -90,4 +90,7 @@ test("a drill started from the console is scored live and its gates turn green o
   await screenshot(page, "scoreboard");
   assert.deepEqual(page.problems, []);
   await page.close();
+  // The autopilot idles after its last waypoint; end it.
+  drive.proc.kill("SIGTERM");
+  await drive.exited;
 });

@@ -2,7 +2,7 @@
 // stored drill results (ListResults, refreshed every 5 s), either a
 // trainee's history — a table, newest first, and a trend plot of the score —
 // or the leaderboard per drill (each trainee's best). CSV export of what is
-// shown.
+// shown. Hidden until the scenario has drills or the server has results.
 import uPlot from "uplot";
 import type { Course, DrillResult, ResultList } from "../gen/coxswain_pb.ts";
 import { DrillStatus } from "../gen/coxswain_pb.ts";
@@ -50,6 +50,8 @@ export class ResultsPanel {
   private csv: HTMLAnchorElement;
   private plotBox: HTMLElement;
   private plot: uPlot | null = null;
+  private hasDrills = false;
+  private hasResults = false;
 
   constructor(private readonly conn: () => Connection | null) {
     const [p, body] = panel("Trainee results", "results");
@@ -82,6 +84,9 @@ export class ResultsPanel {
 
   /// The drill picker follows the scenario's drills (results of other drills stay reachable by "every drill").
   update(course: Course | null): void {
+    // Shown with a scenario that has drills, or once there are results to see.
+    this.hasDrills = !!course?.drills.length;
+    this.root.hidden = !this.hasDrills && !this.hasResults;
     const names = (course?.drills ?? []).map((d) => d.name);
     const key = names.join("\n");
     if (this.drill.dataset.names === key) return;
@@ -92,6 +97,8 @@ export class ResultsPanel {
   }
 
   onList(l: ResultList): void {
+    if (l.results.length) this.hasResults = true;
+    this.root.hidden = !this.hasDrills && !this.hasResults;
     this.where.textContent = l.problem ? `The results cannot be read: ${l.problem}` : `Stored in ${l.store || "nowhere"}.`;
     this.where.className = l.problem ? "hint problem" : "hint";
     this.table.replaceChildren(...l.results.map((r) => el("tr", { class: "result-row", "data-trainee": r.trainee,

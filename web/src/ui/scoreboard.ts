@@ -2,7 +2,8 @@
 // State.scoreboard (docs/exercise.md): status, gates passed of all, the
 // penalties counted so far and the total (100 % − Σ weight × penalty). A row
 // opens its breakdown, the terms of that sum. The instructor starts a drill
-// of the scenario's exercise for one boat or all, and stops it.
+// of the scenario's exercise for one boat or all, and stops it. Hidden while
+// the scenario has no drills.
 import type { Course, DrillScore, State } from "../gen/coxswain_pb.ts";
 import { DrillStatus } from "../gen/coxswain_pb.ts";
 import type { Connection } from "../net/connection.ts";
@@ -74,6 +75,9 @@ export class ScoreboardPanel {
   }
 
   update(s: State, course: Course | null): void {
+    // Only for a scenario with drills (or runs on the board): otherwise the map keeps the room.
+    this.root.hidden = !(course?.drills.length || s.scoreboard.length);
+    if (this.root.hidden) return;
     this.syncOptions(s, course);
     const rows = s.scoreboard.map((d) => this.row(d));
     if (!rows.length) {
