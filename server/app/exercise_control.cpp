@@ -94,6 +94,12 @@ void ExerciseControl::SetHull(physics::BoatId id, const boat::BoatConfig& config
   hulls_[id] = h;
 }
 
+const std::string& ExerciseControl::BoatType(physics::BoatId id) const {
+  static const std::string kUnknown;
+  auto it = hulls_.find(id);
+  return it == hulls_.end() ? kUnknown : it->second.type;
+}
+
 void ExerciseControl::BoatRemoved(physics::BoatId id, double t_s) {
   // The outline stays: a removed boat's last run still names its type.
   session_.BoatRemoved(id, t_s, &news_);

@@ -38,6 +38,9 @@ class ExerciseControl {
   /// What happened since the last call, as Events (who = "exercise"); seq from *seq.
   std::vector<wire::Event> TakeEvents(uint64_t* seq);
 
+  /// The boat config's name of a boat ("" if unknown), for BoatState.boat_type.
+  const std::string& BoatType(physics::BoatId id) const;
+
   bool has_exercise() const { return session_.exercise().has_value(); }
   const exercise::ExerciseSession& session() const { return session_; }
 

@@ -107,6 +107,7 @@ void BuildState(const physics::World& world, const LoopControl& control,
     Set(w->mutable_water_force_n(), b.water_force_n);
     w->set_shadowed_faces(b.shadowed_faces);
     w->set_resets(b.resets);
+    w->set_boat_type(control.exercise.BoatType(b.id));
     if (motion) {
       if (const PlatformSlot* slot = motion->ForBoat(b.id)) ToWire(*slot, w->mutable_platform());
     }

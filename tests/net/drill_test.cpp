@@ -154,6 +154,7 @@ TEST_F(DrillServer, AFinishedDrillIsStoredAndSurvivesAServerRestart) {
       60.0);
   ASSERT_TRUE(done);
   EXPECT_EQ(done->scoreboard(0).boat_type(), "Duarry Brio 620 + Suzuki DF140");
+  EXPECT_EQ(done->boats(0).boat_type(), "Duarry Brio 620 + Suzuki DF140");  // every boat says its type
   // Written on the results thread: poll until it is there.
   std::optional<wire::ResultList> list;
   for (int i = 0; i < 50; ++i) {
