@@ -6,3 +6,5 @@ coxswain_module(coxswain_boat boat coxswain_hull nlohmann_json::nlohmann_json)
 coxswain_module(coxswain_course course nlohmann_json::nlohmann_json)
 # PNG line plots on OpenCV (sim and debrief plots, "plot/plot.h").
 coxswain_module(coxswain_plot plot opencv_core opencv_imgproc opencv_imgcodecs)
+# Drills of a scenario's exercise section: gates, speed windows, weights ("exercise/drill.h").
+coxswain_module(coxswain_drills exercise coxswain_course nlohmann_json::nlohmann_json)

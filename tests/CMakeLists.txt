@@ -59,6 +59,11 @@ if(TARGET bench_physics)
   set_target_properties(bench_physics PROPERTIES CXX_STANDARD 17)
 endif()
 coxswain_tests(protocol coxswain_protocol)
+# Drills and scoring: pure runs on synthetic tracks, scenario files, and the
+# helm's autopilot driving the World's boats through the seed 000 drills.
+coxswain_tests(exercise coxswain_exercise coxswain_server coxswain_helm)
+# Trainee results in SQLite (versioned schema, queries, reopening).
+coxswain_tests(results coxswain_results SQLite::SQLite3)
 coxswain_tests(net coxswain_net coxswain_client_common)
 target_link_libraries(test_net PRIVATE coxswain_server coxswain_helm coxswain_instructor)
 # The CLI tests run the real programs.
@@ -116,4 +121,9 @@ if(TARGET bench_debrief)
   target_link_libraries(bench_debrief PRIVATE coxswain_debrief coxswain_server coxswain_client_common GTest::gtest)
   target_compile_definitions(bench_debrief PRIVATE COXSWAIN_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_dependencies(bench_debrief coxswain-debrief)
+endif()
+
+# Scoring's cost per loop wake-up (tests/bench/exercise_bench.cpp).
+if(TARGET bench_exercise)
+  target_link_libraries(bench_exercise PRIVATE coxswain_exercise)
 endif()

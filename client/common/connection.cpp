@@ -233,6 +233,12 @@ std::optional<wire::DebriefJobs> Connection::WaitDebriefJobs(
   return got;
 }
 
+std::optional<wire::ResultList> Connection::ListResults(const wire::ListResults& q, double timeout_s) {
+  wire::ClientMessage m;
+  *m.mutable_list_results() = q;
+  return Ask(m, &result_lists_received_, &result_list_, timeout_s);
+}
+
 std::shared_ptr<const wire::ChannelFrame> Connection::LatestVideo(const std::string& channel) const {
   std::lock_guard lock(mu_);
   auto it = video_.find(channel);
@@ -325,6 +331,10 @@ void Connection::Dispatch(wire::ServerMessage& m, uint64_t received_ns) {
     case wire::ServerMessage::kDebriefJobs:
       debrief_jobs_ = m.debrief_jobs();
       ++debrief_lists_received_;
+      break;
+    case wire::ServerMessage::kResultList:
+      result_list_ = m.result_list();
+      ++result_lists_received_;
       break;
     case wire::ServerMessage::kEvent:
       // Bounded: a client that never takes events keeps the newest 1000.

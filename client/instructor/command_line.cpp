@@ -129,6 +129,7 @@ std::string CommandHelp() {
          "  replay start NAME [--speed X] [--paused]   replay play|pause|stop\n"
          "  replay seek SECONDS | replay seek --event N   replay speed X (0.25..16)\n"
          "  replay step [N]   replay back [N]   replay takeover [--name NAME]\n"
+         "  drill start DRILL [--boat BOAT]      drill stop [--boat BOAT]   (no --boat = every boat)\n"
          "  state [--json]      events [SECONDS]      wait SECONDS      help\n"
          "BOAT is an id or a name.\n";
 }
@@ -242,6 +243,10 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
     app.add_flag("--paused", no_loop, "start paused");
     app.add_option("--event", components, "seek: event index on the timeline (0 = first)");
     app.add_option("--name", name, "takeover: the new recording's name");
+  } else if (verb == "drill") {
+    app.add_option("action", onoff, "start|stop")->required();
+    app.add_option("drill", name, "drill name (start)");
+    app.add_option("--boat", boat, "id or name (default: every boat)");
   } else if (verb == "state" || verb == "recordings") {
     app.add_flag("--json", p.json);
   } else if (verb == "events" || verb == "wait") {
@@ -362,6 +367,18 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
   } else if (verb == "replay") {
     ParseReplay(onoff, file, value, no_loop, app.count("--event") ? components : -1, name,
                 cmd.mutable_replay());
+  } else if (verb == "drill") {
+    uint32_t id = 0;
+    if (!boat.empty()) SetBoat(boat, &id, &p);
+    if (onoff == "start" && !name.empty()) {
+      cmd.mutable_start_drill()->set_drill(name);
+      if (!boat.empty()) cmd.mutable_start_drill()->add_boat_ids(id);
+    } else if (onoff == "stop" && name.empty()) {
+      cmd.mutable_stop_drill();
+      if (!boat.empty()) cmd.mutable_stop_drill()->add_boat_ids(id);
+    } else {
+      throw std::invalid_argument("drill: say start DRILL [--boat BOAT] or stop [--boat BOAT]\n" + CommandHelp());
+    }
   } else if (verb == "recordings") {
     p.kind = Parsed::Kind::kRecordings;
   } else if (verb == "state") {

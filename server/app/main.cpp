@@ -81,6 +81,9 @@ int main(int argc, char** argv) {
                                    "States per sim second recorded (30, at most the state rate)");
   auto* o_debrief = cli.add_option("--debrief-program", flags.debrief_program,
                                    "coxswain-debrief for debrief jobs (default: beside the server or on PATH)");
+  auto* o_results = cli.add_option("--results", flags.results_file,
+                                   "trainee results SQLite file (default results.sqlite, created by the "
+                                   "first result; \"\" = keep none)");
   bool print_config = false;
   cli.add_flag("--print-config", print_config, "print the effective config and exit");
   CLI11_PARSE(cli, argc, argv);
@@ -108,6 +111,7 @@ int main(int argc, char** argv) {
     if (o_recrate->count()) cfg.record_state_rate_hz = flags.record_state_rate_hz;
     if (o_replay->count()) cfg.replay_file = flags.replay_file;
     if (o_debrief->count()) cfg.debrief_program = flags.debrief_program;
+    if (o_results->count()) cfg.results_file = flags.results_file;
     cox::app::ValidateServerConfig(cfg, config_path.empty() ? "flags" : config_path);
   } catch (const std::exception& e) {
     std::cerr << "coxswain-server: " << e.what() << "\n";

@@ -63,8 +63,13 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
   }
   lo.record_on_start = config_.record_on_start;
   lo.recordings_dir = config_.recordings_dir;
+  if (!config_.results_file.empty()) {
+    results_ = std::make_unique<ResultsControl>(config_.results_file);
+    hub_->SetResultsLister(results_.get());
+  }
   loop_ =
       std::make_unique<RealtimeLoop>(*world_, queue_, *hub_, lo, motion_.get(), recording_.get());
+  loop_->SetResults(results_.get());
   if (!config_.scenario.empty()) loop_->ApplyScenario(LoadScenarioFile(config_.scenario));
   if (!config_.replay_file.empty()) loop_->StartReplay(config_.replay_file);
   listener_ = std::make_shared<net::Listener>(ioc_, *hub_, config_.listen_address, config_.port);
@@ -121,6 +126,7 @@ void Server::Stop() {
   loop_->Stop();
   recording_->Shutdown();
   if (debriefs_) debriefs_->Stop();  // a running job is cancelled
+  if (results_) results_->Shutdown();  // what ended is written before the server is gone
   listener_->Stop();
   if (web_) web_->Stop();
   hub_->CloseAll();

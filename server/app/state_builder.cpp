@@ -59,7 +59,11 @@ void BuildState(const physics::World& world, const LoopControl& control,
   out->Clear();
   out->set_sim_time_s(world.time_s());
   out->set_course_revision(control.course_revision);
-  if (with_course) wire::ToWire(control.course, out->mutable_course());
+  if (with_course) {
+    wire::ToWire(control.course, out->mutable_course());
+    control.exercise.DrillsToWire(out->mutable_course());
+  }
+  control.exercise.ScoreboardToWire(out);
   // Environment: the full sea parameters, so clients regenerate the surface.
   const physics::WorldParams& p = world.params();
   auto* env = out->mutable_environment();
@@ -107,6 +111,7 @@ void BuildState(const physics::World& world, const LoopControl& control,
     Set(w->mutable_water_force_n(), b.water_force_n);
     w->set_shadowed_faces(b.shadowed_faces);
     w->set_resets(b.resets);
+    w->set_boat_type(control.exercise.BoatType(b.id));
     if (motion) {
       if (const PlatformSlot* slot = motion->ForBoat(b.id)) ToWire(*slot, w->mutable_platform());
     }

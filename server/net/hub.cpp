@@ -354,6 +354,23 @@ wire::ServerMessage Hub::ListDebriefs(wire::Role role) {
   return m;
 }
 
+wire::ServerMessage Hub::ListResults(wire::Role role, const wire::ListResults& q) {
+  if (role != wire::ROLE_INSTRUCTOR && role != wire::ROLE_OBSERVER) {
+    // Built with append: GCC 12 warns falsely (-Wrestrict) on char* + std::string.
+    std::string why = "trainee results are for instructors and observers; a ";
+    why.append(wire::RoleName(role)).append(" may not ask for them");
+    return wire::MakeError(wire::ERROR_UNAUTHORISED, why);
+  }
+  wire::ServerMessage m;
+  if (results_) {
+    *m.mutable_result_list() = results_->ListResults(q);
+  } else {
+    *m.mutable_result_list()->mutable_query() = q;
+    m.mutable_result_list()->set_problem("this server keeps no results (results_file is empty)");
+  }
+  return m;
+}
+
 void Hub::CloseAll() {
   std::vector<std::shared_ptr<Session>> live;
   {

@@ -100,6 +100,9 @@ bool Session::HandlePayload(std::string_view payload) {
     case wire::ClientMessage::kListDebriefs:
       Send(hub_.ListDebriefs(role_));
       break;
+    case wire::ClientMessage::kListResults:
+      Send(hub_.ListResults(role_, m.list_results()));
+      break;
     case wire::ClientMessage::kPing: {
       wire::ServerMessage pong;
       pong.mutable_pong()->set_client_stamp_ns(m.ping().client_stamp_ns());

@@ -18,6 +18,8 @@ import { PlatformPanel } from "./ui/platform.ts";
 import { DebriefPanel } from "./ui/debrief.ts";
 import { RecordingsPanel } from "./ui/recordings.ts";
 import { ReplayBar } from "./ui/replay.ts";
+import { ResultsPanel } from "./ui/results.ts";
+import { ScoreboardPanel } from "./ui/scoreboard.ts";
 import { SessionPanel } from "./ui/session.ts";
 import { VideoPanel } from "./ui/video.ts";
 
@@ -53,6 +55,8 @@ const session = new SessionPanel(getConn, fb);
 const platform = new PlatformPanel();
 const video = new VideoPanel(getConn);
 const events = new EventsPanel(store);
+const scoreboard = new ScoreboardPanel(getConn, fb);
+const results = new ResultsPanel(getConn);
 const observerNote = el("div", { class: "observer-note", "data-testid": "observer-note", hidden: true },
   "Observer: you can watch everything; log in with the instructor token to change anything.");
 
@@ -69,7 +73,7 @@ const app = el("div", { class: "app", hidden: true, "data-testid": "console" },
   header,
   el("main", {},
     el("div", { class: "col left" }, observerNote, env.root, session.root),
-    el("div", { class: "col centre" }, replay.root, map.root, boats.root),
+    el("div", { class: "col centre" }, replay.root, map.root, scoreboard.root, boats.root, results.root),
     el("div", { class: "col right" }, platform.root, video.root, recordings.root, events.root)));
 document.body.append(app);
 
@@ -100,6 +104,7 @@ function setEnabled(on: boolean): void {
   recordings.setEnabled(on);
   replay.setEnabled(on);
   debrief.setEnabled(on);
+  scoreboard.setEnabled(on);
   observerNote.hidden = on;
 }
 
@@ -126,6 +131,7 @@ function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
       setEnabled(instructor);
       video.resubscribe();
       debrief.refresh();
+      results.refresh();
       store.log({ simTime: store.state?.simTimeS ?? 0, who: w.server, what: "connected", oldValue: "",
                   newValue: `${instructor ? "instructor" : "observer"} session ${w.sessionId}`, kind: "info" });
     },
@@ -141,6 +147,7 @@ function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
     channelFrame: (f) => video.onFrame(f),
     recordingList: (l) => { recordings.onList(l); debrief.onList(l); },
     debriefJobs: (l) => debrief.onJobs(l),
+    resultList: (l) => results.onList(l),
     error: (code, reason) => {
       fb.toast(`server: ${refusalText({ code, reason })}`, "refused");
       store.log({ simTime: store.state?.simTimeS ?? 0, who: "server", what: "error", oldValue: "", newValue: reason, kind: "error" });
@@ -180,6 +187,8 @@ store.subscribe(() => {
   session.update(s, conn?.role === Role.INSTRUCTOR);
   recordings.update(s);
   replay.update(s);
+  scoreboard.update(s, store.course);
+  results.update(store.course);
   stats.panels.add(performance.now() - t0);
 });
 

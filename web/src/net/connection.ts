@@ -18,6 +18,7 @@ import {
   type CommandResult,
   type DebriefJobs,
   type RecordingList,
+  type ResultList,
   type Event as WireEvent,
   type Refused,
   type State,
@@ -44,6 +45,7 @@ export interface Handlers {
   channelFrame(f: ChannelFrame): void;
   recordingList(l: RecordingList): void;
   debriefJobs?(l: DebriefJobs): void;
+  resultList(l: ResultList): void;
   /// An Error the server sent that answers no command (or a refused one).
   error(code: ErrorCode, reason: string): void;
 }
@@ -220,6 +222,8 @@ export class Connection {
         break;
       case "debriefJobs":
         this.on.debriefJobs?.(body.value);
+      case "resultList":
+        this.on.resultList(body.value);
         break;
       default:
         break;
