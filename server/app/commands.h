@@ -73,8 +73,6 @@ class CommandProcessor {
   /// An event from someone else's action (replay controls).
   Outcome Announce(const std::string& who, const std::string& what, const std::string& old_value,
                    const std::string& new_value);
-  /// Name of the scenario loaded last.
-  const std::string& scenario() const { return scenario_; }
 
  private:
   Outcome Wind(const wire::SetWind& c);

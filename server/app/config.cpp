@@ -59,11 +59,9 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
                                  "max_catchup_steps", "time_scale", "start_paused",
                                  "instructor_token", "max_frame_bytes", "max_queue_bytes",
                                  "max_clients", "io_threads", "scenario", "log_level",
-                                 "motion", "recordings_dir", "record_on_start",
+                                 "motion", "recordings_dir", "results_file", "record_on_start",
                                  "record_state_rate_hz", "debrief_program", "debrief_timeout_s",
                                  "debrief_sched_idle"};
-                                 "motion", "recordings_dir", "results_file", "record_on_start",
-                                 "record_state_rate_hz"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = false;
     for (const char* k : kKnown) ok = ok || it.key() == k;

@@ -222,6 +222,7 @@ export class Connection {
         break;
       case "debriefJobs":
         this.on.debriefJobs?.(body.value);
+        break;
       case "resultList":
         this.on.resultList(body.value);
         break;
