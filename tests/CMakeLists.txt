@@ -22,7 +22,7 @@ coxswain_tests(boat coxswain_boat)
 coxswain_tests(course coxswain_course)
 coxswain_tests(physics coxswain_physics)
 coxswain_tests(motion coxswain_motion coxswain_motion_udp)
-coxswain_tests(tools coxswain_physics nlohmann_json::nlohmann_json)
+coxswain_tests(tools coxswain_physics nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
 if(TARGET test_tools)
   add_dependencies(test_tools coxswain-sim)  # the tests run the program
 endif()

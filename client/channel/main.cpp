@@ -195,6 +195,7 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
   uint64_t tick = 0;
   auto last_stats = std::chrono::steady_clock::now();
   double backoff_s = 0.25;
+  bool boat_present = true;
 
   while (!g_stop) {
     std::unique_ptr<cox::client::Connection> conn;
@@ -234,6 +235,19 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
         tick = st->tick();
         const uint64_t arrived = SteadyNowNs();
         const Scene scene = SceneFromState(*st, &seas, course.Update(*st));
+        // Its boat may leave the world (removed, or not in a scenario loaded);
+        // a boat of the same name comes back with the same id (the server keeps
+        // ids by name) and the camera rides on it again.
+        const bool present = scene.FindBoat(cam.boat_id) != nullptr;
+        if (present != boat_present) {
+          if (present) {
+            spdlog::info("boat {} is in the world again; the camera rides on it", cam.boat_id);
+          } else {
+            spdlog::warn("boat {} is gone from the world (removed, or not in the scenario loaded); "
+                         "waiting for it to come back", cam.boat_id);
+          }
+          boat_present = present;
+        }
         const double gap_s = scene.sim_time_s - prev.sim_time_s;
         if (st->has_replay() && st->replay().playing() && have_prev && gap_s > 0 && gap_s < 1.0) {
           const double wall_gap_s = gap_s / std::max(0.25, st->replay().speed());

@@ -173,6 +173,13 @@ std::vector<wire::Error> Connection::TakeErrors() {
   return out;
 }
 
+std::vector<wire::TextMessage> Connection::TakeTextMessages() {
+  std::lock_guard lock(mu_);
+  std::vector<wire::TextMessage> out(texts_.begin(), texts_.end());
+  texts_.clear();
+  return out;
+}
+
 std::optional<wire::Error> Connection::WaitError(double timeout_s) {
   std::unique_lock lock(mu_);
   cv_.wait_until(lock, Deadline(timeout_s), [&] { return !errors_.empty() || closed_; });
@@ -331,6 +338,10 @@ void Connection::Dispatch(wire::ServerMessage& m, uint64_t received_ns) {
     case wire::ServerMessage::kDebriefJobs:
       debrief_jobs_ = m.debrief_jobs();
       ++debrief_lists_received_;
+      break;
+    case wire::ServerMessage::kTextMessage:
+      texts_.push_back(m.text_message());
+      if (texts_.size() > 100) texts_.pop_front();
       break;
     case wire::ServerMessage::kResultList:
       result_list_ = m.result_list();

@@ -89,6 +89,8 @@ class Connection {
 
   std::vector<wire::Event> TakeEvents();
   std::vector<wire::Error> TakeErrors();
+  /// The instructor's text messages to this helm since the last call (the newest 100).
+  std::vector<wire::TextMessage> TakeTextMessages();
   /// Waits for an Error (e.g. after a bad frame). nullopt on timeout.
   std::optional<wire::Error> WaitError(double timeout_s = 5.0);
 
@@ -145,6 +147,7 @@ class Connection {
   std::shared_ptr<const wire::State> latest_;
   std::deque<wire::Event> events_;
   std::deque<wire::Error> errors_;
+  std::deque<wire::TextMessage> texts_;
   std::map<uint64_t, wire::CommandResult> results_;
   VideoCallback on_video_;
   std::map<std::string, std::shared_ptr<const wire::ChannelFrame>> video_;

@@ -114,6 +114,8 @@ int main(int argc, char** argv) {
     auto next_print = start;
     std::optional<double> t0;
     int code = 0;
+    const std::string my_name = c.welcome().boat_name();
+    bool present = true;
     while (!g_stop) {
       if (duration_s > 0 && Clock::now() - start >= std::chrono::duration<double>(duration_s)) break;
       if (c.closed()) {
@@ -124,6 +126,17 @@ int main(int argc, char** argv) {
       }
       auto st = c.LatestState();
       const wire::BoatState* me = st ? FindBoat(*st, my) : nullptr;
+      // The boat may leave the world (removed, or not in a scenario the
+      // instructor loads); one of the same name comes back with the same id
+      // and this helm steers it again.
+      if (st && !me && present) {
+        std::fprintf(stderr, "coxswain-helm: boat %u '%s' is gone from the world (removed, or not in "
+                     "the scenario loaded); waiting for a boat of that name\n", my, my_name.c_str());
+        present = false;
+      } else if (me && !present) {
+        std::fprintf(stderr, "coxswain-helm: boat %u '%s' is back; steering it\n", my, my_name.c_str());
+        present = true;
+      }
       // Controls from the chosen input.
       helm::HelmControls hc;
       bool send = true;
@@ -153,8 +166,13 @@ int main(int argc, char** argv) {
         hc = keys->Poll();
         if (hc.quit) break;
       }
-      if (send) c.SendControls(hc.throttle, hc.gear, hc.helm_deg);
+      if (send && present) c.SendControls(hc.throttle, hc.gear, hc.helm_deg);
       for (const auto& e : c.TakeErrors()) std::cerr << "coxswain-helm: server: " << e.reason() << "\n";
+      // The instructor's messages: always shown, even with --quiet.
+      for (const auto& t : c.TakeTextMessages()) {
+        std::printf("MESSAGE from %s: %s\n", t.from().c_str(), t.text().c_str());
+        std::fflush(stdout);
+      }
       // The boat's state, now and then.
       if (!quiet && print_hz > 0 && me && Clock::now() >= next_print) {
         std::printf("t=%8.2f  x=%8.1f y=%8.1f  hdg=%5.1f  %5.1f kn  %5.0f rpm  thr=%.2f %s helm=%+5.1f\n",

@@ -130,6 +130,7 @@ std::string CommandHelp() {
          "  replay seek SECONDS | replay seek --event N   replay speed X (0.25..16)\n"
          "  replay step [N]   replay back [N]   replay takeover [--name NAME]\n"
          "  drill start DRILL [--boat BOAT]      drill stop [--boat BOAT]   (no --boat = every boat)\n"
+         "  message BOAT TEXT...                 (a text to the trainee at that boat's helm)\n"
          "  state [--json]      events [SECONDS]      wait SECONDS      help\n"
          "BOAT is an id or a name.\n";
 }
@@ -173,6 +174,7 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
   int wmo = -2, components = 0;
   uint64_t seed = 0;
   std::string name, file, spectrum, waypoints, onoff, boat;
+  std::vector<std::string> texts;
   std::vector<std::string> comps;
   bool no_loop = false, server_path = false;
 
@@ -247,6 +249,9 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
     app.add_option("action", onoff, "start|stop")->required();
     app.add_option("drill", name, "drill name (start)");
     app.add_option("--boat", boat, "id or name (default: every boat)");
+  } else if (verb == "message") {
+    app.add_option("boat", boat, "id or name")->required();
+    app.add_option("text", texts, "the message (the rest of the line)")->required();
   } else if (verb == "state" || verb == "recordings") {
     app.add_flag("--json", p.json);
   } else if (verb == "events" || verb == "wait") {
@@ -379,6 +384,13 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
     } else {
       throw std::invalid_argument("drill: say start DRILL [--boat BOAT] or stop [--boat BOAT]\n" + CommandHelp());
     }
+  } else if (verb == "message") {
+    uint32_t id = 0;
+    SetBoat(boat, &id, &p);
+    std::string text;
+    for (const auto& t : texts) text += (text.empty() ? "" : " ") + t;
+    cmd.mutable_send_text()->set_boat_id(id);
+    cmd.mutable_send_text()->set_text(text);
   } else if (verb == "recordings") {
     p.kind = Parsed::Kind::kRecordings;
   } else if (verb == "state") {

@@ -176,6 +176,7 @@ int Run(client::Connection& c, instructor::Parsed p, bool quiet) {
     if (p.command.has_remove_boat()) p.command.mutable_remove_boat()->set_boat_id(id);
     if (p.command.has_start_drill()) p.command.mutable_start_drill()->set_boat_ids(0, id);
     if (p.command.has_stop_drill()) p.command.mutable_stop_drill()->set_boat_ids(0, id);
+    if (p.command.has_send_text()) p.command.mutable_send_text()->set_boat_id(id);
   }
   const wire::CommandResult r = c.Execute(p.command, 30.0);
   if (!r.ok()) {

@@ -15,6 +15,20 @@ void CommandQueue::PushControls(uint32_t boat, const wire::Controls& controls) {
   controls_[boat] = controls;
 }
 
+void CommandQueue::PushPresence(uint64_t session, const std::string& who, wire::Role role,
+                                uint32_t boat, bool joined) {
+  std::lock_guard lock(mu_);
+  // Bounded like the commands: a flood of connections cannot grow it without end.
+  if (presence_.size() >= kMaxPending) return;
+  presence_.push_back(Presence{session, who, role, boat, joined});
+}
+
+void CommandQueue::DrainPresence(std::vector<Presence>* out) {
+  out->clear();
+  std::lock_guard lock(mu_);
+  out->swap(presence_);
+}
+
 void CommandQueue::Drain(std::vector<Inbound>* commands,
                          std::map<uint32_t, wire::Controls>* controls,
                          std::vector<Inbound>* overflowed) {

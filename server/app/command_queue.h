@@ -20,6 +20,15 @@ struct Inbound {
   wire::Command command;
 };
 
+/// A session that joined or left.
+struct Presence {
+  uint64_t session{0};
+  std::string who;        ///< "trainee tess (session 4)"
+  wire::Role role{wire::ROLE_UNSPECIFIED};
+  uint32_t boat{0};       ///< a trainee's boat
+  bool joined{true};
+};
+
 class CommandQueue : public net::CommandSink {
  public:
   /// Commands beyond this many pending are refused (a runaway script).
@@ -27,17 +36,22 @@ class CommandQueue : public net::CommandSink {
 
   void PushCommand(uint64_t session, const std::string& who, wire::Command cmd) override;
   void PushControls(uint32_t boat, const wire::Controls& controls) override;
+  void PushPresence(uint64_t session, const std::string& who, wire::Role role, uint32_t boat,
+                    bool joined) override;
 
   /// Loop thread: takes everything pending. `overflowed` receives commands
   /// dropped because the queue was full (to be refused).
   void Drain(std::vector<Inbound>* commands, std::map<uint32_t, wire::Controls>* controls,
              std::vector<Inbound>* overflowed);
+  /// Loop thread: the joins and leaves since the last call, in order.
+  void DrainPresence(std::vector<Presence>* out);
 
  private:
   std::mutex mu_;
   std::vector<Inbound> commands_;
   std::vector<Inbound> overflow_;
   std::map<uint32_t, wire::Controls> controls_;
+  std::vector<Presence> presence_;
 };
 
 }  // namespace cox::app

@@ -179,6 +179,7 @@ Outcome CommandProcessor::Apply(const std::string& who, const wire::Command& c, 
         break;
       case wire::Command::kStartDrill: o = StartDrill(c.start_drill()); break;
       case wire::Command::kStopDrill: o = StopDrill(c.stop_drill()); break;
+      case wire::Command::kSendText: o = SendText(c.send_text()); break;
       default: o = Refusal(wire::ERROR_INVALID, "empty or unknown command (newer client?)");
     }
   } catch (const Refused& r) {
@@ -310,7 +311,7 @@ Outcome CommandProcessor::Spawn(const wire::SpawnBoat& c) {
   def.name = name;
   def.spawn = FromWire(c.spawn());
   if (!c.boat_file().empty()) def.config = boat::LoadBoatConfig(c.boat_file());
-  const physics::BoatId id = world_.AddBoat(def);
+  const physics::BoatId id = AddNamedBoat(def);
   world_.TakeEvents();  // our own event says it better
   control_.exercise.SetHull(id, def.config);
   Outcome o = Changed("boat spawned", "",
@@ -320,6 +321,40 @@ Outcome CommandProcessor::Spawn(const wire::SpawnBoat& c) {
   o.result.add_boat_ids(id);
   o.boats_changed = true;
   return o;
+}
+
+Outcome CommandProcessor::SendText(const wire::SendText& c) {
+  constexpr size_t kMaxText = 500;
+  if (!world_.HasBoat(c.boat_id())) {
+    throw Refused{wire::ERROR_NOT_FOUND, fmt::format("message: no boat {}", c.boat_id())};
+  }
+  if (c.text().empty() || c.text().size() > kMaxText) {
+    throw Refused{wire::ERROR_OUT_OF_RANGE,
+                  fmt::format("message: text must be 1..{} bytes (got {})", kMaxText, c.text().size())};
+  }
+  const std::string name = world_.Boat(c.boat_id()).name;
+  const uint64_t helm = claims_.SteeringSession(c.boat_id());
+  if (helm == 0) {
+    throw Refused{wire::ERROR_NOT_FOUND,
+                  fmt::format("message: no helm is connected to boat {} '{}'; nothing sent", c.boat_id(), name)};
+  }
+  Outcome o = Changed("message to helm", "", fmt::format("{}: {}", name, c.text()), c.boat_id());
+  wire::ServerMessage m;
+  auto* t = m.mutable_text_message();
+  t->set_from(who_);
+  t->set_text(c.text());
+  t->set_sim_time_s(world_.time_s());
+  t->set_boat_id(c.boat_id());
+  o.direct.emplace_back(helm, std::move(m));
+  return o;
+}
+
+physics::BoatId CommandProcessor::AddNamedBoat(const physics::BoatDef& def) {
+  auto it = id_of_name_.find(def.name);
+  const physics::BoatId id = world_.AddBoat(def, it == id_of_name_.end() ? 0 : it->second);
+  id_of_name_[def.name] = id;
+  claims_.BoatAdded(id);
+  return id;
 }
 
 Outcome CommandProcessor::Remove(const wire::RemoveBoat& c) {
@@ -435,13 +470,14 @@ Outcome CommandProcessor::ApplyScenario(const std::string& who, const Scenario& 
   std::vector<uint32_t> ids;
   control_.exercise.Load(s.exercise, s.course);
   for (const auto& b : s.boats) {
-    ids.push_back(world_.AddBoat(b.def));
+    ids.push_back(AddNamedBoat(b.def));
     o.result.add_boat_ids(ids.back());
     control_.exercise.SetHull(ids.back(), b.def.config);
   }
   for (const auto& t : s.traffic) o.result.add_traffic_ids(world_.AddTraffic(t));
   world_.TakeEvents();
   claims_.RetainOnly(ids);
+  for (uint32_t id : ids) claims_.BoatAdded(id);
   // exercise.start: every boat is ready for that drill as soon as it loads.
   if (s.exercise && !s.exercise->start.empty() && !s.boats.empty()) {
     const std::string why = control_.exercise.Start(s.exercise->start, {}, world_, claims_);

@@ -5,6 +5,7 @@
 /// becomes an Event (who, what, when, old -> new) for all clients.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,8 @@ struct Outcome {
   std::vector<wire::Event> events;   ///< to everyone
   bool boats_changed{false};         ///< publish a fresh snapshot before replying
   bool deferred{false};              ///< no result yet: it follows (recording start/stop)
+  /// Messages for one session each (a text to a helm), sent with the result.
+  std::vector<std::pair<uint64_t, wire::ServerMessage>> direct;
 };
 
 class CommandProcessor {
@@ -90,8 +93,14 @@ class CommandProcessor {
   Outcome Load(const wire::LoadScenario& c);
   Outcome StartDrill(const wire::StartDrill& c);
   Outcome StopDrill(const wire::StopDrill& c);
+  Outcome SendText(const wire::SendText& c);
   Outcome StartRecording(const wire::StartRecording& c, uint64_t session, uint64_t request);
   Outcome StopRecording(uint64_t session, uint64_t request);
+
+  /// Adds a boat with the id its name had before in this server run (a boat
+  /// that leaves and comes back, by a scenario load or a spawn, keeps its id,
+  /// so helms, channels and colours stay on it), and gives a parked claim back.
+  physics::BoatId AddNamedBoat(const physics::BoatDef& def);
 
   /// A successful outcome with one event.
   Outcome Changed(const std::string& what, const std::string& old_value,
@@ -103,6 +112,7 @@ class CommandProcessor {
   RecordingControl* recording_{nullptr};
   std::string who_;   ///< sender of the command being applied
   std::string scenario_;  ///< name of the scenario loaded last (recording headers)
+  std::map<std::string, physics::BoatId> id_of_name_;  ///< every boat name of this run
   uint64_t seq_{0};
 };
 

@@ -211,6 +211,19 @@ void RealtimeLoop::Run() {
 
 void RealtimeLoop::ApplyInbound() {
   queue_.Drain(&commands_, &controls_, &overflow_);
+  // Who joined and left, as events; a console that joins late first gets
+  // the event log so far (the newest kEventLog events of this server run).
+  queue_.DrainPresence(&presence_);
+  for (const auto& p : presence_) {
+    const bool console = p.role == wire::ROLE_INSTRUCTOR || p.role == wire::ROLE_OBSERVER;
+    if (p.joined && console) {
+      for (const auto& frame : event_log_) hub_.SendTo(p.session, frame);
+    }
+    Outcome o = processor_.Announce("server", p.joined ? "joined" : "left", "", p.who);
+    for (auto& e : o.events) e.set_boat_id(p.role == wire::ROLE_TRAINEE ? p.boat : 0);
+    spdlog::info("{} {}", p.who, p.joined ? "joined" : "left");
+    Send(o, 0);
+  }
   // Controls: newest per boat; a boat that vanished is simply skipped. In a
   // replay the held world keeps its controls (sessions refuse new ones; these
   // were queued before it started).
@@ -279,6 +292,9 @@ void RealtimeLoop::Send(const Outcome& o, uint64_t session) {
     *r.mutable_result() = o.result;
     hub_.SendTo(session, std::make_shared<const std::string>(wire::EncodeMessage(r)));
   }
+  for (const auto& [to, m] : o.direct) {
+    hub_.SendTo(to, std::make_shared<const std::string>(wire::EncodeMessage(m)));
+  }
   for (const auto& e : o.events) BroadcastEvent(e);
 }
 
@@ -287,6 +303,8 @@ void RealtimeLoop::BroadcastEvent(const wire::Event& e) {
   *m.mutable_event() = e;
   auto frame = std::make_shared<const std::string>(wire::EncodeMessage(m));
   if (recording_) recording_->OfferEvent(frame, e.sim_time_s());
+  event_log_.push_back(frame);
+  if (event_log_.size() > kEventLog) event_log_.pop_front();
   hub_.Broadcast(std::move(frame));
 }
 

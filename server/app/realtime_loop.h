@@ -9,6 +9,8 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <deque>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -96,6 +98,10 @@ class RealtimeLoop {
 
   // Reused buffers (no per-tick allocation for the drain itself).
   std::vector<Inbound> commands_, overflow_;
+  std::vector<Presence> presence_;
+  // The newest events of this server run, framed, for consoles that join late.
+  static constexpr size_t kEventLog = 2000;
+  std::deque<std::shared_ptr<const std::string>> event_log_;
   std::map<uint32_t, wire::Controls> controls_;
   wire::ServerMessage state_msg_;
   uint64_t tick_{0};

@@ -84,6 +84,7 @@ void BuildState(const physics::World& world, const LoopControl& control,
     w->set_id(b.id);
     w->set_name(b.name);
     w->set_owner(claims.OwnerOf(b.id));
+    w->set_owner_connected(claims.OwnerConnected(b.id));
     Set(w->mutable_position_m(), b.position_m);
     auto* q = w->mutable_orientation();
     q->set_w(b.orientation.w());

@@ -25,6 +25,9 @@ ClaimRegistry::Result ClaimRegistry::Claim(uint32_t boat, const std::string& ide
   for (auto o = by_boat_.begin(); o != by_boat_.end();) {
     o = (o->first != boat && o->second.identity == identity) ? by_boat_.erase(o) : std::next(o);
   }
+  for (auto o = parked_.begin(); o != parked_.end();) {
+    o = o->second.identity == identity ? parked_.erase(o) : std::next(o);
+  }
   by_boat_[boat] = Holder{identity, session};
   return Result::kClaimed;
 }
@@ -43,6 +46,18 @@ std::string ClaimRegistry::OwnerOf(uint32_t boat) const {
   return it == by_boat_.end() ? std::string() : it->second.identity;
 }
 
+uint64_t ClaimRegistry::SteeringSession(uint32_t boat) const {
+  std::lock_guard lock(mu_);
+  auto it = by_boat_.find(boat);
+  return it == by_boat_.end() ? 0 : it->second.session;
+}
+
+bool ClaimRegistry::OwnerConnected(uint32_t boat) const {
+  std::lock_guard lock(mu_);
+  auto it = by_boat_.find(boat);
+  return it != by_boat_.end() && it->second.session != 0;
+}
+
 bool ClaimRegistry::IsSteering(uint32_t boat, uint64_t session) const {
   std::lock_guard lock(mu_);
   auto it = by_boat_.find(boat);
@@ -54,11 +69,29 @@ void ClaimRegistry::SessionClosed(uint64_t session) {
   for (auto& [boat, h] : by_boat_) {
     if (h.session == session) h.session = 0;
   }
+  for (auto o = parked_.begin(); o != parked_.end();) {
+    o = o->second.session == session ? parked_.erase(o) : std::next(o);
+  }
 }
 
 void ClaimRegistry::BoatRemoved(uint32_t boat) {
   std::lock_guard lock(mu_);
-  by_boat_.erase(boat);
+  Park(boat);
+}
+
+void ClaimRegistry::BoatAdded(uint32_t boat) {
+  std::lock_guard lock(mu_);
+  auto it = parked_.find(boat);
+  if (it == parked_.end()) return;
+  if (by_boat_.count(boat) == 0) by_boat_[boat] = it->second;
+  parked_.erase(it);
+}
+
+void ClaimRegistry::Park(uint32_t boat) {
+  auto it = by_boat_.find(boat);
+  if (it == by_boat_.end()) return;
+  if (it->second.session != 0) parked_[boat] = it->second;
+  by_boat_.erase(it);
 }
 
 void ClaimRegistry::RetainOnly(const std::vector<uint32_t>& alive) {
@@ -66,7 +99,9 @@ void ClaimRegistry::RetainOnly(const std::vector<uint32_t>& alive) {
   for (auto it = by_boat_.begin(); it != by_boat_.end();) {
     bool keep = false;
     for (uint32_t id : alive) keep = keep || id == it->first;
-    it = keep ? std::next(it) : by_boat_.erase(it);
+    const auto next = std::next(it);
+    if (!keep) Park(it->first);
+    it = next;
   }
 }
 

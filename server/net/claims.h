@@ -26,13 +26,23 @@ class ClaimRegistry {
   std::optional<uint32_t> BoatOf(const std::string& identity) const;
   /// The identity holding the boat ("" if free).
   std::string OwnerOf(uint32_t boat) const;
+  /// The boat's steering session (0 = none connected).
+  uint64_t SteeringSession(uint32_t boat) const;
+  /// True if the boat's holder has a live session (its helm is connected).
+  bool OwnerConnected(uint32_t boat) const;
   /// True if `session` is the current steering session of `boat`.
   bool IsSteering(uint32_t boat, uint64_t session) const;
   /// The session ended: its boat stays claimed by its identity, but nobody steers it.
   void SessionClosed(uint64_t session);
-  /// The boat left the world: whoever held it holds nothing now.
+  /// The boat left the world: whoever held it holds nothing now. A claim
+  /// with a live session is parked: the helm steers again when a boat with
+  /// that id comes back (ids follow names, app/commands.h), until its session
+  /// ends or its identity claims another boat.
   void BoatRemoved(uint32_t boat);
-  /// Drops claims on boats not in `alive`; call after a scenario load.
+  /// A boat entered the world: a parked claim on its id is live again.
+  void BoatAdded(uint32_t boat);
+  /// Parks the claims on boats not in `alive`; call after a scenario load
+  /// (then BoatAdded for the boats that came back).
   void RetainOnly(const std::vector<uint32_t>& alive);
 
  private:
@@ -40,8 +50,10 @@ class ClaimRegistry {
     std::string identity;
     uint64_t session{0};  ///< 0 = no live session
   };
+  void Park(uint32_t boat);  ///< with mu_ held
   mutable std::mutex mu_;
   std::map<uint32_t, Holder> by_boat_;
+  std::map<uint32_t, Holder> parked_;  ///< claims on boats that left, with a live session
 };
 
 }  // namespace cox::net

@@ -32,6 +32,10 @@ class CommandSink {
   virtual void PushCommand(uint64_t session, const std::string& who, wire::Command cmd) = 0;
   /// A trainee's controls for its own boat (already checked).
   virtual void PushControls(uint32_t boat, const wire::Controls& controls) = 0;
+  /// A session was admitted (joined) or an admitted session ended: the loop
+  /// says so in the event log, and gives a joining console the log so far.
+  virtual void PushPresence(uint64_t session, const std::string& who, wire::Role role,
+                            uint32_t boat, bool joined) {}
 };
 
 /// Answers ListRecordings (the server's recording control). Thread-safe:

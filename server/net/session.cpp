@@ -127,6 +127,8 @@ void Session::HandleHello(const wire::Hello& hello) {
   who_ = a.who;
   phase_ = Phase::kActive;
   Send(a.reply);
+  admitted_ = true;
+  hub_.sink().PushPresence(id_, who_, role_, boat_, true);
   // Start the stream right away with the newest state.
   if (auto s = hub_.Latest(); s && s->frame) {
     pending_state_ = s->frame;
@@ -369,6 +371,7 @@ void Session::CloseNow() {
   pending_video_.clear();
   hub_.claims().SessionClosed(id_);
   hub_.Leave(id_);
+  if (admitted_) hub_.sink().PushPresence(id_, who_, role_, boat_, false);
 }
 
 }  // namespace cox::net

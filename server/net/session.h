@@ -94,6 +94,7 @@ class Session : public std::enable_shared_from_this<Session> {
 
  private:
   enum class Phase { kHandshake, kActive, kClosing, kClosed };
+  bool admitted_{false};  ///< a Hello was admitted (its leaving is an event)
 
   void HandleHello(const wire::Hello& hello);
   void HandleControls(const wire::Controls& controls);

@@ -44,11 +44,12 @@ World::World(const WorldParams& params) : params_(params) {
 
 World::~World() = default;
 
-BoatId World::AddBoat(const BoatDef& def) {
-  const BoatId id = next_boat_++;
+BoatId World::AddBoat(const BoatDef& def, BoatId want) {
+  const BoatId id = (want != 0 && boats_.count(want) == 0) ? want : next_boat_;
   auto body = std::make_unique<BoatBody>(id, def, dt_, time_s_);
   body->Reset(def.spawn, time_s_, *sea_);
-  boats_[id] = std::move(body);
+  boats_[id] = std::move(body);  // the body is made before any id is used up
+  next_boat_ = std::max(next_boat_, id + 1);
   shadows_[id].assign(boats_[id]->model().cube_count, 0);
   events_.push_back({WorldEvent::Kind::kBoatAdded, time_s_, id, "boat '" + def.name + "' added"});
   return id;

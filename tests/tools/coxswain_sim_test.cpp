@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -93,3 +94,42 @@ TEST(CoxswainSim, HelpListsTheManoeuvreOptions) {
 }
 
 }  // namespace
+
+namespace {
+
+// Rows of the plot's upper right panel (the first time-series panel) that
+// have pixels of the curve colour (BGR 200, 90, 20) in them.
+int CurveRowsTopRight(const std::filesystem::path& png) {
+  const cv::Mat img = cv::imread(png.string());
+  if (img.empty()) return -1;
+  int rows = 0;
+  for (int y = 72; y < 338; ++y) {
+    bool hit = false;
+    for (int x = 802; x < 1358 && !hit; ++x) {
+      const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
+      hit = std::abs(p[0] - 200) < 40 && std::abs(p[1] - 90) < 40 && std::abs(p[2] - 20) < 40;
+    }
+    rows += hit;
+  }
+  return rows;
+}
+
+}  // namespace
+
+// Float and swell measure heave: their plot shows the CoM height moving (a
+// curve across many rows), not a flat speed line.
+TEST(CoxswainSim, FloatAndSwellPlotsShowTheHeave) {
+  const auto dir = TempDir();
+  for (const char* m : {"float", "swell"}) {
+    std::string out;
+    const auto png = dir / (std::string(m) + ".png");
+    ASSERT_EQ(RunSim(std::string("manoeuvre ") + m + " --rate 120 --plot " + png.string(), &out), 0) << out;
+    EXPECT_GT(CurveRowsTopRight(png), 15) << m << ": no heave curve in the upper right panel";
+  }
+  // A driving manoeuvre keeps its speed panel (speed rises through the panel).
+  std::string out;
+  const auto accel = dir / "accel.png";
+  ASSERT_EQ(RunSim("manoeuvre accel --rate 120 --plot " + accel.string(), &out), 0) << out;
+  EXPECT_GT(CurveRowsTopRight(accel), 100);
+  std::filesystem::remove_all(dir);
+}

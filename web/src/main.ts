@@ -66,6 +66,22 @@ const select = (id: number) => {
   platform.update(store.boat(id));
 };
 map.onSelect = select;
+// Right click on the map (instructors): move the selected boat there, spawn a
+// boat there, or place traffic waypoints.
+map.onAction = (a) => {
+  const c = conn;
+  if (!c) return;
+  if (a.kind === "move-boat") {
+    const b = store.boat(a.boatId);
+    void fb.run(c, `${b?.name ?? "boat"} moved`, null, (cc) => cc.command({ case: "resetBoat",
+      value: { boatId: a.boatId, pose: { xM: a.xM, yM: a.yM, headingDeg: a.headingDeg } } }));
+  } else if (a.kind === "spawn-boat") {
+    void fb.run(c, "boat spawned", null, (cc) => cc.command({ case: "spawnBoat",
+      value: { name: "", boatFile: "", spawn: { xM: a.xM, yM: a.yM, headingDeg: a.headingDeg } } }));
+  } else {
+    session.addWaypoint(a.xM, a.yM);
+  }
+};
 boats.onSelect = select;
 boats.onFollow = (id) => map.setFollow(id);
 
@@ -105,6 +121,7 @@ function setEnabled(on: boolean): void {
   replay.setEnabled(on);
   debrief.setEnabled(on);
   scoreboard.setEnabled(on);
+  map.actionsEnabled = on;
   observerNote.hidden = on;
 }
 
@@ -169,6 +186,9 @@ logout.onclick = () => {
   loginMsg.textContent = "Logged out.";
 };
 
+let lastBehind = -1;
+let behindUntil = 0;
+
 // Views redraw from the store at 10 Hz (the map itself at the display rate).
 let lastUi = 0;
 store.subscribe(() => {
@@ -179,7 +199,23 @@ store.subscribe(() => {
   const t0 = performance.now();
   simClock.textContent = `sim ${clock(s.simTimeS)}${s.environment?.paused ? " (paused)" : ""} · ${fmt(s.environment?.timeScale, 2)}×`;
   const l = s.loop;
-  health.textContent = l ? `step ${fmt(l.stepCostUs, 0)} µs · jitter p99 ${fmt(l.tickJitterP99Us, 0)} µs · ${l.clients} clients` : "";
+  // Loop health in words: a late loop (jitter p99 over 20 ms, or a resync to
+  // wall time since the last look) is a warning the instructor can see.
+  if (l) {
+    const behind = Number(l.behindEvents);
+    const fellBehind = behind > lastBehind && lastBehind >= 0;
+    lastBehind = behind;
+    if (fellBehind) behindUntil = performance.now() + 10000;
+    const late = l.tickJitterP99Us > 20000 || performance.now() < behindUntil;
+    health.textContent = `step ${fmt(l.stepCostUs / 1000, 2)} ms · jitter p99 ${fmt(l.tickJitterP99Us / 1000, 1)} ms · ` +
+      `${l.clients} clients${late ? " · ⚠ server falling behind real time" : ""}`;
+    health.classList.toggle("warn", late);
+    health.title = late
+      ? `The real-time loop is late (wake-up jitter p99 ${fmt(l.tickJitterP99Us / 1000, 1)} ms; resynced ${behind} times): the machine is overloaded — fewer channels or clients, or a lower physics rate`
+      : "Real-time loop: physics step cost, wake-up jitter (99th percentile), clients connected";
+  } else {
+    health.textContent = "";
+  }
   if (s.environment) env.update(s.environment);
   boats.update(s.boats);
   if (!store.boat(map.selected) && s.boats.length) select(s.boats[0].id);
@@ -190,6 +226,25 @@ store.subscribe(() => {
   scoreboard.update(s, store.course);
   results.update(store.course);
   stats.panels.add(performance.now() - t0);
+});
+
+// Keyboard shortcuts (not while typing in a field): Space pause/resume,
+// F follow the next boat, Esc stop following and measuring, + / - zoom,
+// A fit all, R range and bearing.
+document.addEventListener("keydown", (e) => {
+  const t = e.target as HTMLElement;
+  if (app.hidden || e.ctrlKey || e.metaKey || e.altKey) return;
+  if (t && (t.tagName === "INPUT" || t.tagName === "SELECT" || t.tagName === "TEXTAREA" || t.isContentEditable)) return;
+  const key = e.key.toLowerCase();
+  if (key === " " && conn?.role === Role.INSTRUCTOR) session.togglePause();
+  else if (key === "f") map.followNext();
+  else if (key === "escape") { map.setFollow(0); map.setMeasuring(false); }
+  else if (key === "+" || key === "=") map.zoom(1.5);
+  else if (key === "-") map.zoom(1 / 1.5);
+  else if (key === "a") { map.setFollow(0); map.fitAll(); }
+  else if (key === "r") map.setMeasuring(true);
+  else return;
+  e.preventDefault();
 });
 
 // Reload keeps the login of this tab (sessionStorage), ?observer watches at once.

@@ -44,8 +44,38 @@ void WriteTrackPlot(const physics::ManoeuvreResult& r, const std::string& path) 
     }
   }
 
-  // Right: speed (kn) and pitch (deg) against time.
   const double t0 = s.front().t_s, t1 = std::max(s.back().t_s, t0 + 1.0);
+  // Seakeeping manoeuvres measure heave and roll: the right side shows the
+  // CoM height with the sea surface under it, and roll and pitch.
+  const bool seakeeping = r.name == "float" || r.name == "swell" || r.name == "heave-decay" ||
+                          r.name == "roll-decay" || r.name == "drift";
+  if (seakeeping) {
+    double z0 = 1e9, z1 = -1e9, a0 = -1.0, a1 = 1.0;
+    for (const auto& m : s) {
+      z0 = std::min({z0, m.z_m, m.surface_z_m});
+      z1 = std::max({z1, m.z_m, m.surface_z_m});
+      a0 = std::min({a0, m.roll_deg, m.pitch_deg});
+      a1 = std::max({a1, m.roll_deg, m.pitch_deg});
+    }
+    const double zpad = std::max(0.05, 0.1 * (z1 - z0));
+    Panel heave{{800, 70, 560, 270}, t0, t1, z0 - zpad, z1 + zpad};
+    DrawAxes(img, heave, "time (s)", "height (m)", "heave: CoM (blue), sea surface at the CoM (grey)");
+    const double apad = std::max(0.2, 0.1 * (a1 - a0));
+    Panel angles{{800, 420, 560, 270}, t0, t1, a0 - apad, a1 + apad};
+    DrawAxes(img, angles, "time (s)", "angle (deg)", "roll (red, to starboard), pitch (green, bow up)");
+    const cv::Scalar kSea(160, 160, 160), kPitch(40, 150, 40);
+    for (size_t i = 1; i < s.size(); ++i) {
+      const auto &a = s[i - 1], &b = s[i];
+      cv::line(img, heave.Map(a.t_s, a.surface_z_m), heave.Map(b.t_s, b.surface_z_m), kSea, 1, cv::LINE_AA);
+      cv::line(img, heave.Map(a.t_s, a.z_m), heave.Map(b.t_s, b.z_m), kTrack, 2, cv::LINE_AA);
+      cv::line(img, angles.Map(a.t_s, a.roll_deg), angles.Map(b.t_s, b.roll_deg), kMark, 2, cv::LINE_AA);
+      cv::line(img, angles.Map(a.t_s, a.pitch_deg), angles.Map(b.t_s, b.pitch_deg), kPitch, 2, cv::LINE_AA);
+    }
+    plot::WritePng(img, path);
+    return;
+  }
+
+  // Right: speed (kn) and pitch (deg) against time.
   double vmax = 5.0;
   for (const auto& m : s) vmax = std::max(vmax, m.speed_kn);
   Panel speed{{800, 70, 560, 270}, t0, t1, 0.0, vmax * 1.1};

@@ -106,6 +106,7 @@ export class Store {
   private lastTelemetryT = new Map<number, number>();
   private listeners = new Set<() => void>();
   private eventListeners = new Set<(e: LoggedEvent) => void>();
+  private seenEvents = new Set<string>();
 
   onState(s: State): void {
     const t0 = performance.now();
@@ -176,6 +177,15 @@ export class Store {
   }
 
   onEvent(e: WireEvent): void {
+    // A console that (re)connects gets the server's event log so far: an
+    // event it already shows is not shown twice.
+    const key = `${e.seq}|${e.simTimeS}|${e.who}|${e.what}|${e.newValue}`;
+    if (this.seenEvents.has(key)) return;
+    this.seenEvents.add(key);
+    if (this.seenEvents.size > 4 * kMaxEvents) {
+      const first = this.seenEvents.values().next().value;
+      if (first !== undefined) this.seenEvents.delete(first);
+    }
     this.log({ simTime: e.simTimeS, who: e.who, what: e.what, oldValue: e.oldValue, newValue: e.newValue, kind: "event" });
   }
 

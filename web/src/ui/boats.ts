@@ -14,20 +14,31 @@ const kGear: Record<number, string> = { [Gear.NEUTRAL]: "N", [Gear.FORWARD]: "F"
 
 interface PlotDef {
   title: string;
-  series: { label: string; key: "speedKn" | "rpm" | "throttlePct" | "helmDeg" | "headingDeg" | "rollDeg" | "pitchDeg"; colour: string }[];
+  /// A series on `scale` "right" has its own axis on the right (another unit).
+  series: { label: string; key: "speedKn" | "rpm" | "throttlePct" | "helmDeg" | "headingDeg" | "rollDeg" | "pitchDeg"; colour: string; scale?: "right"; digits: number }[];
+  /// Units of the left (and right) axis, for the axis labels.
+  units: [string] | [string, string];
 }
 
 const kPlots: PlotDef[] = [
-  { title: "Speed [kn]", series: [{ label: "speed kn", key: "speedKn", colour: "#4cc9f0" }] },
-  { title: "Engine [rpm]", series: [{ label: "rpm", key: "rpm", colour: "#f77f00" }] },
-  { title: "Throttle [%] and helm [°]", series: [
-    { label: "throttle %", key: "throttlePct", colour: "#90be6d" },
-    { label: "helm °", key: "helmDeg", colour: "#f94144" }] },
-  { title: "Heading [°]", series: [{ label: "heading °", key: "headingDeg", colour: "#f9c74f" }] },
-  { title: "Roll and pitch [°]", series: [
-    { label: "roll °", key: "rollDeg", colour: "#b5179e" },
-    { label: "pitch °", key: "pitchDeg", colour: "#43aa8b" }] },
+  { title: "Speed", units: ["kn"], series: [{ label: "speed kn", key: "speedKn", colour: "#4cc9f0", digits: 1 }] },
+  { title: "Engine", units: ["rpm"], series: [{ label: "rpm", key: "rpm", colour: "#f77f00", digits: 0 }] },
+  { title: "Throttle and helm", units: ["%", "°"], series: [
+    { label: "throttle %", key: "throttlePct", colour: "#90be6d", digits: 0 },
+    { label: "helm °", key: "helmDeg", colour: "#f94144", scale: "right", digits: 1 }] },
+  { title: "Heading", units: ["°"], series: [{ label: "heading °", key: "headingDeg", colour: "#f9c74f", digits: 0 }] },
+  { title: "Roll and pitch", units: ["°"], series: [
+    { label: "roll °", key: "rollDeg", colour: "#b5179e", digits: 1 },
+    { label: "pitch °", key: "pitchDeg", colour: "#43aa8b", digits: 1 }] },
 ];
+
+/// Axis tick labels as plain numbers (no thousands separator to clip: 4600,
+/// not ",600"), with as many decimals as the tick step needs.
+function tickValues(_u: uPlot, splits: number[]): string[] {
+  const step = splits.length > 1 ? Math.abs(splits[1] - splits[0]) : 1;
+  const digits = step >= 1 ? 0 : Math.min(3, Math.ceil(-Math.log10(step)));
+  return splits.map((v) => v.toFixed(digits));
+}
 
 export class BoatsPanel {
   readonly root: HTMLElement;
@@ -35,6 +46,7 @@ export class BoatsPanel {
   private detail: HTMLElement;
   private title: HTMLElement;
   private actions: HTMLElement;
+  private messageRow!: HTMLElement;
   private plots: uPlot[] = [];
   private plotBox: HTMLElement;
   private windowSel: HTMLSelectElement;
@@ -68,9 +80,22 @@ export class BoatsPanel {
         void this.fb.run(c, "remove boat", status, (cc) => cc.command({ case: "removeBoat", value: { boatId: this.selected } }));
       }),
       status);
+    // A text to the trainee at this boat's helm (coxswain-helm prints it).
+    const text = el("input", { type: "text", maxlength: 500, placeholder: "message to the helm…", "data-testid": "helm-message",
+                               title: "A text message to the trainee at this boat's helm" }) as HTMLInputElement;
+    const sendText = () => {
+      const c = this.conn();
+      const t = text.value.trim();
+      if (!c || !this.selected || !t) return;
+      void this.fb.run(c, "message to helm", status, (cc) => cc.command({ case: "sendText", value: { boatId: this.selected, text: t } }))
+        .then((o) => { if (o.ok) text.value = ""; });
+    };
+    text.onkeydown = (e) => { if (e.key === "Enter") { e.preventDefault(); sendText(); } };
+    this.messageRow = el("div", { class: "actions boat-message" }, text,
+      button("Send", "Send the message to this boat's helm", "helm-message-send", sendText));
     this.plotBox = el("div", { class: "plots", "data-testid": "boat-plots" });
     this.detail = el("div", { class: "boat-detail" }, el("div", { class: "detail-head" }, this.title,
-      el("label", {}, "Plots ", this.windowSel)), this.actions, this.plotBox);
+      el("label", {}, "Plots ", this.windowSel)), this.actions, this.messageRow, this.plotBox);
     body.append(this.detail);
   }
 
@@ -78,6 +103,7 @@ export class BoatsPanel {
     for (const b of this.actions.querySelectorAll("button")) {
       if (b.dataset.testid !== "boat-follow") (b as HTMLButtonElement).disabled = !on;
     }
+    for (const x of this.messageRow.querySelectorAll("button, input")) (x as HTMLInputElement).disabled = !on;
   }
 
   select(id: number): void {
@@ -97,8 +123,8 @@ export class BoatsPanel {
         this.table.append(tr);
       }
       const cells = [
-        el("span", { class: "swatch", style: `background:${boatColour(b.id, 1)}` }),
-        b.name, b.owner || "—", fmt(b.speedKn, 1), bearing(b.headingDeg), fmt(b.engineRpm, 0),
+        el("span", { class: "swatch", style: `background:${boatColour(b.name, 1)}` }),
+        b.name, b.owner ? (b.ownerConnected ? b.owner : `${b.owner} (left)`) : "—", fmt(b.speedKn, 1), bearing(b.headingDeg), fmt(b.engineRpm, 0),
         `${fmt(b.throttle * 100, 0)}%`, kGear[b.gear] ?? "?", `${fmt(b.helmDeg, 0)}°`,
       ];
       if (tr.childElementCount !== cells.length) tr.replaceChildren(...cells.map(() => el("td")));
@@ -116,7 +142,7 @@ export class BoatsPanel {
       if (!seen.has(id)) { tr.remove(); this.rows.delete(id); }
     }
     const sel = boats.find((b) => b.id === this.selected);
-    this.title.textContent = sel ? `${sel.name} — ${sel.owner ? `driven by ${sel.owner}` : "no trainee"}` +
+    this.title.textContent = sel ? `${sel.name} — ${sel.owner ? (sel.ownerConnected ? `driven by ${sel.owner}` : `${sel.owner}'s helm left; the boat waits for them`) : "no trainee"}` +
       (sel.resets ? ` · ${sel.resets} numerical resets` : "") : "Select a boat";
     if (performance.now() - this.lastPlotMs > 500) this.redrawPlots(false);
   }
@@ -143,30 +169,49 @@ export class BoatsPanel {
       this.plotBox.replaceChildren();
       this.plotBox.dataset.width = String(width);
       for (const def of kPlots) {
+        const axis = (side: 1 | 3, unit: string, scale: string): uPlot.Axis => ({
+          stroke: "#9fb3c8", grid: { show: side === 3, stroke: "rgba(255,255,255,0.06)" }, side, scale,
+          label: unit, labelSize: 12, size: 48, space: 16, values: tickValues,
+        });
         const opts: uPlot.Options = {
           title: def.title,
           width,
-          height: 120,
-          legend: { show: true },
+          height: 150,
+          legend: { show: true, live: true },
           cursor: { drag: { x: false, y: false } },
-          scales: { x: { time: false } },
+          scales: { x: { time: false }, y: {}, ...(def.units.length > 1 ? { right: {} } : {}) },
           axes: [
-            { stroke: "#9fb3c8", grid: { stroke: "rgba(255,255,255,0.06)" }, label: "sim time [s]", labelSize: 14, size: 30 },
-            { stroke: "#9fb3c8", grid: { stroke: "rgba(255,255,255,0.06)" }, size: 44 },
+            { stroke: "#9fb3c8", grid: { stroke: "rgba(255,255,255,0.06)" }, label: "sim time [s]", labelSize: 14, size: 30, values: tickValues },
+            axis(3, def.units[0], "y"),
+            ...(def.units.length > 1 ? [axis(1, def.units[1]!, "right")] : []),
           ],
-          series: [{ label: "t" }, ...def.series.map((s) => ({ label: s.label, stroke: s.colour, width: 1.5 }))],
+          series: [{ label: "t" }, ...def.series.map((s) => ({
+            label: s.label, stroke: s.colour, width: 1.5, scale: s.scale ?? "y",
+            value: (_u: uPlot, v: number | null) => (v === null || v === undefined ? "—" : v.toFixed(s.digits)),
+          }))],
         };
         const data: uPlot.AlignedData = [t, ...def.series.map((s) => series(tel[s.key].slice(i0), s.key))];
         const div = el("div", { class: "plot" });
         this.plotBox.append(div);
-        this.plots.push(new uPlot(opts, data, div));
+        const u = new uPlot(opts, data, div);
+        this.plots.push(u);
+        showLatest(u, div);
       }
       return;
     }
     kPlots.forEach((def, k) => {
       this.plots[k].setData([t, ...def.series.map((s) => series(tel[s.key].slice(i0), s.key))]);
+      showLatest(this.plots[k], this.plotBox.children[k] as HTMLElement);
     });
   }
+}
+
+/// The legend shows the newest values while the pointer is not over the plot
+/// (uPlot shows "--" then).
+function showLatest(u: uPlot, div: HTMLElement): void {
+  if (div.matches(":hover")) return;
+  const n = u.data[0].length;
+  if (n > 0) u.setLegend({ idx: n - 1 }, false);
 }
 
 /// A plot's values; the heading line breaks where it wraps through north

@@ -36,6 +36,30 @@ export function num(input: HTMLInputElement): number {
   return input.value.trim() === "" ? NaN : Number(input.value);
 }
 
+const exact = new WeakMap<HTMLInputElement, { shown: string; value: number }>();
+
+/// Shows a server value in a field, rounded for the eye (`shown`), and keeps
+/// the exact value: applying a form sends back what the server had for every
+/// field nobody touched (1.0 m/s gusts stay 1.0, not 0.977 through knots).
+export function showExact(input: HTMLInputElement, value: number, shown: string): void {
+  input.value = shown;
+  exact.set(input, { shown, value });
+}
+
+/// True while the field still shows the server's value.
+export function untouched(input: HTMLInputElement): boolean {
+  const e = exact.get(input);
+  return !!e && input.value === e.shown;
+}
+
+/// The field in wire units: the server's exact value while untouched, else
+/// `fromShown` of what was typed.
+export function readExact(input: HTMLInputElement, fromShown: (n: number) => number): number {
+  const e = exact.get(input);
+  if (e && input.value === e.shown) return e.value;
+  return fromShown(num(input));
+}
+
 export function button(text: string, title: string, testid: string, onclick: () => void): HTMLButtonElement {
   const b = el("button", { title, "data-testid": testid }, text) as HTMLButtonElement;
   b.onclick = onclick;

@@ -4,7 +4,7 @@
 // instructors think of them; the wire carries m/s.
 import { Spectrum, type Environment, type SeaState } from "../gen/coxswain_pb.ts";
 import type { Connection } from "../net/connection.ts";
-import { el, num, numberInput, panel } from "./dom.ts";
+import { el, num, numberInput, panel, readExact, showExact, untouched } from "./dom.ts";
 import type { Feedback } from "./feedback.ts";
 import { fmt, kMpsToKn } from "./format.ts";
 import { Section } from "./section.ts";
@@ -18,6 +18,16 @@ const kWmo: [string, number, number][] = [
   ["phenomenal", 14, 14],
 ];
 
+/// Hs and Tp of a WMO code as the server makes its sea (shared/sea/sea_params.cpp
+/// WmoSeaState): mid-band height (code 9: 14 m), and the peak period of a
+/// fully developed Pierson-Moskowitz sea of that height.
+export function wmoHsTp(code: number): [number, number] {
+  const [, lo, hi] = kWmo[code];
+  const hs = code === 9 ? lo : (lo + hi) / 2;
+  const tp = ((2 * Math.PI) / 0.877) * Math.sqrt(hs / (0.21 * 9.80665));
+  return [hs, tp];
+}
+
 interface SwellRow {
   row: HTMLElement;
   height: HTMLInputElement;
@@ -29,9 +39,11 @@ interface SwellRow {
 export class EnvironmentPanel {
   readonly root: HTMLElement;
   private sections: Section[] = [];
+  private presetButtons: HTMLButtonElement[] = [];
+  private lastWindFrom: number | undefined;
   private wind!: { speed: HTMLInputElement; from: HTMLInputElement; gust: HTMLInputElement; period: HTMLInputElement; sec: Section };
   private shadow!: { enabled: HTMLInputElement; reach: HTMLInputElement; sec: Section };
-  private current!: { speed: HTMLInputElement; toward: HTMLInputElement; sec: Section };
+  private current!: { speed: HTMLInputElement; toward: HTMLInputElement; sec: Section; exact: [number, number] | null };
   private sea!: {
     spectral: HTMLInputElement; wmo: HTMLSelectElement; hs: HTMLInputElement; tp: HTMLInputElement;
     spectrum: HTMLSelectElement; gamma: HTMLInputElement; from: HTMLInputElement; spread: HTMLInputElement;
@@ -41,11 +53,43 @@ export class EnvironmentPanel {
   constructor(private readonly conn: () => Connection | null, private readonly fb: Feedback) {
     const [p, body] = panel("Environment", "environment");
     this.root = p;
-    body.append(this.buildWind().root, this.buildSea().root, this.buildShadow().root, this.buildCurrent().root);
+    body.append(this.buildPresets(), this.buildWind().root, this.buildSea().root, this.buildShadow().root, this.buildCurrent().root);
+  }
+
+  /// One click to a typical weather: wind (kn, gusts) and a wind sea (WMO
+  /// code) from where the wind blows; the squall also veers the wind 60°.
+  private buildPresets(): HTMLElement {
+    const status = el("span", { class: "status", "data-testid": "preset-status" });
+    const presets: [string, string, number, number, number, number, number][] = [
+      // name, title, kn, gust kn, gust period s, WMO, veer deg
+      ["Calm", "3 kn, no waves", 3, 1, 10, -1, 0],
+      ["Moderate", "14 kn (Beaufort 4) gusting ±4, WMO 3 slight sea", 14, 4, 10, 3, 0],
+      ["Rough", "25 kn (Beaufort 6) gusting ±8, WMO 5 rough sea", 25, 8, 8, 5, 0],
+      ["Squall", "a squall line: the wind veers 60° to 35 kn gusting ±15 (6 s), WMO 4", 35, 15, 6, 4, 60],
+    ];
+    const buttons = presets.map(([name, title, kn, gust, period, wmo, veer]) => {
+      const b = el("button", { title, "data-testid": `preset-${name.toLowerCase()}` }, name) as HTMLButtonElement;
+      b.onclick = async () => {
+        const c = this.conn();
+        if (!c) return;
+        const from = (((this.lastWindFrom ?? 0) + veer) % 360 + 360) % 360;
+        const w = await this.fb.run(c, `${name} wind`, status, (cc) => cc.command({ case: "wind",
+          value: { speedMps: kn / kMpsToKn, fromDeg: from, gustMps: gust / kMpsToKn, gustPeriodS: period } }));
+        if (!w.ok) return;
+        const seaState = wmo < 0 ? undefined : { wmoCode: wmo, hsM: 0, tpS: 0, spectrum: Spectrum.JONSWAP, gamma: 3.3,
+          fromDeg: from, spreadingDeg: 30, components: 16, seed: 1n, steepness: 0.5 };
+        await this.fb.run(c, `${name} sea`, status, (cc) => cc.command({ case: "swell", value: { swell: [], seaState } }));
+      };
+      return b;
+    });
+    this.presetButtons = buttons;
+    return el("div", { class: "presets", "data-testid": "presets" },
+      el("span", { class: "field-label" }, "Weather"), ...buttons, status);
   }
 
   setEnabled(on: boolean): void {
     for (const s of this.sections) s.setEnabled(on);
+    for (const b of this.presetButtons) b.disabled = !on;
   }
 
   private async send(what: string, sec: Section, cmd: Parameters<Connection["command"]>[0]): Promise<void> {
@@ -64,10 +108,10 @@ export class EnvironmentPanel {
       void this.send("wind", sec, {
         case: "wind",
         value: {
-          speedMps: num(speed.input) / kMpsToKn,
-          fromDeg: num(from.input),
-          gustMps: num(gust.input) / kMpsToKn,
-          gustPeriodS: num(period.input),
+          speedMps: readExact(speed.input, (kn) => kn / kMpsToKn),
+          fromDeg: readExact(from.input, (d) => d),
+          gustMps: readExact(gust.input, (kn) => kn / kMpsToKn),
+          gustPeriodS: readExact(period.input, (s) => s),
         },
       });
     });
@@ -116,6 +160,8 @@ export class EnvironmentPanel {
       const custom = wmo.value === "-1";
       hs.input.disabled = !custom;
       tp.input.disabled = !custom;
+      // A WMO code sets Hs and Tp: the fields show the code's values.
+      if (!custom) this.showWmo(Number(wmo.value));
       redraw();
     });
     this.sections.push(sec);
@@ -150,12 +196,12 @@ export class EnvironmentPanel {
     const wmo = Number(s.wmo.value);
     const seaState = s.spectral.checked ? {
       wmoCode: wmo,
-      hsM: num(s.hs),
-      tpS: num(s.tp),
+      hsM: readExact(s.hs, (m) => m),
+      tpS: readExact(s.tp, (t) => t),
       spectrum: Number(s.spectrum.value) as Spectrum,
-      gamma: num(s.gamma),
-      fromDeg: num(s.from),
-      spreadingDeg: num(s.spread),
+      gamma: readExact(s.gamma, (g) => g),
+      fromDeg: readExact(s.from, (d) => d),
+      spreadingDeg: readExact(s.spread, (d) => d),
       components: Math.round(num(s.comps)),
       seed: 1n,
       steepness: 0.5,
@@ -166,34 +212,41 @@ export class EnvironmentPanel {
   /// Shows the server's environment in the fields (unless being edited).
   update(env: Environment): void {
     const w = env.wind;
+    if (w) this.lastWindFrom = w.fromDeg;
     if (w) {
       this.wind.sec.fill(() => {
-        this.wind.speed.value = fmt(w.speedMps * kMpsToKn, 1);
-        this.wind.from.value = fmt(w.fromDeg, 0);
-        this.wind.gust.value = fmt(w.gustMps * kMpsToKn, 1);
-        this.wind.period.value = fmt(w.gustPeriodS, 1);
+        showExact(this.wind.speed, w.speedMps, fmt(w.speedMps * kMpsToKn, 1));
+        showExact(this.wind.from, w.fromDeg, fmt(w.fromDeg, 0));
+        showExact(this.wind.gust, w.gustMps, fmt(w.gustMps * kMpsToKn, 1));
+        showExact(this.wind.period, w.gustPeriodS, fmt(w.gustPeriodS, 1));
       });
     }
     const sh = env.shadow;
     if (sh) {
       this.shadow.sec.fill(() => {
         this.shadow.enabled.checked = sh.enabled;
-        this.shadow.reach.value = fmt(sh.reachM, 0);
+        showExact(this.shadow.reach, sh.reachM, fmt(sh.reachM, 0));
       });
     }
     const sea = env.sea;
     if (sea) {
       this.current.sec.fill(() => {
         const e = sea.currentEastMps, n = sea.currentNorthMps;
-        this.current.speed.value = fmt(Math.hypot(e, n) * kMpsToKn, 2);
-        this.current.toward.value = fmt(((Math.atan2(e, n) * 180) / Math.PI + 360) % 360, 0);
+        this.current.exact = [e, n];
+        showExact(this.current.speed, Math.hypot(e, n), fmt(Math.hypot(e, n) * kMpsToKn, 2));
+        showExact(this.current.toward, ((Math.atan2(e, n) * 180) / Math.PI + 360) % 360,
+                  fmt(((Math.atan2(e, n) * 180) / Math.PI + 360) % 360, 0));
       });
-      this.sea.sec.fill(() => this.fillSea(sea.swell, sea.seaState));
+      this.sea.sec.fill(() => this.fillSea(sea.swell, sea.seaState, w?.fromDeg ?? 0));
     }
   }
 
-  private fillSea(swell: { heightM: number; periodS: number; fromDeg: number; steepness: number }[], ss: SeaState | undefined): void {
+  private fillSea(swell: { heightM: number; periodS: number; fromDeg: number; steepness: number }[], ss: SeaState | undefined,
+                  windFromDeg: number): void {
     const s = this.sea;
+    // No sea state yet: one made here comes from where the wind blows from
+    // (a wind sea), until the instructor says otherwise.
+    if (!ss && !s.spectral.checked) s.from.value = fmt(windFromDeg, 0);
     const key = JSON.stringify({ swell, ss: ss ? { ...ss, seed: String(ss.seed) } : null });
     if (s.rowsBox.dataset.key === key) return;
     s.rowsBox.dataset.key = key;
@@ -203,16 +256,27 @@ export class EnvironmentPanel {
     s.spectral.checked = !!ss;
     if (ss) {
       s.wmo.value = String(ss.wmoCode >= 0 && ss.wmoCode <= 9 ? ss.wmoCode : -1);
-      s.hs.value = fmt(ss.hsM, 2);
-      s.tp.value = fmt(ss.tpS, 2);
+      if (ss.wmoCode >= 0 && ss.wmoCode <= 9) {
+        this.showWmo(ss.wmoCode);
+      } else {
+        showExact(s.hs, ss.hsM, fmt(ss.hsM, 2));
+        showExact(s.tp, ss.tpS, fmt(ss.tpS, 2));
+      }
       s.spectrum.value = String(ss.spectrum);
-      s.gamma.value = fmt(ss.gamma, 2);
-      s.from.value = fmt(ss.fromDeg, 0);
-      s.spread.value = fmt(ss.spreadingDeg, 0);
+      showExact(s.gamma, ss.gamma, fmt(ss.gamma, 2));
+      showExact(s.from, ss.fromDeg, fmt(ss.fromDeg, 0));
+      showExact(s.spread, ss.spreadingDeg, fmt(ss.spreadingDeg, 0));
       s.comps.value = String(ss.components);
       s.hs.disabled = s.tp.disabled = s.wmo.value !== "-1";
     }
     this.drawSpectrum();
+  }
+
+  /// The (disabled) Hs and Tp fields show what a WMO code means.
+  private showWmo(code: number): void {
+    const [hs, tp] = wmoHsTp(code);
+    showExact(this.sea.hs, hs, fmt(hs, 2));
+    showExact(this.sea.tp, tp, fmt(tp, 2));
   }
 
   /// The one-sided spectrum S(f) of the sea state being edited (PM or JONSWAP).
@@ -232,11 +296,7 @@ export class EnvironmentPanel {
     }
     const code = Number(s.wmo.value);
     let hs = num(s.hs), tp = num(s.tp);
-    if (code >= 0) {
-      const [, lo, hi] = kWmo[code];
-      hs = code === 9 ? lo : (lo + hi) / 2;
-      tp = ((2 * Math.PI) / 0.877) * Math.sqrt(hs / (0.21 * 9.80665));
-    }
+    if (code >= 0) [hs, tp] = wmoHsTp(code);
     if (!(hs > 0) || !(tp > 0)) return;
     const jonswap = Number(s.spectrum.value) === Spectrum.JONSWAP;
     const gamma = num(s.gamma) || 3.3;
@@ -275,7 +335,7 @@ export class EnvironmentPanel {
     const reach = numberInput("shadow-reach", "Reach", 150, { min: 1, step: 10, unit: "m", title: "How far downwind a vessel shelters others" });
     const sec = new Section("Wind shadowing", "shadow",
       [el("label", { class: "check" }, enabled, " Other ships shelter a boat from the wind"), reach.row], "Apply shadowing", () => {
-        void this.send("wind shadowing", sec, { case: "shadow", value: { enabled: enabled.checked, reachM: num(reach.input) } });
+        void this.send("wind shadowing", sec, { case: "shadow", value: { enabled: enabled.checked, reachM: readExact(reach.input, (m) => m) } });
       });
     this.shadow = { enabled, reach: reach.input, sec };
     this.sections.push(sec);
@@ -286,11 +346,17 @@ export class EnvironmentPanel {
     const speed = numberInput("current-speed", "Speed", 0, { min: 0, max: 10, step: 0.1, unit: "kn" });
     const toward = numberInput("current-toward", "Setting toward", 0, { min: 0, max: 360, step: 5, unit: "°", title: "Where the current flows TO" });
     const sec = new Section("Current", "current", [speed.row, toward.row], "Apply current", () => {
-      const v = num(speed.input) / kMpsToKn;
-      const a = (num(toward.input) * Math.PI) / 180;
+      // Untouched: the server's exact components go back unchanged.
+      if (untouched(speed.input) && untouched(toward.input) && this.current.exact) {
+        const [eastMps, northMps] = this.current.exact;
+        void this.send("current", sec, { case: "current", value: { eastMps, northMps } });
+        return;
+      }
+      const v = readExact(speed.input, (kn) => kn / kMpsToKn);
+      const a = (readExact(toward.input, (d) => d) * Math.PI) / 180;
       void this.send("current", sec, { case: "current", value: { eastMps: v * Math.sin(a), northMps: v * Math.cos(a) } });
     });
-    this.current = { speed: speed.input, toward: toward.input, sec };
+    this.current = { speed: speed.input, toward: toward.input, sec, exact: null };
     this.sections.push(sec);
     return sec;
   }

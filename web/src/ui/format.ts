@@ -27,9 +27,23 @@ export function clock(s: number | undefined): string {
 const kPalette = [[230, 57, 70], [69, 123, 157], [255, 183, 3], [42, 157, 143], [181, 101, 216],
                   [244, 132, 95], [131, 197, 190], [239, 71, 111]];
 
-/// A stable colour per boat id.
-export function boatColour(id: number, alpha: number): string {
-  const [r, g, b] = kPalette[(id - 1 + kPalette.length * 8) % kPalette.length];
+/// Boats named after a colour are drawn in it.
+const kNamed: Record<string, number[]> = {
+  red: [230, 57, 70], blue: [69, 123, 157], yellow: [255, 183, 3], green: [42, 157, 143],
+  purple: [181, 101, 216], orange: [244, 132, 95], white: [230, 230, 230], black: [90, 90, 90],
+};
+
+/// A stable colour per boat name: the same boat keeps its colour across
+/// scenario loads and server restarts (never by id or by order).
+export function boatColour(name: string, alpha: number): string {
+  const key = name.trim().toLowerCase();
+  let rgb = kNamed[key];
+  if (!rgb) {
+    let h = 2166136261;  // FNV-1a
+    for (let i = 0; i < key.length; i++) h = Math.imul(h ^ key.charCodeAt(i), 16777619) >>> 0;
+    rgb = kPalette[h % kPalette.length];
+  }
+  const [r, g, b] = rgb;
   return `rgba(${r},${g},${b},${alpha})`;
 }
 

@@ -10,13 +10,22 @@ import type { BoatState, State, TrafficState } from "../gen/coxswain_pb.ts";
 import { BuoySide } from "../gen/coxswain_pb.ts";
 import { stats, type Store } from "../model/store.ts";
 import { el } from "./dom.ts";
-import { boatColour, fmt, kMpsToKn } from "./format.ts";
+import { bearing, boatColour, fmt, kMpsToKn } from "./format.ts";
 import { drawGates } from "./gates.ts";
+
+/// A screen rectangle [px].
+interface Box { x0: number; y0: number; x1: number; y1: number }
 
 const kBoatLengthM = 6.2;
 const kBoatBeamM = 2.4;
-const kMinScale = 0.02;  // px per metre
-const kMaxScale = 60;
+const kMinScale = 0.02;  // px per metre: 40 km across an 800 px map
+const kMaxScale = 800;   // 1 m across
+
+/// What a right click on the map offers (main.ts sends the commands).
+export type MapAction =
+  | { kind: "move-boat"; boatId: number; xM: number; yM: number; headingDeg: number }
+  | { kind: "spawn-boat"; xM: number; yM: number; headingDeg: number }
+  | { kind: "traffic-here"; xM: number; yM: number };
 
 export class MapView {
   readonly root: HTMLElement;
@@ -33,8 +42,17 @@ export class MapView {
   private fittedWithCourse = false;
   private drag: { x: number; y: number; cx: number; cy: number } | null = null;
   private labelEls = new Map<string, HTMLElement>();
+  /// Range and bearing: on while the ruler button is pressed; a drag measures.
+  private measuring = false;
+  private ruler: { x0: number; y0: number; x1: number; y1: number } | null = null;
+  private rulerBtn: HTMLButtonElement;
+  private readout: HTMLElement;
+  private menu: HTMLElement;
   selected = 0;
   onSelect: (id: number) => void = () => {};
+  onAction: (a: MapAction) => void = () => {};
+  /// Instructors may act on the map (observers only look).
+  actionsEnabled = false;
 
   constructor(private readonly store: Store) {
     this.canvas = el("canvas", { class: "map-canvas" }) as HTMLCanvasElement;
@@ -48,8 +66,13 @@ export class MapView {
     const zoomOut = el("button", { title: "Zoom out" }, "−");
     zoomOut.onclick = () => this.zoomAt(1 / 1.5, this.canvas.clientWidth / 2, this.canvas.clientHeight / 2);
     this.info = el("span", { class: "map-info" });
-    const bar = el("div", { class: "map-bar" }, el("label", {}, "Follow ", this.followSelect), fit, zoomIn, zoomOut, this.info);
-    this.root = el("div", { class: "map", "data-testid": "map" }, this.canvas, this.labels, bar);
+    this.rulerBtn = el("button", { title: "Range and bearing: drag on the map from one point to another (R)", "data-testid": "map-ruler" }, "📏 R&B") as HTMLButtonElement;
+    this.rulerBtn.onclick = () => this.setMeasuring(!this.measuring);
+    this.readout = el("span", { class: "map-readout", "data-testid": "map-readout" });
+    this.menu = el("div", { class: "map-menu", hidden: true, "data-testid": "map-menu" });
+    const bar = el("div", { class: "map-bar" }, el("label", {}, "Follow ", this.followSelect), fit, zoomIn, zoomOut,
+                   this.rulerBtn, this.info, this.readout);
+    this.root = el("div", { class: "map", "data-testid": "map" }, this.canvas, this.labels, bar, this.menu);
     this.hookInput();
     const loop = () => {
       const t0 = performance.now();
@@ -65,6 +88,71 @@ export class MapView {
     this.followSelect.value = String(id);
   }
 
+  /// Follows the next boat in the list (after the one followed or selected).
+  followNext(): void {
+    const boats = this.store.state?.boats ?? [];
+    if (!boats.length) return;
+    const at = boats.findIndex((b) => b.id === (this.follow || this.selected));
+    const next = boats[(at + 1) % boats.length];
+    this.setFollow(next.id);
+    this.onSelect(next.id);
+  }
+
+  zoom(factor: number): void {
+    this.touched = true;
+    this.zoomAt(factor, this.canvas.clientWidth / 2, this.canvas.clientHeight / 2);
+  }
+
+  setMeasuring(on: boolean): void {
+    this.measuring = on;
+    this.rulerBtn.classList.toggle("on", on);
+    this.canvas.style.cursor = on ? "crosshair" : "";
+    if (!on) {
+      this.ruler = null;
+      this.readout.textContent = "";
+      delete this.root.dataset.ruler;
+    }
+  }
+
+  /// A right click: what can be done at that point.
+  private openMenu(e: MouseEvent): void {
+    e.preventDefault();
+    if (!this.actionsEnabled || !this.store.state) return;
+    const r = this.canvas.getBoundingClientRect();
+    const sx = e.clientX - r.left, sy = e.clientY - r.top;
+    const [x, y] = this.toWorld(sx, sy);
+    const sel = this.store.boat(this.selected);
+    const item = (text: string, testid: string, a: MapAction) => {
+      const b = el("button", { "data-testid": testid }, text) as HTMLButtonElement;
+      b.onclick = (ev) => { ev.stopPropagation(); this.menu.hidden = true; this.onAction(a); };
+      return b;
+    };
+    const items: HTMLElement[] = [el("div", { class: "map-menu-title" }, `${fmt(x, 0)} E, ${fmt(y, 0)} N`)];
+    if (sel) items.push(item(`Put ${sel.name} here (at rest, same heading)`, "map-move-boat",
+      { kind: "move-boat", boatId: sel.id, xM: x, yM: y, headingDeg: sel.headingDeg }));
+    items.push(item("Spawn a boat here", "map-spawn-boat", { kind: "spawn-boat", xM: x, yM: y, headingDeg: sel?.headingDeg ?? 0 }));
+    items.push(item("Add a vessel heading here…", "map-traffic-here", { kind: "traffic-here", xM: x, yM: y }));
+    const close = el("button", { class: "map-menu-close" }, "Cancel") as HTMLButtonElement;
+    close.onclick = () => { this.menu.hidden = true; };
+    items.push(close);
+    this.menu.replaceChildren(...items);
+    this.menu.style.left = `${Math.round(Math.min(sx, this.canvas.clientWidth - 260))}px`;
+    this.menu.style.top = `${Math.round(Math.min(sy, this.canvas.clientHeight - 150))}px`;
+    this.menu.hidden = false;
+  }
+
+  /// Range (m, and nm beyond 1 nm) and true bearing from the ruler's start to its end.
+  private showRuler(): void {
+    const r = this.ruler;
+    if (!r) return;
+    const dx = r.x1 - r.x0, dy = r.y1 - r.y0;
+    const range = Math.hypot(dx, dy);
+    const brg = ((Math.atan2(dx, dy) * 180) / Math.PI + 360) % 360;
+    const nm = range / 1852;
+    this.readout.textContent = `range ${range < 1852 ? `${fmt(range, range < 10 ? 1 : 0)} m` : `${fmt(nm, 2)} nm (${fmt(range, 0)} m)`} · bearing ${bearing(brg)}`;
+    this.root.dataset.ruler = `${range.toFixed(2)},${brg.toFixed(1)}`;
+  }
+
   private hookInput(): void {
     const c = this.canvas;
     c.addEventListener("wheel", (e) => {
@@ -73,12 +161,29 @@ export class MapView {
       const r = c.getBoundingClientRect();
       this.zoomAt(Math.exp(-e.deltaY * 0.0015), e.clientX - r.left, e.clientY - r.top);
     }, { passive: false });
+    c.addEventListener("contextmenu", (e) => this.openMenu(e));
     c.addEventListener("pointerdown", (e) => {
+      if (e.button !== 0) return;
+      this.menu.hidden = true;
+      if (this.measuring) {
+        const r = c.getBoundingClientRect();
+        const [x, y] = this.toWorld(e.clientX - r.left, e.clientY - r.top);
+        this.ruler = { x0: x, y0: y, x1: x, y1: y };
+        this.showRuler();
+        c.setPointerCapture(e.pointerId);
+        return;
+      }
       this.drag = { x: e.clientX, y: e.clientY, cx: this.cx, cy: this.cy };
       this.touched = true;
       c.setPointerCapture(e.pointerId);
     });
     c.addEventListener("pointermove", (e) => {
+      if (this.measuring && this.ruler && e.buttons & 1) {
+        const r = c.getBoundingClientRect();
+        [this.ruler.x1, this.ruler.y1] = this.toWorld(e.clientX - r.left, e.clientY - r.top);
+        this.showRuler();
+        return;
+      }
       if (!this.drag) return;
       const dx = e.clientX - this.drag.x;
       const dy = e.clientY - this.drag.y;
@@ -172,7 +277,7 @@ export class MapView {
     g.fillRect(0, 0, w, h);
     const s = this.store.state;
     if (!s) {
-      this.placeLabels([]);
+      this.placeLabels([], []);
       return;
     }
     // Frame everything at first sight, and once more when the course (sent
@@ -205,14 +310,45 @@ export class MapView {
       const [px, py] = this.toScreen(t.pose?.xM ?? 0, t.pose?.yM ?? 0);
       labels.push({ key: `t${t.id}`, id: t.id, text: t.name, x: px, y: py, cls: "map-label traffic" });
     }
-    this.placeLabels(labels);
+    // Labels never cover a vessel or each other (decluttered, placeLabels).
+    const vessels: Box[] = [];
+    for (const b of s.boats) {
+      const [px, py] = this.toScreen(b.positionM?.x ?? 0, b.positionM?.y ?? 0);
+      const r = Math.max(9, kBoatLengthM * this.scale);
+      vessels.push({ x0: px - r, y0: py - r, x1: px + r, y1: py + r });
+    }
+    for (const t of s.traffic) {
+      const [px, py] = this.toScreen(t.pose?.xM ?? 0, t.pose?.yM ?? 0);
+      const r = Math.max(9, (Math.max(t.lengthM, t.beamM) / 2) * this.scale);
+      vessels.push({ x0: px - r, y0: py - r, x1: px + r, y1: py + r });
+    }
+    this.placeLabels(labels, vessels);
     this.drawWind(g, s, w);
     this.drawScaleBar(g, h);
+    if (this.ruler) {
+      const [ax, ay] = this.toScreen(this.ruler.x0, this.ruler.y0);
+      const [bx, by] = this.toScreen(this.ruler.x1, this.ruler.y1);
+      g.strokeStyle = "#ffb703";
+      g.lineWidth = 2;
+      g.setLineDash([6, 4]);
+      g.beginPath();
+      g.moveTo(ax, ay);
+      g.lineTo(bx, by);
+      g.stroke();
+      g.setLineDash([]);
+      g.fillStyle = "#ffb703";
+      g.beginPath();
+      g.arc(ax, ay, 3, 0, 2 * Math.PI);
+      g.arc(bx, by, 3, 0, 2 * Math.PI);
+      g.fill();
+    }
     this.info.textContent = `${fmt(this.cx, 0)} E, ${fmt(this.cy, 0)} N · ${fmt(this.scale, 2)} px/m`;
   }
 
-  private placeLabels(labels: { key: string; text: string; x: number; y: number; cls: string; id: number }[]): void {
+  private placeLabels(labels: { key: string; text: string; x: number; y: number; cls: string; id: number }[],
+                      vessels: Box[]): void {
     const seen = new Set<string>();
+    const taken: Box[] = [...vessels];
     for (const l of labels) {
       seen.add(l.key);
       let e = this.labelEls.get(l.key);
@@ -228,7 +364,26 @@ export class MapView {
       }
       if (e.textContent !== l.text) e.textContent = l.text;
       if (e.className !== l.cls) e.className = l.cls;
-      e.style.transform = `translate(${Math.round(l.x + 10)}px, ${Math.round(l.y - 22)}px)`;
+      // The first spot around the vessel that covers no vessel and no label
+      // placed before (size estimated from the text: no layout read per frame).
+      const wpx = 12 + l.text.length * 7, hpx = 18;
+      const own = vessels.find((v) => l.x >= v.x0 && l.x <= v.x1 && l.y >= v.y0 && l.y <= v.y1);
+      const r = own ? (own.x1 - own.x0) / 2 : 9;
+      // Rings of eight spots (corners first), further out each ring.
+      const spots: [number, number][] = [];
+      for (let k = 0; k < 8; k++) {
+        const d = r + 2 + k * hpx;
+        spots.push([d, -d - hpx], [-d - wpx, -d - hpx], [d, d], [-d - wpx, d],
+                   [d + 2, -hpx / 2], [-d - 2 - wpx, -hpx / 2], [-wpx / 2, -d - hpx], [-wpx / 2, d]);
+      }
+      let at = spots[0];
+      for (const sp of spots) {
+        const b = { x0: l.x + sp[0], y0: l.y + sp[1], x1: l.x + sp[0] + wpx, y1: l.y + sp[1] + hpx };
+        if (!taken.some((t) => b.x0 < t.x1 && b.x1 > t.x0 && b.y0 < t.y1 && b.y1 > t.y0)) { at = sp; break; }
+      }
+      taken.push({ x0: l.x + at[0], y0: l.y + at[1], x1: l.x + at[0] + wpx, y1: l.y + at[1] + hpx });
+      e.style.transform = `translate(${Math.round(l.x + at[0])}px, ${Math.round(l.y + at[1])}px)`;
+      e.dataset.box = `${Math.round(l.x + at[0])},${Math.round(l.y + at[1])},${Math.round(wpx)},${hpx}`;
       e.dataset.x = String(Math.round(l.x));
       e.dataset.y = String(Math.round(l.y));
     }
@@ -283,7 +438,7 @@ export class MapView {
   private drawTrack(g: CanvasRenderingContext2D, b: BoatState): void {
     const track = this.store.tracks.get(b.id);
     if (!track || track.length < 2) return;
-    g.strokeStyle = boatColour(b.id, 0.55);
+    g.strokeStyle = boatColour(b.name, 0.55);
     g.lineWidth = b.id === this.selected ? 2 : 1.3;
     g.beginPath();
     const [sx, sy] = this.toScreen(track[0].x, track[0].y);
@@ -310,7 +465,7 @@ export class MapView {
     g.quadraticCurveTo(beam / 2, -len * 0.55, beam / 2, 0);
     g.lineTo(-beam / 2, 0);                  // transom
     g.quadraticCurveTo(-beam / 2, -len * 0.55, 0, -len);
-    g.fillStyle = boatColour(b.id, 1);
+    g.fillStyle = boatColour(b.name, 1);
     g.fill();
     g.lineWidth = b.id === this.selected ? 2.5 : 1;
     g.strokeStyle = b.id === this.selected ? "#ffffff" : "rgba(0,0,0,0.6)";

@@ -16,6 +16,8 @@ export class SessionPanel {
   private timeScale: HTMLInputElement;
   private timeSec: Section;
   private trafficList: HTMLElement;
+  private trafficWay!: HTMLInputElement;
+  private mapWaypoints = false;  // the waypoints field holds points placed on the map
   private clock: HTMLElement;
 
   constructor(private readonly conn: () => Connection | null, private readonly fb: Feedback) {
@@ -64,6 +66,8 @@ export class SessionPanel {
     const tspeed = numberInput("traffic-speed", "Speed", 8, { min: 0, unit: "kn" });
     const tway = el("input", { type: "text", value: "-300,200; 300,200", title: "Waypoints east,north in metres, separated by ;", "data-testid": "traffic-waypoints" }) as HTMLInputElement;
     const tloop = el("input", { type: "checkbox", checked: true }) as HTMLInputElement;
+    this.trafficWay = tway;
+    tway.addEventListener("input", () => { this.mapWaypoints = false; });
     this.trafficList = el("ul", { class: "traffic-list", "data-testid": "traffic-list" });
     const traffic: Section = new Section("Traffic vessels", "traffic", [
       el("label", { class: "field" }, el("span", { class: "field-label" }, "Name"), tname), tlen.row, tbeam.row, theight.row, tspeed.row,
@@ -90,7 +94,7 @@ export class SessionPanel {
     const scenario: Section = new Section("Scenario", "scenario", [
       el("label", { class: "field" }, el("span", { class: "field-label" }, "Server file"), path),
       el("label", { class: "field" }, el("span", { class: "field-label" }, "or this computer's"), upload),
-      el("p", { class: "hint" }, "Loading replaces every boat and vessel; trainees reconnect to boats of the same name."),
+      el("p", { class: "hint" }, "Loading replaces every boat and vessel; a boat of the same name keeps its id, colour, trainee and channels."),
     ], "Load scenario", async () => {
       const f = upload.files?.[0];
       if (f) {
@@ -103,6 +107,22 @@ export class SessionPanel {
     this.sections.push(scenario);
 
     body.append(...this.sections.map((s) => s.root));
+  }
+
+  /// A waypoint placed on the map (right click): the first replaces the
+  /// example route, the next ones extend it; Add vessel sends the route.
+  addWaypoint(xM: number, yM: number): void {
+    const p = `${Math.round(xM)},${Math.round(yM)}`;
+    this.trafficWay.value = this.mapWaypoints && this.trafficWay.value.trim() ? `${this.trafficWay.value}; ${p}` : p;
+    this.mapWaypoints = true;
+    this.trafficWay.dispatchEvent(new Event("input", { bubbles: true }));
+    this.mapWaypoints = true;
+    this.trafficWay.scrollIntoView({ block: "nearest" });
+  }
+
+  /// Pause or resume (the Space shortcut).
+  togglePause(): void {
+    this.pauseBtn.click();
   }
 
   private run(what: string, status: HTMLElement, send: (c: Connection) => Promise<Outcome>): Promise<Outcome> {
