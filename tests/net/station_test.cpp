@@ -8,7 +8,7 @@
 #include <functional>
 #include <thread>
 
-#include "net/test_server.h"
+#include "test_server.h"
 
 namespace cox::testing {
 namespace {
@@ -159,7 +159,7 @@ TEST_F(Station, JoinsAndLeavesAreEventsAndALateConsoleGetsTheLogSoFar) {
   EXPECT_FALSE(Has(got, "left", "theo"));
   for (size_t i = 1; i < got.size(); ++i) EXPECT_LE(got[i - 1].sim_time_s(), got[i].sim_time_s());
   // A trainee gets no log (it is not a console).
-  auto tom = Connect(wire::ROLE_TRAINEE, "tom", "red");
+  auto tom = Connect(wire::ROLE_TRAINEE, "tess", "red");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   for (const auto& e : tom->TakeEvents()) {
     EXPECT_FALSE(e.what() == "left" && e.new_value().find("tess") != std::string::npos)

@@ -98,8 +98,8 @@ TEST(CoxswainSim, HelpListsTheManoeuvreOptions) {
 namespace {
 
 // Rows of the plot's upper right panel (the first time-series panel) that
-// have pixels of the curve colour (BGR 200, 90, 20) in them.
-int CurveRowsTopRight(const std::filesystem::path& png) {
+// have pixels of colour `bgr` (within 40 per channel) in them.
+int RowsTopRight(const std::filesystem::path& png, cv::Vec3b bgr = {200, 90, 20}, int tol = 40) {
   const cv::Mat img = cv::imread(png.string());
   if (img.empty()) return -1;
   int rows = 0;
@@ -107,7 +107,7 @@ int CurveRowsTopRight(const std::filesystem::path& png) {
     bool hit = false;
     for (int x = 802; x < 1358 && !hit; ++x) {
       const cv::Vec3b p = img.at<cv::Vec3b>(y, x);
-      hit = std::abs(p[0] - 200) < 40 && std::abs(p[1] - 90) < 40 && std::abs(p[2] - 20) < 40;
+      hit = std::abs(p[0] - bgr[0]) < tol && std::abs(p[1] - bgr[1]) < tol && std::abs(p[2] - bgr[2]) < tol;
     }
     rows += hit;
   }
@@ -116,20 +116,21 @@ int CurveRowsTopRight(const std::filesystem::path& png) {
 
 }  // namespace
 
-// Float and swell measure heave: their plot shows the CoM height moving (a
-// curve across many rows), not a flat speed line.
+// Float and swell measure heave: their plot shows the CoM height (blue) with
+// the sea surface under it (grey), not a speed line; in a swell the CoM
+// heaves across many rows. A driving manoeuvre keeps its speed panel.
 TEST(CoxswainSim, FloatAndSwellPlotsShowTheHeave) {
   const auto dir = TempDir();
-  for (const char* m : {"float", "swell"}) {
-    std::string out;
-    const auto png = dir / (std::string(m) + ".png");
-    ASSERT_EQ(RunSim(std::string("manoeuvre ") + m + " --rate 120 --plot " + png.string(), &out), 0) << out;
-    EXPECT_GT(CurveRowsTopRight(png), 15) << m << ": no heave curve in the upper right panel";
-  }
-  // A driving manoeuvre keeps its speed panel (speed rises through the panel).
   std::string out;
-  const auto accel = dir / "accel.png";
+  const auto swell = dir / "swell.png", flat = dir / "float.png", accel = dir / "accel.png";
+  ASSERT_EQ(RunSim("manoeuvre swell --rate 120 --plot " + swell.string(), &out), 0) << out;
+  EXPECT_GT(RowsTopRight(swell), 15) << "no heave curve in the swell plot";
+  EXPECT_GT(RowsTopRight(swell, {160, 160, 160}, 40), 15) << "no sea surface curve in the swell plot";
+  ASSERT_EQ(RunSim("manoeuvre float --rate 120 --plot " + flat.string(), &out), 0) << out;
+  EXPECT_GE(RowsTopRight(flat), 1) << "no CoM line in the float plot";
+  EXPECT_GE(RowsTopRight(flat, {160, 160, 160}, 40), 1) << "no sea surface line in the float plot";
   ASSERT_EQ(RunSim("manoeuvre accel --rate 120 --plot " + accel.string(), &out), 0) << out;
-  EXPECT_GT(CurveRowsTopRight(accel), 100);
+  EXPECT_GT(RowsTopRight(accel), 100);
+  EXPECT_EQ(RowsTopRight(accel, {160, 160, 160}, 40), 0) << "the accel plot has a sea surface line";
   std::filesystem::remove_all(dir);
 }

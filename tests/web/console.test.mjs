@@ -36,7 +36,10 @@ test("the instructor is logged in and the map shows every boat, the ferry and th
   await page.locator(".map-label.traffic", { hasText: "ferry" }).waitFor();
   // The corridor's 40 buoys arrived (they come once a second, not in every State).
   await page.waitForFunction(() => window.coxswain.store.course?.buoys.length === 40, null, { timeout: 10000 });
-  // A port buoy is drawn red and a starboard one green where the map puts them.
+  // A port buoy is drawn red and a starboard one green where the map puts them
+  // (after two frames: the course's arrival refits the view, drawn next frame),
+  // buoys far up the corridor: the boats creep north in forward gear at idle.
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   const px = await page.evaluate(() => {
     const { store, map } = window.coxswain;
     const g = document.querySelector(".map-canvas").getContext("2d");
@@ -45,7 +48,7 @@ test("the instructor is logged in and the map shows every boat, the ferry and th
       const [x, y] = map.toScreen(b.xM, b.yM);
       return [...g.getImageData(Math.round(x * dpr), Math.round(y * dpr), 1, 1).data];
     };
-    return { port: at(store.course.buoys[0]), starboard: at(store.course.buoys[20]) };
+    return { port: at(store.course.buoys[12]), starboard: at(store.course.buoys[32]) };
   });
   assert.ok(px.port[0] > 180 && px.port[1] < 100, `port buoy pixel ${px.port}`);
   assert.ok(px.starboard[1] > 130 && px.starboard[0] < 100, `starboard buoy pixel ${px.starboard}`);

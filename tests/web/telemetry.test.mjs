@@ -81,4 +81,23 @@ test("the live video of a visual channel plays in the page", async () => {
   }, null, { timeout: 60000 });
   assert.match(await page.getByTestId("video-info").textContent(), /320×240/);
   await screenshot(page, "console-telemetry-video");
+  // Another camera on the same boat: the camera choice switches to its channel.
+  start("channel-top", join(bin, "client", "coxswain-channel"), [
+    "--server", `127.0.0.1:${server.port}`, "--boat", "1", "--camera", "top", "--size", "160x120",
+    "--send-fps", "5", "--name", "red-top"]);
+  await sel.locator("option[value='red-top']").waitFor({ state: "attached", timeout: 60000 });
+  await page.getByTestId("video-camera").selectOption("top");
+  await page.waitForFunction(() => {
+    const img = document.querySelector("[data-testid=video-image]");
+    return img && img.complete && img.naturalWidth === 160;
+  }, null, { timeout: 60000 });
+  assert.equal(await sel.inputValue(), "red-top");
+  // Enlarged over the window, closed by Esc.
+  await page.getByTestId("video-enlarge").click();
+  const big = await page.getByTestId("video-image").boundingBox();
+  const vp = page.viewportSize();
+  assert.ok(big.width > 0.8 * vp.width && big.height > 0.7 * vp.height, `enlarged ${big.width}x${big.height}`);
+  await screenshot(page, "console-video-enlarged");
+  await page.keyboard.press("Escape");
+  assert.ok((await page.getByTestId("video-image").boundingBox()).width < 0.5 * vp.width);
 });

@@ -66,7 +66,7 @@ void WriteTrackPlot(const physics::ManoeuvreResult& r, const std::string& path) 
     const cv::Scalar kSea(160, 160, 160), kPitch(40, 150, 40);
     for (size_t i = 1; i < s.size(); ++i) {
       const auto &a = s[i - 1], &b = s[i];
-      cv::line(img, heave.Map(a.t_s, a.surface_z_m), heave.Map(b.t_s, b.surface_z_m), kSea, 1, cv::LINE_AA);
+      cv::line(img, heave.Map(a.t_s, a.surface_z_m), heave.Map(b.t_s, b.surface_z_m), kSea, 2, cv::LINE_AA);
       cv::line(img, heave.Map(a.t_s, a.z_m), heave.Map(b.t_s, b.z_m), kTrack, 2, cv::LINE_AA);
       cv::line(img, angles.Map(a.t_s, a.roll_deg), angles.Map(b.t_s, b.roll_deg), kMark, 2, cv::LINE_AA);
       cv::line(img, angles.Map(a.t_s, a.pitch_deg), angles.Map(b.t_s, b.pitch_deg), kPitch, 2, cv::LINE_AA);

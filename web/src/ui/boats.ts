@@ -171,7 +171,10 @@ export class BoatsPanel {
       for (const def of kPlots) {
         const axis = (side: 1 | 3, unit: string, scale: string): uPlot.Axis => ({
           stroke: "#9fb3c8", grid: { show: side === 3, stroke: "rgba(255,255,255,0.06)" }, side, scale,
-          label: unit, labelSize: 12, size: 48, space: 16, values: tickValues,
+          label: unit, labelSize: 16, space: 16, values: tickValues,
+          // Wide enough for the longest tick label (never clipped: "4600", "758.80").
+          size: (_u: uPlot, values: string[] | null) =>
+            Math.ceil(14 + 6.6 * Math.max(3, ...(values ?? []).map((v) => v.length))),
         });
         const opts: uPlot.Options = {
           title: def.title,

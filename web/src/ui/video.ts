@@ -15,6 +15,12 @@ export class VideoPanel {
   private channel = "";
   private frames: number[] = [];
   private lastSeq = 0n;
+  private cameraSel: HTMLSelectElement;
+  private list: ChannelList["channels"] = [];
+
+  private setLarge(on: boolean): void {
+    this.root.classList.toggle("video-large", on);
+  }
 
   constructor(private readonly conn: () => Connection | null) {
     const [p, body] = panel("Channel video", "video");
@@ -25,7 +31,22 @@ export class VideoPanel {
     refresh.onclick = () => this.conn()?.send({ case: "listChannels", value: {} });
     this.img = el("img", { class: "video", alt: "channel video", "data-testid": "video-image" }) as HTMLImageElement;
     this.info = el("div", { class: "hint", "data-testid": "video-info" }, "No channel selected.");
-    body.append(el("div", { class: "actions" }, el("label", {}, "Channel ", this.select), refresh), this.img, this.info);
+    // Camera choice: the live channel of that camera on the channel's boat.
+    this.cameraSel = el("select", { "data-testid": "video-camera", title: "Another camera on the same boat (a channel of that camera must be live)" },
+      ...["helm", "chase", "top"].map((c) => el("option", { value: c }, c))) as HTMLSelectElement;
+    this.cameraSel.onchange = () => {
+      const cur = this.list.find((c) => c.channel === this.channel);
+      const want = this.list.find((c) => c.camera === this.cameraSel.value && (!cur || c.boatId === cur.boatId));
+      if (want) { this.select.value = want.channel; this.subscribe(want.channel); }
+      else this.info.textContent = `no live ${this.cameraSel.value} channel on that boat`;
+    };
+    // Enlarged view: the frames over the whole window (Esc or a click closes it).
+    const enlarge = el("button", { title: "Show the video over the whole window (Esc closes)", "data-testid": "video-enlarge" }, "Enlarge") as HTMLButtonElement;
+    enlarge.onclick = () => this.setLarge(true);
+    this.img.onclick = () => { if (this.root.classList.contains("video-large")) this.setLarge(false); };
+    document.addEventListener("keydown", (e) => { if (e.key === "Escape") this.setLarge(false); });
+    body.append(el("div", { class: "actions" }, el("label", {}, "Channel ", this.select), this.cameraSel, refresh, enlarge),
+                this.img, this.info);
     window.setInterval(() => this.conn()?.send({ case: "listChannels", value: {} }), 3000);
   }
 
@@ -49,6 +70,7 @@ export class VideoPanel {
   }
 
   onList(l: ChannelList): void {
+    this.list = l.channels;
     const names = l.channels.map((c) => c.channel);
     const key = names.join(",");
     if (this.select.dataset.key !== key) {
@@ -79,5 +101,6 @@ export class VideoPanel {
     const fps = this.frames.length / 2;
     this.info.textContent = `${f.channel}: ${f.width}×${f.height}, sim ${fmt(f.simTimeS, 1)} s, ${fmt(fps, 1)} fps, frame ${f.sequence}`;
     this.img.dataset.sequence = String(f.sequence);
+    if (this.cameraSel.value !== f.camera && ["helm", "chase", "top"].includes(f.camera)) this.cameraSel.value = f.camera;
   }
 }
