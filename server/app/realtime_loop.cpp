@@ -219,6 +219,7 @@ void RealtimeLoop::ApplyInbound() {
     if (p.joined && console) {
       for (const auto& frame : event_log_) hub_.SendTo(p.session, frame);
     }
+    if (p.who.empty()) continue;  // the instructor CLI: no presence event
     Outcome o = processor_.Announce("server", p.joined ? "joined" : "left", "", p.who);
     for (auto& e : o.events) e.set_boat_id(p.role == wire::ROLE_TRAINEE ? p.boat : 0);
     spdlog::info("{} {}", p.who, p.joined ? "joined" : "left");

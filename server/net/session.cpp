@@ -127,8 +127,12 @@ void Session::HandleHello(const wire::Hello& hello) {
   who_ = a.who;
   phase_ = Phase::kActive;
   Send(a.reply);
+  // Presence events: every session but the instructor CLI's (one per command
+  // line: a join and a leave around every `coxswain-instructor wind ...`
+  // would bury the log). A console still gets the log so far.
   admitted_ = true;
-  hub_.sink().PushPresence(id_, who_, role_, boat_, true);
+  announce_ = hello.software().rfind("coxswain-instructor", 0) != 0;
+  hub_.sink().PushPresence(id_, announce_ ? who_ : "", role_, boat_, true);
   // Start the stream right away with the newest state.
   if (auto s = hub_.Latest(); s && s->frame) {
     pending_state_ = s->frame;
@@ -371,7 +375,7 @@ void Session::CloseNow() {
   pending_video_.clear();
   hub_.claims().SessionClosed(id_);
   hub_.Leave(id_);
-  if (admitted_) hub_.sink().PushPresence(id_, who_, role_, boat_, false);
+  if (admitted_ && announce_) hub_.sink().PushPresence(id_, who_, role_, boat_, false);
 }
 
 }  // namespace cox::net

@@ -95,6 +95,7 @@ class Session : public std::enable_shared_from_this<Session> {
  private:
   enum class Phase { kHandshake, kActive, kClosing, kClosed };
   bool admitted_{false};  ///< a Hello was admitted (its leaving is an event)
+  bool announce_{false};  ///< its join and leave are events (not the instructor CLI)
 
   void HandleHello(const wire::Hello& hello);
   void HandleControls(const wire::Controls& controls);

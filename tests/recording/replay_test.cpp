@@ -182,14 +182,18 @@ class Replay : public ServerTest {
 /// Checks each replayed State frame against the recording: the recorded
 /// bytes, then a suffix holding only the live tick, the stamp and
 /// State.replay. Returns the State indices shown, in arrival order (repeats
-/// of one State dropped); the Event frames into *events.
+/// of one State dropped); the Event frames from the first replayed State on
+/// into *events (before it, a joining console gets the server's event log
+/// so far, which holds the same recorded frames).
 std::vector<size_t> CheckReplayedFrames(const std::vector<RawObserver::Frame>& frames,
                                         const Recorded& rec, std::vector<std::string>* events) {
   std::vector<size_t> shown;
+  bool replaying = false;
   for (const auto& f : frames) {
     wire::ServerMessage m;
     EXPECT_TRUE(m.ParseFromString(f.payload));
-    if (m.has_event() && events) events->push_back(f.payload);
+    replaying = replaying || (m.has_state() && m.state().has_replay());
+    if (m.has_event() && events && replaying) events->push_back(f.payload);
     if (!m.has_state() || !m.state().has_replay()) continue;
     const uint32_t i = m.state().replay().state_index();
     if (i >= rec.state_payloads.size()) {
