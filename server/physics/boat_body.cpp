@@ -185,6 +185,12 @@ Eigen::Matrix3d BoatBody::Rotation() const {
   return ToEigen(sb_->body.getBodyTransform(sb_->integ->getState()).R());
 }
 
+HullKinematics BoatBody::Now() const {
+  const SimTK::State& s = sb_->integ->getState();
+  system_->realize(s, SimTK::Stage::Velocity);
+  return Kinematics(s);
+}
+
 void BoatBody::EvaluateForces(const SimTK::State& s, Eigen::Vector3d* force,
                               Eigen::Vector3d* torque) const {
   const HullKinematics k = Kinematics(s);
@@ -194,6 +200,10 @@ void BoatBody::EvaluateForces(const SimTK::State& s, Eigen::Vector3d* force,
   const Eigen::Vector3d arm = k.rotation * model_.propeller_m;
   *force = last_forces_.force_n + ft;
   *torque = last_forces_.torque_nm + arm.cross(ft);
+  if (env_.sea != nullptr) {  // inside a step: the contacts' wrench, constant over it
+    *force += env_.contact_force_n;
+    *torque += env_.contact_torque_nm;
+  }
   // Lifting surfaces: the lower unit turns with the drive.
   for (size_t i = 0; i < model_.foils.size(); ++i) {
     const FoilForce ff = ComputeFoilForce(model_.foils[i], k.rotation, k.com_m, k.velocity_mps,

@@ -32,6 +32,8 @@ struct StepEnvironment {
   uint64_t sea_version{0};             ///< changes whenever the sea changes
   Eigen::Vector3d wind_mps{0, 0, 0};   ///< at the boat, world
   const uint8_t* shadow{nullptr};      ///< per-cube shadowed-face masks, or nullptr
+  Eigen::Vector3d contact_force_n{0, 0, 0};   ///< world, the contacts' (contacts.h)
+  Eigen::Vector3d contact_torque_nm{0, 0, 0}; ///< world, about the CoM
 };
 
 class BoatBody {
@@ -69,6 +71,8 @@ class BoatBody {
   /// World pose of the CoM and rotation body -> world (for shadow casting).
   Eigen::Vector3d ComWorld() const;
   Eigen::Matrix3d Rotation() const;
+  /// Pose and velocities now (world; for the contacts).
+  HullKinematics Now() const;
 
   /// Called by the force element inside Simbody's realisation.
   void EvaluateForces(const SimTK::State& s, Eigen::Vector3d* force, Eigen::Vector3d* torque) const;

@@ -127,6 +127,24 @@ void TrafficSet::AppendOccluders(std::vector<Occluder>* out) const {
   }
 }
 
+double TrafficDraft(const TrafficDef& def) { return std::clamp(0.35 * def.beam_m, 0.5, 10.0); }
+
+void TrafficSet::AppendBoxes(std::vector<TrafficBox>* out) const {
+  for (const auto& [id, v] : vessels_) {
+    const Pose2 p = PoseOf(v);
+    const double draft = TrafficDraft(v.def);
+    TrafficBox b;
+    b.id = id;
+    b.name = &v.def.name;
+    b.centre_m = Eigen::Vector3d(p.x_m, p.y_m, 0.5 * (v.def.height_m - draft));
+    b.rotation = Eigen::AngleAxisd(DegToRad(90.0 - p.heading_deg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    b.half_m = Eigen::Vector3d(0.5 * v.def.length_m, 0.5 * v.def.beam_m, 0.5 * (v.def.height_m + draft));
+    const bool moving = !v.stopped && v.def.waypoints.size() >= 2;
+    b.velocity_mps = moving ? Eigen::Vector3d(b.rotation.col(0) * v.def.speed_mps) : Eigen::Vector3d::Zero();
+    out->push_back(b);
+  }
+}
+
 std::vector<TrafficState> TrafficSet::States() const {
   std::vector<TrafficState> out;
   out.reserve(vessels_.size());

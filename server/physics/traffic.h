@@ -10,6 +10,21 @@
 
 namespace cox::physics {
 
+/// A vessel's hull as a box for the contacts: from its draft below the
+/// waterline to its height above, moving at its speed along its heading.
+struct TrafficBox {
+  TrafficId id{0};
+  const std::string* name{nullptr};
+  Eigen::Vector3d centre_m{0, 0, 0};
+  Eigen::Matrix3d rotation{Eigen::Matrix3d::Identity()};  ///< box axes (x forward) -> world
+  Eigen::Vector3d half_m{1, 1, 1};
+  Eigen::Vector3d velocity_mps{0, 0, 0};
+};
+
+/// A vessel's draft for the contacts: the def has none, so 0.35 x beam (a
+/// loaded coaster's ratio), 0.5..10 m.
+double TrafficDraft(const TrafficDef& def);
+
 class TrafficSet {
  public:
   /// Throws std::invalid_argument for a def without waypoints or bad sizes.
@@ -23,6 +38,8 @@ class TrafficSet {
   /// beyond the vector's growth.
   void AppendOccluders(std::vector<Occluder>* out) const;
   bool empty() const { return vessels_.empty(); }
+  /// Appends each vessel's hull box for the contacts (no allocation beyond growth).
+  void AppendBoxes(std::vector<TrafficBox>* out) const;
   /// Every vessel's route and progress (replay take-over).
   std::vector<TrafficRestart> Restarts() const;
   /// Replaces all vessels by these, ids and progress kept. Throws

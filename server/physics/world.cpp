@@ -6,6 +6,9 @@
 #include <string>
 
 #include "physics/boat_body.h"
+#include "physics/buoy_body.h"
+#include "physics/contacts.h"
+#include "physics/hull_sdf.h"
 #include "physics/traffic.h"
 #include "physics/wind_field.h"
 #include "physics/wind_shadow.h"
@@ -30,6 +33,26 @@ void CheckShadow(const ShadowParams& s) {
 // ray casting off most physics steps.
 constexpr double kShadowRate_hz = 30.0;
 
+// Buoys sample their wave surface at up to 120 Hz and carry it forward by the
+// surface's vertical speed in between (buoy_body.h).
+constexpr double kBuoySeaRate_hz = 120.0;
+
+void CheckContacts(const ContactParams& c) {
+  auto bad = [](const char* f, const char* why) {
+    throw std::invalid_argument(std::string("contacts.") + f + ": " + why);
+  };
+  if (!(c.frequency_radps > 0 && c.frequency_radps <= 2000)) bad("frequency_radps", "out of range, allowed 0..2000");
+  if (!(c.damping_ratio >= 0 && c.damping_ratio <= 2)) bad("damping_ratio", "out of range, allowed 0..2");
+  if (!(c.skin_m > 0 && c.skin_m <= 2)) bad("skin_m", "out of range, allowed 0..2");
+  if (!(c.friction >= 0 && c.friction <= 2)) bad("friction", "out of range, allowed 0..2");
+  if (!(c.stiffness_scale > 0 && c.stiffness_scale <= 100)) bad("stiffness_scale", "out of range, allowed 0..100");
+  if (!(c.episode_gap_s >= 0 && c.episode_gap_s <= 60)) bad("episode_gap_s", "out of range, allowed 0..60");
+  if (!(c.report_after_release_s >= 0 && c.report_after_release_s <= c.episode_gap_s)) {
+    bad("report_after_release_s", "out of range, allowed 0..episode_gap_s");
+  }
+  if (!(c.report_after_s > 0 && c.report_after_s <= 600)) bad("report_after_s", "out of range, allowed 0..600");
+}
+
 }  // namespace
 
 World::World(const WorldParams& params) : params_(params) {
@@ -40,6 +63,9 @@ World::World(const WorldParams& params) : params_(params) {
   sea_ = std::make_unique<sea::Sea>(params.sea);
   wind_ = std::make_unique<WindField>(params.wind);
   traffic_ = std::make_unique<TrafficSet>();
+  CheckContacts(params.contacts);
+  contacts_ = std::make_unique<Contacts>(params.contacts);
+  buoy_sample_interval_ = std::max(1, static_cast<int>(std::lround(params.rate_hz / kBuoySeaRate_hz)));
 }
 
 World::~World() = default;
@@ -50,6 +76,7 @@ BoatId World::AddBoat(const BoatDef& def) {
   body->Reset(def.spawn, time_s_, *sea_);
   boats_[id] = std::move(body);
   shadows_[id].assign(boats_[id]->model().cube_count, 0);
+  hulls_[id] = std::make_unique<HullSdf>(boats_[id]->model());
   events_.push_back({WorldEvent::Kind::kBoatAdded, time_s_, id, "boat '" + def.name + "' added"});
   return id;
 }
@@ -57,6 +84,8 @@ BoatId World::AddBoat(const BoatDef& def) {
 bool World::RemoveBoat(BoatId id) {
   if (boats_.erase(id) == 0) return false;
   shadows_.erase(id);
+  hulls_.erase(id);
+  contacts_->Forget(BodyKind::kBoat, id);
   events_.push_back({WorldEvent::Kind::kBoatRemoved, time_s_, id, "boat removed"});
   return true;
 }
@@ -110,6 +139,96 @@ void World::SetShadow(const ShadowParams& s) {
   }
 }
 
+BuoyId World::AddBuoy(const BuoyDef& def) {
+  auto b = std::make_unique<BuoyBody>(next_buoy_, def, *sea_, time_s_);  // throws before anything changes
+  const BuoyId id = next_buoy_++;
+  buoys_[id] = std::move(b);
+  return id;
+}
+
+bool World::RemoveBuoy(BuoyId id) {
+  if (buoys_.erase(id) == 0) return false;
+  contacts_->Forget(BodyKind::kBuoy, id);
+  return true;
+}
+
+void World::ResetBuoys() {
+  for (auto& [id, b] : buoys_) b->Reset(*sea_, time_s_);
+}
+
+std::vector<BuoyState> World::Buoys() const {
+  std::vector<BuoyState> out;
+  out.reserve(buoys_.size());
+  for (const auto& [id, b] : buoys_) out.push_back(b->State());
+  return out;
+}
+
+void World::SetContacts(const ContactParams& p) {
+  CheckContacts(p);
+  contacts_->SetParams(p);
+  params_.contacts = p;
+}
+
+std::vector<ContactEvent> World::TakeContacts() { return contacts_->TakeEvents(); }
+
+int World::touching_pairs() const { return contacts_->touching_pairs(); }
+
+void World::StepContacts() {
+  // Every body as the contacts see it, at the start of the step.
+  bodies_.clear();
+  for (const auto& [id, b] : boats_) {
+    const HullKinematics k = b->Now();
+    const BoatModel& m = b->model();
+    ContactBody c;
+    c.kind = BodyKind::kBoat;
+    c.id = id;
+    c.name = &b->def().name;
+    c.com_m = k.com_m;
+    c.rotation = k.rotation;
+    c.velocity_mps = k.velocity_mps;
+    c.angular_velocity_radps = k.angular_velocity_radps;
+    c.inv_mass = 1.0 / m.mass_kg;
+    c.inv_inertia = k.rotation * m.inertia_com.inverse() * k.rotation.transpose();
+    c.radius_m = m.bounding_radius_m;
+    c.hull = hulls_[id].get();
+    c.cell_m = m.cube_size_m;
+    bodies_.push_back(c);
+  }
+  for (const auto& [id, b] : buoys_) {
+    const BuoyDef& d = b->def();
+    ContactBody c;
+    c.kind = BodyKind::kBuoy;
+    c.id = id;
+    c.name = &d.name;
+    c.com_m = b->com();
+    c.rotation = b->orientation().toRotationMatrix();
+    c.velocity_mps = b->velocity();
+    c.angular_velocity_radps = b->angular_velocity();
+    c.inv_mass = 1.0 / d.mass_kg;
+    c.inv_inertia = b->InverseInertiaWorld();
+    c.capsule_radius_m = d.radius_m;
+    c.capsule_lo_m = -d.cg_height_m;
+    c.capsule_hi_m = d.height_m - d.cg_height_m;
+    c.radius_m = std::hypot(d.radius_m, std::max(d.cg_height_m, d.height_m - d.cg_height_m));
+    bodies_.push_back(c);
+  }
+  boxes_.clear();
+  traffic_->AppendBoxes(&boxes_);
+  for (const TrafficBox& t : boxes_) {
+    ContactBody c;
+    c.kind = BodyKind::kVessel;
+    c.id = t.id;
+    c.name = t.name;
+    c.com_m = t.centre_m;
+    c.rotation = t.rotation;
+    c.velocity_mps = t.velocity_mps;
+    c.half_m = t.half_m;
+    c.radius_m = t.half_m.norm();
+    bodies_.push_back(c);
+  }
+  contacts_->Step(bodies_, time_s_, dt_, &wrenches_);
+}
+
 TrafficId World::AddTraffic(const TrafficDef& def) { return traffic_->Add(def); }
 bool World::RemoveTraffic(TrafficId id) { return traffic_->Remove(id); }
 bool World::MoveTraffic(TrafficId id, const TrafficDef& def) { return traffic_->Replace(id, def); }
@@ -136,8 +255,13 @@ void World::ComputeShadows() {
 void World::Step() {
   const bool shadowing = params_.shadow.enabled && boats_.size() + (traffic_->empty() ? 0 : 1) > 1;
   if (shadowing && steps_ % shadow_interval_ == 0) ComputeShadows();
+  StepContacts();  // wrenches_: boats first, then buoys, then vessels (the order of bodies_)
+  size_t body = 0;
   for (auto& [id, b] : boats_) {
     StepEnvironment env;
+    env.contact_force_n = wrenches_[body].force_n;
+    env.contact_torque_nm = wrenches_[body].torque_nm;
+    ++body;
     env.sea = sea_.get();
     env.sea_version = sea_version_;
     env.wind_mps = wind_->At(b->ComWorld(), time_s_);
@@ -149,6 +273,11 @@ void World::Step() {
       events_.push_back({WorldEvent::Kind::kBoatReset, time_s_ + dt_, id,
                          "boat '" + b->def().name + "' reset: state went non-finite or ran away"});
     }
+  }
+  const bool sample = steps_ % static_cast<uint64_t>(buoy_sample_interval_) == 0;
+  for (auto& [id, b] : buoys_) {
+    const Wrench& w = wrenches_[body++];
+    b->Step(*sea_, time_s_, dt_, sample, w.force_n, w.torque_nm);
   }
   traffic_->Advance(dt_);
   ++steps_;

@@ -14,6 +14,12 @@
 namespace cox::physics {
 
 class BoatBody;    // one boat on its own Simbody system (boat_body.h)
+class BuoyBody;    // a moored floating buoy (buoy_body.h)
+class Contacts;    // contact forces and episodes (contacts.h)
+class HullSdf;     // a boat's hull as a distance field (hull_sdf.h)
+struct ContactBody;
+struct Wrench;
+struct TrafficBox;
 class TrafficSet;  // scripted traffic vessels (traffic.h)
 class WindField;   // mean wind + gusts (wind_field.h)
 
@@ -46,6 +52,21 @@ class World {
   bool RemoveTraffic(TrafficId id);
   /// Replaces a vessel's legs (and puts it at the first waypoint).
   bool MoveTraffic(TrafficId id, const TrafficDef& def);
+
+  /// Moored buoys (floating bodies). Throws std::invalid_argument naming the field.
+  BuoyId AddBuoy(const BuoyDef& def);
+  bool RemoveBuoy(BuoyId id);
+  /// Puts every buoy back upright at rest on its mooring (a replay take-over).
+  void ResetBuoys();
+  std::vector<BuoyState> Buoys() const;
+  size_t buoy_count() const { return buoys_.size(); }
+
+  /// Contacts on or off and their law, live. Throws std::invalid_argument.
+  void SetContacts(const ContactParams& p);
+  /// Contact episodes reported since the last call (contacts.h).
+  std::vector<ContactEvent> TakeContacts();
+  /// Pairs touching in the last step.
+  int touching_pairs() const;
 
   // ---- Restart (replay take-over): the accessors a recorded State needs.
   /// Sets the sim time to the physics step nearest `t_s` (>= 0); the gusts
@@ -83,6 +104,7 @@ class World {
 
  private:
   void ComputeShadows();
+  void StepContacts();
 
   WorldParams params_;
   double dt_{1.0 / 240.0};
@@ -98,6 +120,15 @@ class World {
   std::vector<Occluder> occluders_;                 ///< reused by ComputeShadows
   BoatId next_boat_{1};
   std::vector<WorldEvent> events_;
+
+  std::map<BoatId, std::unique_ptr<HullSdf>> hulls_;   ///< per boat, for the contacts
+  std::map<BuoyId, std::unique_ptr<BuoyBody>> buoys_;
+  BuoyId next_buoy_{1};
+  int buoy_sample_interval_{1};                       ///< steps between buoy sea samples
+  std::unique_ptr<Contacts> contacts_;
+  std::vector<ContactBody> bodies_;                   ///< reused each step
+  std::vector<Wrench> wrenches_;
+  std::vector<TrafficBox> boxes_;
 };
 
 }  // namespace cox::physics

@@ -128,11 +128,74 @@ struct WorldEvent {
   std::string message;
 };
 
+// ---- Contacts and moored buoys (contacts.h, buoy_body.h; docs/physics.md "Contacts").
+
+using BuoyId = uint32_t;
+
+/// A course buoy as a floating body: a ballasted vertical cylinder on an
+/// elastic mooring line to a sinker right below its charted position.
+struct BuoyDef {
+  std::string name{"buoy"};
+  double x_m{0.0}, y_m{0.0};       ///< charted position (the sinker is below it)
+  double radius_m{0.35};           ///< cylinder, 0.05..3
+  double height_m{1.2};            ///< cylinder, 0.1..10
+  double mass_kg{120.0};           ///< with ballast; must float (below the whole cylinder's displacement)
+  double cg_height_m{0.3};         ///< CoM above the foot (ballast low), 0..height
+  double mooring_depth_m{8.0};     ///< sinker depth below mean level, 0.5..200
+  double line_slack_m{-0.05};      ///< rest length - depth; < 0: taut under pretension
+  double line_stiffness_npm{4000}; ///< elastic line, 0..1e7
+};
+
+/// A buoy's live pose after a step.
+struct BuoyState {
+  BuoyId id{0};
+  std::string name;
+  Eigen::Vector3d position_m{0, 0, 0};         ///< world, of the CoM
+  Eigen::Quaterniond orientation{1, 0, 0, 0};  ///< body -> world (body z = cylinder axis, up)
+  Eigen::Vector3d velocity_mps{0, 0, 0};
+  Eigen::Vector3d angular_velocity_radps{0, 0, 0};  ///< world
+  double tilt_deg{0};                           ///< axis from vertical
+  double line_tension_n{0};
+  double offset_m{0};                           ///< horizontal distance from the charted position
+};
+
+enum class BodyKind : uint8_t { kBoat = 0, kBuoy = 1, kVessel = 2 };
+const char* BodyKindName(BodyKind k);
+
+/// The contact model's parameters (contacts.h explains the law).
+struct ContactParams {
+  bool enabled{true};
+  double frequency_radps{100.0};   ///< omega: contact stiffness = m_eff omega^2
+  double damping_ratio{0.3};       ///< zeta (restitution ~ exp(-pi zeta / sqrt(1 - zeta^2)) = 0.37)
+  double skin_m{0.25};             ///< the springs start this far outside the surfaces
+  double friction{0.3};            ///< Coulomb coefficient along the slip
+  double stiffness_scale{1.0};     ///< multiplies omega^2 (tests, tuning)
+  bool speculative{true};          ///< the no-crossing bound
+  double episode_gap_s{0.5};       ///< touches closer than this are one episode
+  double report_after_release_s{0.25};
+  double report_after_s{1.0};
+};
+
+/// One contact episode involving a boat (the other a boat, buoy or vessel).
+struct ContactEvent {
+  uint32_t boat{0};
+  std::string boat_name;
+  BodyKind other_kind{BodyKind::kBuoy};
+  uint32_t other{0};
+  std::string other_name;
+  double time_s{0};                ///< onset
+  double relative_speed_mps{0};    ///< peak closing speed along the normal
+  double impulse_ns{0};            ///< integral of the contact force over the episode so far
+  double peak_force_n{0};
+  Eigen::Vector3d point_m{0, 0, 0};  ///< world, at the onset
+};
+
 struct WorldParams {
   double rate_hz{240.0};       ///< physics rate, 30..5000
   sea::SeaParams sea{};
   WindParams wind{};
   ShadowParams shadow{};
+  ContactParams contacts{};
 };
 
 }  // namespace cox::physics
