@@ -28,18 +28,30 @@ void Check(const BuoyDef& d) {
   if (!(d.mooring_depth_m >= 0.5 && d.mooring_depth_m <= 200.0)) {
     bad("mooring_depth_m", "out of range, allowed 0.5..200");
   }
-  if (!(std::isfinite(d.line_slack_m) && d.line_slack_m > -0.5 * d.mooring_depth_m &&
-        d.line_slack_m < 50.0)) {
-    bad("line_slack_m", "out of range, allowed -depth/2..50");
+  if (!(d.line_pretension_n >= 0.0 && d.line_pretension_n <= 1e5)) {
+    bad("line_pretension_n", "out of range, allowed 0..1e5");
   }
   if (!(d.line_stiffness_npm > 0 && d.line_stiffness_npm <= 1e7)) {
     bad("line_stiffness_npm", "out of range, allowed 0..1e7");
   }
   const double displaced = kRho * kPi * d.radius_m * d.radius_m * d.height_m;
   if (!(d.mass_kg > 0.0 && d.mass_kg < displaced)) bad("mass_kg", "must be > 0 and float (below the cylinder's displaced mass)");
+  if (d.mass_kg + d.line_pretension_n / kGravity_mps2 >= 0.9 * displaced) {
+    bad("line_pretension_n", "pulls the buoy under (weight + pretension above 90 % of its displacement)");
+  }
 }
 
 }  // namespace
+
+double BuoyBody::NominalDraft() const {
+  const double area = kPi * def_.radius_m * def_.radius_m;
+  return (def_.mass_kg * kGravity_mps2 + def_.line_pretension_n) / (kRho * kGravity_mps2 * area);
+}
+
+double BuoyBody::LineRestLength() const {
+  // Taut at the pretension with the buoy upright at its nominal draft on calm water.
+  return (def_.mooring_depth_m - NominalDraft()) - def_.line_pretension_n / def_.line_stiffness_npm;
+}
 
 BuoyBody::BuoyBody(BuoyId id, const BuoyDef& def, const sea::Sea& sea, double t_s) : id_(id), def_(def) {
   Check(def);
@@ -56,16 +68,8 @@ void BuoyBody::Reset(const sea::Sea& sea, double t_s) {
   v_.setZero();
   w_.setZero();
   const double h = sea.Height(def_.x_m, def_.y_m, t_s);
-  // Upright draft carrying the weight plus the line's pretension at that height.
-  const double area = kPi * def_.radius_m * def_.radius_m;
-  const double rest = def_.mooring_depth_m + def_.line_slack_m;
-  double draft = 0.0;
-  for (int it = 0; it < 60; ++it) {  // fixed point: tension depends on the foot's height
-    const double foot_z = h - draft;
-    const double stretch = std::max(0.0, foot_z + def_.mooring_depth_m - rest);
-    const double t = def_.line_stiffness_npm * stretch;
-    draft = std::clamp((def_.mass_kg * kGravity_mps2 + t) / (kRho * kGravity_mps2 * area), 0.0, def_.height_m);
-  }
+  // Upright, carrying its weight and the line's pretension at that height.
+  const double draft = NominalDraft();
   p_ = {def_.x_m, def_.y_m, h - draft + def_.cg_height_m};
   SampleSea(sea, t_s);
 }
@@ -144,7 +148,7 @@ void BuoyBody::Step(const sea::Sea& sea, double t_s, double dt_s, bool sample_se
   const Eigen::Vector3d foot_arm = -axis * def_.cg_height_m;
   const Eigen::Vector3d line = Sinker() - (p_ + foot_arm);
   const double len = line.norm();
-  const double rest = def_.mooring_depth_m + def_.line_slack_m;
+  const double rest = LineRestLength();
   tension_ = 0.0;
   if (len > rest && len > 1e-6) {
     const Eigen::Vector3d u = line / len;

@@ -3,10 +3,12 @@
 /// ballasted low (so it stands up and rights itself), buoyant by the water
 /// it displaces under the local wave surface, damped by water drag, and
 /// held by an elastic mooring line from its foot to a sinker on the seabed
-/// right below its charted position. The line has slack only if it is
-/// longer than the depth (rest length = depth - pretension stretch by
-/// default: taut, so it pulls the buoy back from any side). Pure: the World
-/// steps it with the sea and the contact force; no clock, no I/O.
+/// right below its charted position. The line's rest length is chosen so it
+/// is taut at `line_pretension_n` with the buoy upright on calm water: any
+/// offset lengthens it and its pull leans back towards the sinker (a
+/// pendulum of stiffness ~ pretension / depth, plus the line's elasticity);
+/// it goes slack (no force) only when the buoy is pushed down. Pure: the
+/// World steps it with the sea and the contact force; no clock, no I/O.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -49,6 +51,8 @@ class BuoyBody {
 
  private:
   void SampleSea(const sea::Sea& sea, double t_s);
+  double NominalDraft() const;
+  double LineRestLength() const;
 
   BuoyId id_;
   BuoyDef def_;

@@ -140,9 +140,9 @@ struct BuoyDef {
   double radius_m{0.35};           ///< cylinder, 0.05..3
   double height_m{1.2};            ///< cylinder, 0.1..10
   double mass_kg{120.0};           ///< with ballast; must float (below the whole cylinder's displacement)
-  double cg_height_m{0.3};         ///< CoM above the foot (ballast low), 0..height
+  double cg_height_m{0.15};        ///< CoM above the foot (ballast and chain low), 0..height
   double mooring_depth_m{8.0};     ///< sinker depth below mean level, 0.5..200
-  double line_slack_m{-0.05};      ///< rest length - depth; < 0: taut under pretension
+  double line_pretension_n{400};   ///< line tension at rest on the chart position (0 = just taut), 0..1e5
   double line_stiffness_npm{4000}; ///< elastic line, 0..1e7
 };
 
