@@ -4,6 +4,7 @@
 #include <spdlog/fmt/fmt.h>
 #include <stdexcept>
 
+#include "app/buoys.h"
 #include "app/recording_control.h"
 #include "boat/boat_config.h"
 #include "sea/gerstner.h"
@@ -424,6 +425,7 @@ Outcome CommandProcessor::ApplyScenario(const std::string& who, const Scenario& 
   if (s.time_scale) control_.time_scale = *s.time_scale;
   control_.course = s.course;  // a scenario without a course clears the buoys
   ++control_.course_revision;
+  PlaceBuoys(world_, s.course);  // floating, moored where charted
   // Then replace boats and traffic.
   for (const auto& b : world_.Boats()) world_.RemoveBoat(b.id);
   for (const auto& t : world_.Traffic()) world_.RemoveTraffic(t.id);

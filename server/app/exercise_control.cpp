@@ -155,23 +155,29 @@ int ExerciseControl::Stop(const std::vector<uint32_t>& boats, double t_s) {
   return session_.Stop(boats, t_s, &news_);
 }
 
-void ExerciseControl::Update(const physics::World& world, const net::ClaimRegistry& claims) {
-  inputs_ = Inputs(world, claims);
-  vessels_.clear();
-  for (const physics::TrafficState& t : world.Traffic()) {
-    exercise::VesselInput v;
-    v.id = t.id;
-    v.name = t.name;
-    v.outline.cx_m = t.pose.x_m;
-    v.outline.cy_m = t.pose.y_m;
-    v.outline.heading_deg = t.pose.heading_deg;
-    v.outline.half_length_m = 0.5 * t.length_m;
-    v.outline.half_beam_m = 0.5 * t.beam_m;
-    v.vx_mps = t.speed_mps * std::sin(t.pose.heading_deg * kDegToRad);
-    v.vy_mps = t.speed_mps * std::cos(t.pose.heading_deg * kDegToRad);
-    vessels_.push_back(std::move(v));
+void ExerciseControl::Update(physics::World& world, const net::ClaimRegistry& claims) {
+  // A boat-boat episode is one report for the pair: each boat's drill counts it.
+  for (const physics::ContactEvent& c : world.TakeContacts()) {
+    exercise::ContactInput in;
+    in.boat = c.boat;
+    in.boat_name = c.boat_name;
+    in.kind = static_cast<int>(c.other_kind);
+    in.other_name = c.other_name;
+    in.relative_speed_mps = c.relative_speed_mps;
+    in.impulse_ns = c.impulse_ns;
+    in.peak_force_n = c.peak_force_n;
+    in.t_s = c.time_s;
+    session_.Contact(in, &news_);
+    if (c.other_kind == physics::BodyKind::kBoat) {
+      in.kind = 1;
+      in.boat = c.other;
+      in.boat_name = c.other_name;
+      in.other_name = c.boat_name;
+      session_.Contact(in, &news_);
+    }
   }
-  session_.Update(world.time_s(), inputs_, vessels_, &news_);
+  inputs_ = Inputs(world, claims);
+  session_.Update(world.time_s(), inputs_, &news_);
 }
 
 std::vector<wire::Event> ExerciseControl::TakeEvents(uint64_t* seq) {
@@ -187,6 +193,8 @@ std::vector<wire::Event> ExerciseControl::TakeEvents(uint64_t* seq) {
     if (!n.other.empty()) {
       e.set_contact_with(n.other);
       e.set_relative_speed_mps(n.relative_speed_mps);
+      e.set_impulse_ns(n.impulse_ns);
+      e.set_peak_force_n(n.peak_force_n);
     }
     // A drill's end carries the final score.
     if (n.ended) Fill(*n.ended, e.mutable_drill_score());

@@ -32,8 +32,9 @@ class ExerciseControl {
   /// Stops the drills of `boats` (empty = all). Returns how many stopped.
   int Stop(const std::vector<uint32_t>& boats, double t_s);
 
-  /// Samples every boat after physics steps (touches, gates, speeds, controls).
-  void Update(const physics::World& world, const net::ClaimRegistry& claims);
+  /// After physics steps: the world's contact episodes (taken from it) into
+  /// news and the drills, then every boat sampled (gates, speeds, controls).
+  void Update(physics::World& world, const net::ClaimRegistry& claims);
 
   /// What happened since the last call, as Events (who = "exercise"); seq from *seq.
   std::vector<wire::Event> TakeEvents(uint64_t* seq);
@@ -63,7 +64,6 @@ class ExerciseControl {
   std::map<physics::BoatId, Hull> hulls_;
   std::vector<exercise::ExerciseNews> news_;
   std::vector<exercise::BoatInput> inputs_;
-  std::vector<exercise::VesselInput> vessels_;
 };
 
 /// One board entry onto the wire.

@@ -1,5 +1,6 @@
 #include "app/state_builder.h"
 
+#include "app/buoys.h"
 #include "app/take_over.h"
 
 #include "wire/course_convert.h"
@@ -64,6 +65,7 @@ void BuildState(const physics::World& world, const LoopControl& control,
     control.exercise.DrillsToWire(out->mutable_course());
   }
   control.exercise.ScoreboardToWire(out);
+  BuoysToWire(world, out);
   // Environment: the full sea parameters, so clients regenerate the surface.
   const physics::WorldParams& p = world.params();
   auto* env = out->mutable_environment();

@@ -18,57 +18,12 @@ std::string Format(const char* fmt, auto... args) {
 }
 
 /// The outline's forward and starboard unit vectors (world east, north).
-void Axes(const Outline& o, double* fx, double* fy, double* sx, double* sy) {
-  const double h = o.heading_deg * kDegToRad;
-  *fx = std::sin(h);
-  *fy = std::cos(h);
-  *sx = *fy;
-  *sy = -*fx;
-}
-
 }  // namespace
-
-double DistanceToOutline(const Outline& o, double x_m, double y_m) {
-  double fx, fy, sx, sy;
-  Axes(o, &fx, &fy, &sx, &sy);
-  const double dx = x_m - o.cx_m, dy = y_m - o.cy_m;
-  const double along = std::abs(dx * fx + dy * fy) - o.half_length_m;
-  const double across = std::abs(dx * sx + dy * sy) - o.half_beam_m;
-  return std::hypot(std::max(along, 0.0), std::max(across, 0.0));
-}
-
-bool OutlinesOverlap(const Outline& a, const Outline& b, double margin_m) {
-  // Broad phase: bounding circles.
-  const double ra = std::hypot(a.half_length_m, a.half_beam_m) + margin_m;
-  const double rb = std::hypot(b.half_length_m, b.half_beam_m) + margin_m;
-  const double dx = b.cx_m - a.cx_m, dy = b.cy_m - a.cy_m;
-  if (dx * dx + dy * dy > (ra + rb) * (ra + rb)) return false;
-  // Separating axes: the two axes of each rectangle.
-  double ax[2][2], bx[2][2];
-  Axes(a, &ax[0][0], &ax[0][1], &ax[1][0], &ax[1][1]);
-  Axes(b, &bx[0][0], &bx[0][1], &bx[1][0], &bx[1][1]);
-  const double ah[2] = {a.half_length_m + margin_m, a.half_beam_m + margin_m};
-  const double bh[2] = {b.half_length_m + margin_m, b.half_beam_m + margin_m};
-  auto separated = [&](const double* n) {
-    const double d = std::abs(dx * n[0] + dy * n[1]);
-    double pa = 0, pb = 0;
-    for (int k = 0; k < 2; ++k) {
-      pa += ah[k] * std::abs(ax[k][0] * n[0] + ax[k][1] * n[1]);
-      pb += bh[k] * std::abs(bx[k][0] * n[0] + bx[k][1] * n[1]);
-    }
-    return d > pa + pb;
-  };
-  for (int k = 0; k < 2; ++k) {
-    if (separated(ax[k]) || separated(bx[k])) return false;
-  }
-  return true;
-}
 
 void ExerciseSession::Load(std::optional<Exercise> exercise, const course::Course& course) {
   exercise_ = std::move(exercise);
   course_ = course;
   board_.clear();
-  touches_.clear();
   ++revision_;
 }
 
@@ -135,14 +90,9 @@ void ExerciseSession::BoatReset(uint32_t boat) {
 
 void ExerciseSession::BoatRemoved(uint32_t boat, double t_s, std::vector<ExerciseNews>* news) {
   Stop({boat}, t_s, news);
-  touches_.erase(std::remove_if(touches_.begin(), touches_.end(),
-                                [&](const Touch& t) { return t.boat == boat || (t.kind == 1 && t.other == boat); }),
-                 touches_.end());
 }
 
-void ExerciseSession::Update(double t_s, const std::vector<BoatInput>& boats,
-                             const std::vector<VesselInput>& vessels, std::vector<ExerciseNews>* news) {
-  Touches(t_s, boats, vessels, news);
+void ExerciseSession::Update(double t_s, const std::vector<BoatInput>& boats, std::vector<ExerciseNews>* news) {
   for (const BoatInput& b : boats) {
     const int i = ActiveEntry(b.id);
     if (i < 0) continue;
@@ -217,71 +167,23 @@ void ExerciseSession::RunNews(int entry, const std::vector<DrillNews>& dn, std::
   }
 }
 
-void ExerciseSession::Touched(const BoatInput& b, int kind, uint32_t other, const std::string& other_name,
-                              double rel_mps, double t_s, std::vector<ExerciseNews>* news) {
-  for (Touch& t : touches_) {
-    if (t.boat == b.id && t.kind == kind && t.other == other) {
-      t.seen = true;
-      return;  // still in the same touch
-    }
-  }
-  touches_.push_back({b.id, kind, other, true});
+void ExerciseSession::Contact(const ContactInput& c, std::vector<ExerciseNews>* news) {
   static const char* const kWhat[] = {"buoy contact", "boat contact", "vessel contact"};
+  const int kind = std::clamp(c.kind, 0, 2);
   ExerciseNews n;
-  n.boat = b.id;
+  n.boat = c.boat;
   n.what = kWhat[kind];
-  n.other = other_name;
-  n.relative_speed_mps = rel_mps;
-  n.t_s = t_s;
-  n.text = Format("%s touched %s%s at %.1f kn", b.name.c_str(), kind == 0 ? "buoy " : "", other_name.c_str(),
-                  rel_mps * kMpsToKn);
-  const int i = ActiveEntry(b.id);
+  n.other = c.other_name;
+  n.relative_speed_mps = c.relative_speed_mps;
+  n.impulse_ns = c.impulse_ns;
+  n.peak_force_n = c.peak_force_n;
+  n.t_s = c.t_s;
+  n.text = Format("%s touched %s%s at %.1f kn (impulse %.0f N s)", c.boat_name.c_str(), kind == 0 ? "buoy " : "",
+                  c.other_name.c_str(), c.relative_speed_mps * kMpsToKn, c.impulse_ns);
+  const int i = ActiveEntry(c.boat);
   if (i >= 0) board_[static_cast<size_t>(i)].run.Contact(kind != 0);
   n.entry = i;
   news->push_back(std::move(n));
-}
-
-void ExerciseSession::Touches(double t_s, const std::vector<BoatInput>& boats,
-                              const std::vector<VesselInput>& vessels, std::vector<ExerciseNews>* news) {
-  for (Touch& t : touches_) t.seen = false;
-  const double r = exercise_ ? exercise_->buoy_radius_m : 0.5;
-  // A touch starts inside the radius and lasts until apart by kTouchRelease_m
-  // more (so a hull rubbing along a buoy is one contact, not dozens).
-  auto held = [&](uint32_t boat, int kind, uint32_t other) {
-    for (Touch& t : touches_) {
-      if (t.boat == boat && t.kind == kind && t.other == other) return &t;
-    }
-    return static_cast<Touch*>(nullptr);
-  };
-  for (const BoatInput& b : boats) {
-    const double reach = std::hypot(b.outline.half_length_m, b.outline.half_beam_m) + r + kTouchRelease_m;
-    for (size_t k = 0; k < course_.buoys.size(); ++k) {
-      const course::Buoy& buoy = course_.buoys[k];
-      // Broad phase: the hull's bounding circle.
-      const double dx = buoy.x_m - b.outline.cx_m, dy = buoy.y_m - b.outline.cy_m;
-      if (dx * dx + dy * dy > reach * reach) continue;
-      const double d = DistanceToOutline(b.outline, buoy.x_m, buoy.y_m);
-      Touch* t = held(b.id, 0, static_cast<uint32_t>(k));
-      if (d < r || (t && d < r + kTouchRelease_m)) {
-        Touched(b, 0, static_cast<uint32_t>(k), buoy.name, std::hypot(b.vx_mps, b.vy_mps), t_s, news);
-      }
-    }
-    for (const BoatInput& o : boats) {
-      if (o.id == b.id) continue;
-      const bool was = held(b.id, 1, o.id) != nullptr;
-      if (OutlinesOverlap(b.outline, o.outline, was ? kTouchRelease_m / 2 : 0.0)) {
-        Touched(b, 1, o.id, o.name, std::hypot(b.vx_mps - o.vx_mps, b.vy_mps - o.vy_mps), t_s, news);
-      }
-    }
-    for (const VesselInput& v : vessels) {
-      const bool was = held(b.id, 2, v.id) != nullptr;
-      if (OutlinesOverlap(b.outline, v.outline, was ? kTouchRelease_m / 2 : 0.0)) {
-        Touched(b, 2, v.id, v.name, std::hypot(b.vx_mps - v.vx_mps, b.vy_mps - v.vy_mps), t_s, news);
-      }
-    }
-  }
-  touches_.erase(std::remove_if(touches_.begin(), touches_.end(), [](const Touch& t) { return !t.seen; }),
-                 touches_.end());
 }
 
 }  // namespace cox::exercise

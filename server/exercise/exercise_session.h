@@ -1,12 +1,12 @@
 #pragma once
 /// The exercise of the loaded scenario: which boat runs which drill, the
 /// scoreboard (one entry per boat and drill, the latest attempt) and touches
-/// between hulls, buoys and vessels. Pure: the loop passes the boats each
+/// between hulls, buoys and vessels (from the physics). Pure: the loop passes the boats each
 /// update; what happened comes back as news for the event log. No clock, no I/O.
 ///
-/// Touches are geometric: a buoy (a circle of Exercise::buoy_radius_m) inside
-/// a hull's outline, or two outlines overlapping. They are counted and
-/// reported here; they do not push the boats apart (that is the physics').
+/// Contacts come from the physics (physics/contacts.h: one report per contact
+/// episode, debounced there); they are counted in the boat's running drill
+/// and reported here.
 
 #include <cstdint>
 #include <optional>
@@ -34,12 +34,16 @@ struct BoatInput {
   double speed_kn{0}, throttle{0}, helm_deg{0};
 };
 
-/// Traffic: touched like a boat, never scored.
-struct VesselInput {
-  uint32_t id{0};
-  std::string name;
-  Outline outline;
-  double vx_mps{0}, vy_mps{0};
+/// One contact episode of a boat, as the physics reported it.
+struct ContactInput {
+  uint32_t boat{0};
+  std::string boat_name;
+  int kind{0};                   ///< 0 buoy, 1 boat, 2 vessel
+  std::string other_name;
+  double relative_speed_mps{0};  ///< peak closing speed
+  double impulse_ns{0};
+  double peak_force_n{0};
+  double t_s{0};                 ///< onset
 };
 
 struct BoardEntry {
@@ -56,12 +60,12 @@ struct ExerciseNews {
   std::string text;              ///< for people: who, what, where, how fast
   double t_s{0};
   double relative_speed_mps{0};  ///< contacts
+  double impulse_ns{0};          ///< contacts
+  double peak_force_n{0};        ///< contacts
   std::string other;             ///< contacts: the buoy, boat or vessel touched
   int entry{-1};                 ///< scoreboard entry it concerns at the time (-1 = none)
   std::optional<BoardEntry> ended;  ///< a drill's end: the entry as it ended (the board may change after)
 };
-
-inline constexpr double kTouchRelease_m = 0.3;  ///< a touch ends once apart by this (no chatter)
 
 class ExerciseSession {
  public:
@@ -80,39 +84,23 @@ class ExerciseSession {
   /// A boat left the world: its run stops (the board keeps it).
   void BoatRemoved(uint32_t boat, double t_s, std::vector<ExerciseNews>* news);
 
-  /// One update: touches first, then every running drill samples its boat.
-  void Update(double t_s, const std::vector<BoatInput>& boats, const std::vector<VesselInput>& vessels,
-              std::vector<ExerciseNews>* news);
+  /// A contact episode of a boat: news, and a touch in its running drill.
+  void Contact(const ContactInput& c, std::vector<ExerciseNews>* news);
+  /// One update: every running drill samples its boat.
+  void Update(double t_s, const std::vector<BoatInput>& boats, std::vector<ExerciseNews>* news);
 
   const std::vector<BoardEntry>& board() const { return board_; }
   /// Bumped whenever the board changes shape (entries added); clients redraw.
   uint32_t revision() const { return revision_; }
 
  private:
-  struct Touch {
-    uint32_t boat{0};
-    int kind{0};                 ///< 0 buoy, 1 boat, 2 vessel
-    uint32_t other{0};           ///< buoy index, boat id or vessel id
-    bool seen{false};
-  };
   int ActiveEntry(uint32_t boat) const;
   void RunNews(int entry, const std::vector<DrillNews>& dn, std::vector<ExerciseNews>* news);
-  void Touches(double t_s, const std::vector<BoatInput>& boats, const std::vector<VesselInput>& vessels,
-               std::vector<ExerciseNews>* news);
-  void Touched(const BoatInput& b, int kind, uint32_t other, const std::string& other_name,
-               double rel_mps, double t_s, std::vector<ExerciseNews>* news);
-
   std::optional<Exercise> exercise_;
   course::Course course_;
   std::vector<BoardEntry> board_;
-  std::vector<Touch> touches_;
   std::vector<DrillNews> scratch_;
   uint32_t revision_{0};
 };
-
-/// Distance from point (x, y) to the outline (0 inside).
-double DistanceToOutline(const Outline& o, double x_m, double y_m);
-/// Do two outlines, each grown by `margin_m`, overlap? (separating axes)
-bool OutlinesOverlap(const Outline& a, const Outline& b, double margin_m);
 
 }  // namespace cox::exercise

@@ -184,6 +184,9 @@ BuoyState BuoyBody::State() const {
   s.tilt_deg = RadToDeg(std::acos(std::clamp(Axis().z(), -1.0, 1.0)));
   s.line_tension_n = tension_;
   s.offset_m = std::hypot(p_.x() - def_.x_m, p_.y() - def_.y_m);
+  s.radius_m = def_.radius_m;
+  s.height_m = def_.height_m;
+  s.cg_height_m = def_.cg_height_m;
   return s;
 }
 

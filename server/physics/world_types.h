@@ -157,6 +157,7 @@ struct BuoyState {
   double tilt_deg{0};                           ///< axis from vertical
   double line_tension_n{0};
   double offset_m{0};                           ///< horizontal distance from the charted position
+  double radius_m{0}, height_m{0}, cg_height_m{0};  ///< its shape (BuoyDef)
 };
 
 enum class BodyKind : uint8_t { kBoat = 0, kBuoy = 1, kVessel = 2 };

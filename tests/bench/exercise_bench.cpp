@@ -45,7 +45,7 @@ void BM_ExerciseUpdate(benchmark::State& state) {
     // Staggered 12 m apart along the corridor: close, not touching.
     for (size_t i = 0; i < in.size(); ++i) in[i].outline.cy_m = std::fmod(10 * t, 700.0) + 12.0 * static_cast<double>(i);
     news.clear();
-    s.Update(t, in, {}, &news);
+    s.Update(t, in, &news);
     benchmark::DoNotOptimize(news.data());
   }
   state.SetLabel(std::to_string(boats).append(" boats, 40 buoys"));

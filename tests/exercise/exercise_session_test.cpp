@@ -42,8 +42,8 @@ TEST(ExerciseSession, ARestartedDrillIsTheNextAttemptAndTheOldEndKeepsItsScore) 
   s.Load(Dash(), OneBuoy());
   std::vector<ExerciseNews> news;
   ASSERT_EQ(s.Start("dash", {Boat(1, 5, 0)}, 0.0, &news), "");
-  s.Update(0.1, {Boat(1, 5, 0)}, {}, &news);
-  s.Update(1.0, {Boat(1, 5, 20)}, {}, &news);  // through g1: running
+  s.Update(0.1, {Boat(1, 5, 0)}, &news);
+  s.Update(1.0, {Boat(1, 5, 20)}, &news);  // through g1: running
   news.clear();
   ASSERT_EQ(s.Start("dash", {Boat(1, 5, 20)}, 2.0, &news), "");
   ASSERT_EQ(s.board().size(), 1u);
@@ -59,42 +59,37 @@ TEST(ExerciseSession, ARestartedDrillIsTheNextAttemptAndTheOldEndKeepsItsScore) 
   EXPECT_EQ(s.Start("loop", {Boat(1, 0, 0)}, 3.0, &news), "no drill named 'loop' (the scenario has: dash)");
 }
 
-TEST(ExerciseSession, RubbingAlongABuoyIsOneContactAndOverlappingHullsTouch) {
+TEST(ExerciseSession, EachContactEpisodeIsOneNewsItemAndCountsInTheRunningDrill) {
   ExerciseSession s;
   s.Load(Dash(), OneBuoy());
   std::vector<ExerciseNews> news;
   s.Start("dash", {Boat(1, 1.0, 0)}, 0.0, &news);
-  s.Update(0.1, {Boat(1, 1.0, 0)}, {}, &news);
-  s.Update(1.0, {Boat(1, 1.0, 20)}, {}, &news);  // running
+  s.Update(0.1, {Boat(1, 1.0, 0)}, &news);
+  s.Update(1.0, {Boat(1, 1.0, 20)}, &news);  // running
   news.clear();
-  // The hull (6.2 x 2.5 m) slides past the buoy 1 m off its centreline: inside the outline.
-  for (int i = 0; i <= 40; ++i) s.Update(2.0 + 0.1 * i, {Boat(1, 1.0, 40.0 + 0.5 * i)}, {}, &news);
-  int buoy = 0;
-  for (const auto& n : news) buoy += n.what == "buoy contact" ? 1 : 0;
-  EXPECT_EQ(buoy, 1);
+  ContactInput c;
+  c.boat = 1;
+  c.boat_name = "red";
+  c.kind = 0;
+  c.other_name = "B1";
+  c.relative_speed_mps = 2.0;
+  c.impulse_ns = 350.0;
+  c.t_s = 2.0;
+  s.Contact(c, &news);
+  ASSERT_EQ(news.size(), 1u);
+  EXPECT_EQ(news[0].what, "buoy contact");
+  EXPECT_EQ(news[0].other, "B1");
+  EXPECT_DOUBLE_EQ(news[0].impulse_ns, 350.0);
+  EXPECT_NE(news[0].text.find("red touched buoy B1 at 3.9 kn"), std::string::npos) << news[0].text;
+  c.kind = 1;
+  c.other_name = "blue";
+  s.Contact(c, &news);
+  c.boat = 2;  // a boat without a drill: news, nothing counted
+  s.Contact(c, &news);
+  EXPECT_EQ(news.size(), 3u);
+  EXPECT_EQ(news[2].entry, -1);
   EXPECT_EQ(s.board()[0].run.score().buoy_contacts, 1);
-  // Two hulls side by side 2 m apart (beams 2.5 m) touch; 3 m apart they do not.
-  news.clear();
-  s.Update(7.0, {Boat(1, 0, 200), Boat(2, 2.0, 200)}, {}, &news);
-  EXPECT_EQ(std::count_if(news.begin(), news.end(), [](const ExerciseNews& n) { return n.what == "boat contact"; }), 2);
-  news.clear();
-  s.Update(7.1, {Boat(1, 0, 300), Boat(2, 3.0, 300)}, {}, &news);
-  EXPECT_TRUE(news.empty());
-}
-
-TEST(Outline, DistanceAndOverlap) {
-  Outline o;  // 6.2 x 2.5 m at the origin, heading north
-  EXPECT_DOUBLE_EQ(DistanceToOutline(o, 0, 0), 0.0);
-  EXPECT_NEAR(DistanceToOutline(o, 2.25, 0), 1.0, 1e-12);
-  Outline east = o;
-  east.heading_deg = 90;  // now 6.2 m along x
-  EXPECT_NEAR(DistanceToOutline(east, 4.1, 0), 1.0, 1e-12);
-  Outline other = o;
-  other.cx_m = 2.4;
-  EXPECT_TRUE(OutlinesOverlap(o, other, 0.0));
-  other.cx_m = 2.6;
-  EXPECT_FALSE(OutlinesOverlap(o, other, 0.0));
-  EXPECT_TRUE(OutlinesOverlap(o, other, 0.1));
+  EXPECT_EQ(s.board()[0].run.score().boat_contacts, 1);
 }
 
 }  // namespace
