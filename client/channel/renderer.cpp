@@ -386,6 +386,10 @@ void Renderer::Render(const Scene& scene, const CameraDef& cam, cv::Mat* bgr) {
     } else {
       glUniform3f(u_paint, 0.95f, 0.78f, 0.05f);
     }
+    if (by.live) {  // the server's floating body: where and how it lies now
+      draw(g.buoy, ModelMatrix(by.orientation.toRotationMatrix(), by.foot_m - eye));
+      continue;
+    }
     const double z = scene.sea->Height(by.position_m.x(), by.position_m.y(), t) - 0.5;
     draw(g.buoy, ModelMatrix(Eigen::Matrix3d::Identity(),
                              Eigen::Vector3d(by.position_m.x(), by.position_m.y(), z) - eye));

@@ -34,8 +34,14 @@ struct TrafficBox {
 using course::BuoySide;
 
 struct Buoy {
-  Eigen::Vector2d position_m{0, 0};  ///< world east, north
+  Eigen::Vector2d position_m{0, 0};  ///< world east, north (the chart)
   BuoySide side{BuoySide::kPort};    ///< port red, starboard green, mark yellow
+  /// The live pose from the server's physics (State.buoys), when it sent one:
+  /// the cylinder's foot and its orientation (body z = axis). Otherwise the
+  /// buoy is drawn upright on the surface at its charted position.
+  bool live{false};
+  Eigen::Vector3d foot_m{0, 0, 0};
+  Eigen::Quaterniond orientation{1, 0, 0, 0};
 };
 
 /// The seed 000 §4.2 test course (shared/course/course.h).

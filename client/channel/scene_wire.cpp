@@ -63,6 +63,17 @@ Scene SceneFromState(const wire::State& state, SeaCache* seas, const std::vector
     s.traffic.push_back(tb);
   }
   s.buoys = buoys;
+  // The buoys' live poses (floating, knocked, back on their moorings), by course index.
+  for (const wire::BuoyPose& bp : state.buoys()) {
+    if (bp.index() >= s.buoys.size()) continue;
+    Buoy& by = s.buoys[bp.index()];
+    const auto& q = bp.orientation();
+    const Eigen::Quaterniond o(q.w(), q.x(), q.y(), q.z());
+    if (o.norm() < 1e-6) continue;
+    by.live = true;
+    by.foot_m = {bp.position_m().x(), bp.position_m().y(), bp.position_m().z()};
+    by.orientation = o.normalized();
+  }
   return s;
 }
 
@@ -74,6 +85,13 @@ Scene InterpolateScene(const Scene& a, const Scene& b, double u) {
     if (!from) continue;
     p.position_m = from->position_m + u * (p.position_m - from->position_m);
     p.orientation = from->orientation.slerp(u, p.orientation).normalized();
+  }
+  for (size_t i = 0; i < s.buoys.size() && i < a.buoys.size(); ++i) {
+    Buoy& by = s.buoys[i];
+    const Buoy& from = a.buoys[i];
+    if (!by.live || !from.live) continue;
+    by.foot_m = from.foot_m + u * (by.foot_m - from.foot_m);
+    by.orientation = from.orientation.slerp(u, by.orientation).normalized();
   }
   for (TrafficBox& t : s.traffic) {
     for (const TrafficBox& f : a.traffic) {

@@ -34,6 +34,38 @@ wire::State StateWithSwell(double height_m) {
   return st;
 }
 
+TEST(SceneWire, DrawsBuoysWhereThePhysicsSaysTheyFloat) {
+  SeaCache cache;
+  wire::State st = StateWithSwell(1.0);
+  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()));
+  wire::BuoyPose* bp = st.add_buoys();
+  bp->set_index(1);
+  bp->mutable_position_m()->set_x(11.5);
+  bp->mutable_position_m()->set_y(-2.0);
+  bp->mutable_position_m()->set_z(-0.4);
+  bp->mutable_orientation()->set_w(tilt.w());
+  bp->mutable_orientation()->set_x(tilt.x());
+  bp->mutable_orientation()->set_y(tilt.y());
+  bp->mutable_orientation()->set_z(tilt.z());
+  st.add_buoys()->set_index(99);  // beyond the course: ignored
+  std::vector<Buoy> chart(2);
+  chart[1].position_m = {10.0, -2.0};
+  const Scene s = SceneFromState(st, &cache, chart);
+  ASSERT_EQ(s.buoys.size(), 2u);
+  EXPECT_FALSE(s.buoys[0].live) << "no pose sent: drawn on the chart";
+  ASSERT_TRUE(s.buoys[1].live);
+  EXPECT_EQ(s.buoys[1].foot_m, Eigen::Vector3d(11.5, -2.0, -0.4));
+  EXPECT_TRUE(s.buoys[1].orientation.isApprox(tilt, 1e-12));
+  EXPECT_EQ(s.buoys[1].position_m, Eigen::Vector2d(10.0, -2.0)) << "the chart stays";
+  // Halfway between two frames: halfway between the poses.
+  Scene a = s;
+  a.buoys[1].foot_m = {9.5, -2.0, -0.4};
+  a.buoys[1].orientation.setIdentity();
+  const Scene m = InterpolateScene(a, s, 0.5);
+  EXPECT_NEAR(m.buoys[1].foot_m.x(), 10.5, 1e-12);
+  EXPECT_NEAR(Eigen::AngleAxisd(m.buoys[1].orientation).angle(), 0.1, 1e-9);
+}
+
 TEST(SceneWire, RegeneratesTheServersSeaAndRebuildsOnlyOnChange) {
   SeaCache cache;
   const wire::State st = StateWithSwell(1.2);
