@@ -188,7 +188,12 @@ export class MapView {
     }
     this.drawGrid(g, w, h);
     this.drawShadowReach(g, s);
-    for (const buoy of this.store.course?.buoys ?? []) this.drawBuoy(g, buoy.xM, buoy.yM, buoy.side);
+    // Buoys where they float now (State.buoys, by course index), else where charted.
+    const live = new Map((s.buoys ?? []).map((p) => [p.index, p]));
+    (this.store.course?.buoys ?? []).forEach((buoy, i) => {
+      const p = live.get(i)?.positionM;
+      this.drawBuoy(g, p ? p.x : buoy.xM, p ? p.y : buoy.yM, buoy.side);
+    });
     // The selected boat's drill: gates green when passed, red when missed.
     const gates = drawGates(g, (x, y) => this.toScreen(x, y), this.store.course, s, this.selected);
     if (this.root.dataset.gates !== gates) this.root.dataset.gates = gates;
