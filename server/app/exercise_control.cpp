@@ -161,7 +161,7 @@ void ExerciseControl::Update(physics::World& world, const net::ClaimRegistry& cl
     exercise::ContactInput in;
     in.boat = c.boat;
     in.boat_name = c.boat_name;
-    in.kind = static_cast<int>(c.other_kind);
+    in.kind = c.other_kind == physics::BodyKind::kBuoy ? 0 : c.other_kind == physics::BodyKind::kBoat ? 1 : 2;
     in.other_name = c.other_name;
     in.relative_speed_mps = c.relative_speed_mps;
     in.impulse_ns = c.impulse_ns;

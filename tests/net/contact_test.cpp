@@ -76,7 +76,9 @@ TEST_F(ContactServer, ABuoyHitAt10KnIsOneEventWithSpeedAndImpulseAndCountsInTheD
   auto later = AfterSim(std::max(0.0, t_hit + 8.0 - back->sim_time_s()));
   ASSERT_TRUE(later);
   for (const auto& d : later->scoreboard()) {
-    if (d.boat_name() == "red") EXPECT_EQ(d.buoy_contacts(), 1u);
+    if (d.boat_name() == "red") {
+      EXPECT_EQ(d.buoy_contacts(), 1u);
+    }
   }
   int contacts = 0;
   for (const auto& e : instructor_->TakeEvents()) {
