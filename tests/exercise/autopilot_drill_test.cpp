@@ -5,6 +5,7 @@
 // the real server with the real coxswain-helm.
 #include <gtest/gtest.h>
 
+#include "app/buoys.h"
 #include "app/exercise_control.h"
 #include "app/scenario.h"
 #include "helm/autopilot.h"
@@ -37,6 +38,7 @@ DrillResult Drive(const std::string& drill, const std::string& waypoints, double
   net::ClaimRegistry claims;
   ExerciseControl ex;
   ex.Load(s.exercise, s.course);
+  PlaceBuoys(world, s.course);  // floating and moored, as the server has them: touches are real contacts
   const physics::BoatId id = world.AddBoat(s.boats[0].def);
   ex.SetHull(id, s.boats[0].def.config);
   EXPECT_EQ(ex.Start(drill, {id}, world, claims), "");
