@@ -28,6 +28,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS system)
 find_package(Threads REQUIRED)
 find_package(Protobuf REQUIRED)
 find_package(SQLite3 REQUIRED)  # trainee results (server/results)
+find_package(PostgreSQL REQUIRED)  # trainee results in a training centre's database (libpq)
 
 add_subdirectory(shared)
 add_subdirectory(protocol)

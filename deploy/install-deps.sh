@@ -12,8 +12,8 @@ PACKAGES=(
   libboost-dev libboost-system-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   # wire schema
   libprotobuf-dev protobuf-compiler
-  # trainee results (server/results)
-  libsqlite3-dev
+  # trainee results (server/results): SQLite, PostgreSQL (libpq; the server for the tests and a centre)
+  libsqlite3-dev libpq-dev postgresql
   # hull meshes (OBJ / STL)
   libassimp-dev
   # rendering, encoding, plots, video checks

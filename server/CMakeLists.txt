@@ -10,8 +10,8 @@ coxswain_module(coxswain_motion_udp motion_udp coxswain_motion Boost::system Thr
 # --- networked server (issue 3) below this line ---
 # Drill runs and their scores, the scoreboard, touches (pure: "exercise/scoring.h").
 coxswain_module(coxswain_exercise exercise coxswain_drills)
-# Trainee results in SQLite, versioned schema ("results/results_store.h").
-coxswain_module(coxswain_results results coxswain_proto SQLite::SQLite3)
+# Trainee results in SQLite or PostgreSQL, one versioned schema ("results/results_store.h").
+coxswain_module(coxswain_results results coxswain_proto SQLite::SQLite3 PostgreSQL::PostgreSQL spdlog::spdlog)
 # Recording files: format, writer thread, reader, summaries ("recording/reader.h"); no sockets.
 coxswain_module(coxswain_recording recording coxswain_protocol nlohmann_json::nlohmann_json
   spdlog::spdlog Boost::system Threads::Threads)

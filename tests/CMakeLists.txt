@@ -62,8 +62,9 @@ coxswain_tests(protocol coxswain_protocol)
 # Drills and scoring: pure runs on synthetic tracks, scenario files, and the
 # helm's autopilot driving the World's boats through the seed 000 drills.
 coxswain_tests(exercise coxswain_exercise coxswain_server coxswain_helm)
-# Trainee results in SQLite (versioned schema, queries, reopening).
-coxswain_tests(results coxswain_results SQLite::SQLite3)
+# Trainee results in SQLite and in a real PostgreSQL the tests start
+# (versioned schema, queries, reopening, a database down under the server).
+coxswain_tests(results coxswain_results coxswain_server SQLite::SQLite3 PostgreSQL::PostgreSQL)
 coxswain_tests(net coxswain_net coxswain_client_common)
 target_link_libraries(test_net PRIVATE coxswain_server coxswain_helm coxswain_instructor)
 # The CLI tests run the real programs.

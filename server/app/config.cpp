@@ -5,6 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "results/pg_store.h"
+
 namespace cox::app {
 
 namespace {
@@ -59,11 +61,9 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
                                  "max_catchup_steps", "time_scale", "start_paused",
                                  "instructor_token", "max_frame_bytes", "max_queue_bytes",
                                  "max_clients", "io_threads", "scenario", "log_level",
-                                 "motion", "recordings_dir", "record_on_start",
-                                 "record_state_rate_hz", "debrief_program", "debrief_timeout_s",
-                                 "debrief_sched_idle"};
-                                 "motion", "recordings_dir", "results_file", "record_on_start",
-                                 "record_state_rate_hz"};
+                                 "motion", "recordings_dir", "results_file", "results_url",
+                                 "record_on_start", "record_state_rate_hz", "debrief_program",
+                                 "debrief_timeout_s", "debrief_sched_idle"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = false;
     for (const char* k : kKnown) ok = ok || it.key() == k;
@@ -88,6 +88,7 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
   Get(j, src, "log_level", &c.log_level);
   Get(j, src, "recordings_dir", &c.recordings_dir);
   Get(j, src, "results_file", &c.results_file);
+  Get(j, src, "results_url", &c.results_url);
   Get(j, src, "record_on_start", &c.record_on_start);
   Get(j, src, "record_state_rate_hz", &c.record_state_rate_hz);
   Get(j, src, "debrief_program", &c.debrief_program);
@@ -178,6 +179,11 @@ void ValidateServerConfig(const ServerConfig& c, const std::string& src) {
   Range(src, "record_state_rate_hz", c.record_state_rate_hz, 1, 1000);
   if (c.recordings_dir.empty()) Fail(src, "recordings_dir", "must not be empty");
   Range(src, "debrief_timeout_s", c.debrief_timeout_s, 1, 86400);
+  if (!c.results_url.empty() && !results::IsPostgresUrl(c.results_url)) {
+    std::string why = results::RedactPostgresUrl(c.results_url);
+    why.append(" is not a PostgreSQL URI (postgresql://user@host:port/database)");
+    Fail(src, "results_url", why);
+  }
   static const char* kLevels[] = {"trace", "debug", "info", "warn", "error", "critical", "off"};
   bool ok = false;
   for (const char* l : kLevels) ok = ok || c.log_level == l;
@@ -205,6 +211,7 @@ json ServerConfigToJson(const ServerConfig& c) {
               {"motion", MotionToJson(c)},
               {"recordings_dir", c.recordings_dir},
               {"results_file", c.results_file},
+              {"results_url", results::RedactPostgresUrl(c.results_url)},
               {"record_on_start", c.record_on_start},
               {"record_state_rate_hz", c.record_state_rate_hz},
               {"debrief_program", c.debrief_program},

@@ -58,6 +58,9 @@ struct ServerConfig {
   /// Trainee results (docs/exercise.md): an SQLite file, created if missing
   /// (relative like recordings_dir); "" = keep no results.
   std::string results_file{"results.sqlite"};
+  /// Trainee results in PostgreSQL instead (a training centre's database):
+  /// a postgresql:// URI; when set, results_file is not used.
+  std::string results_url;
   bool record_on_start{false};        ///< start recording when the server starts
   double record_state_rate_hz{30.0};  ///< States per sim second in a recording, 1..1000
                                       ///< (at most the state rate: capped to it)
@@ -71,6 +74,11 @@ struct ServerConfig {
   double debrief_timeout_s{3600.0};
   bool debrief_sched_idle{false};  ///< run jobs SCHED_IDLE too (besides nice 19)
 };
+
+/// Where trainee results go: results_url if set, else results_file ("" = keep none).
+inline const std::string& ResultsLocation(const ServerConfig& c) {
+  return c.results_url.empty() ? c.results_file : c.results_url;
+}
 
 /// Loads a motion config file into c (c.motion, c.motion_file). Throws
 /// ConfigFileError "FILE: FIELD: REASON" (e.g. "bay.json: udp.port: must be in 1..65535").

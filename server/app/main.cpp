@@ -84,6 +84,9 @@ int main(int argc, char** argv) {
   auto* o_results = cli.add_option("--results", flags.results_file,
                                    "trainee results SQLite file (default results.sqlite, created by the "
                                    "first result; \"\" = keep none)");
+  auto* o_results_url = cli.add_option("--results-url", flags.results_url,
+                                       "trainee results in PostgreSQL instead: postgresql://user@host:port/db "
+                                       "(results_url; docs/exercise.md \"Results\")");
   bool print_config = false;
   cli.add_flag("--print-config", print_config, "print the effective config and exit");
   CLI11_PARSE(cli, argc, argv);
@@ -112,6 +115,7 @@ int main(int argc, char** argv) {
     if (o_replay->count()) cfg.replay_file = flags.replay_file;
     if (o_debrief->count()) cfg.debrief_program = flags.debrief_program;
     if (o_results->count()) cfg.results_file = flags.results_file;
+    if (o_results_url->count()) cfg.results_url = flags.results_url;
     cox::app::ValidateServerConfig(cfg, config_path.empty() ? "flags" : config_path);
   } catch (const std::exception& e) {
     std::cerr << "coxswain-server: " << e.what() << "\n";

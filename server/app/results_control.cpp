@@ -3,7 +3,10 @@
 #include <chrono>
 #include <filesystem>
 #include <ctime>
+#include <google/protobuf/util/json_util.h>
 #include <spdlog/spdlog.h>
+
+#include "results/pg_store.h"
 
 namespace cox::app {
 
@@ -43,14 +46,19 @@ wire::DrillResult MakeResult(const wire::Event& e, const std::string& scenario, 
   return r;
 }
 
-ResultsControl::ResultsControl(const std::string& path) : path_(path) {
+ResultsControl::ResultsControl(const std::string& location, double retry_s)
+    : path_(location), remote_(results::IsPostgresUrl(location)), retry_s_(retry_s) {
   thread_ = std::thread([this] { Run(); });
 }
 
+std::string ResultsControl::where() const {
+  return remote_ ? results::RedactPostgresUrl(path_) : "sqlite:" + path_;
+}
+
 results::ResultsStore* ResultsControl::Store(bool create) {
-  if (!store_ && (create || std::filesystem::exists(path_))) {
-    store_ = std::make_unique<results::ResultsStore>(path_);
-    spdlog::info("results: {} (schema version {})", path_, store_->schema_version());
+  if (!store_ && (create || remote_ || std::filesystem::exists(path_))) {
+    store_ = results::OpenResultsStore(path_);
+    spdlog::info("results: {} (schema version {})", store_->where(), store_->schema_version());
   }
   return store_.get();
 }
@@ -79,15 +87,20 @@ uint64_t ResultsControl::written() const {
   return written_;
 }
 
+size_t ResultsControl::pending() const {
+  std::lock_guard lock(mu_);
+  return queue_.size();
+}
+
 void ResultsControl::Run() {
+  double wait_s = retry_s_;
   for (;;) {
     wire::DrillResult r;
     {
       std::unique_lock lock(mu_);
       cv_.wait(lock, [this] { return stop_ || !queue_.empty(); });
       if (queue_.empty()) return;  // stopping, everything written
-      r = std::move(queue_.front());
-      queue_.pop_front();
+      r = queue_.front();  // stays queued until it is written
     }
     try {
       std::lock_guard lock(store_mu_);
@@ -95,13 +108,42 @@ void ResultsControl::Run() {
       spdlog::info("results: #{} {} '{}' on {}: {:.1f} %", id, r.trainee().empty() ? r.boat() : r.trainee(),
                    r.drill(), r.boat(), r.total_pct());
     } catch (const std::exception& ex) {
-      // A full disk loses this result, not the server.
-      spdlog::error("results: {} ({} '{}' lost)", ex.what(), r.boat(), r.drill());
+      // A database down or a full disk: the result stays queued and is tried again later.
+      {
+        std::lock_guard slock(store_mu_);
+        store_.reset();  // reopened (reconnected) by the next try
+      }
+      std::unique_lock lock(mu_);
+      if (problem_ != ex.what()) {
+        spdlog::error("results: {} ({} result(s) queued, retrying)", ex.what(), queue_.size());
+      }
+      problem_ = ex.what();
+      if (stop_) {
+        lock.unlock();
+        ReportUnwritten();
+        return;
+      }
+      cv_.wait_for(lock, std::chrono::duration<double>(wait_s), [this] { return stop_; });
+      wait_s = std::min(wait_s * 2, retry_s_ * 16);
       continue;
     }
     std::lock_guard lock(mu_);
+    if (!problem_.empty()) spdlog::info("results: {} works again", where());
+    problem_.clear();
+    wait_s = retry_s_;
+    queue_.pop_front();
     ++written_;
   }
+}
+
+void ResultsControl::ReportUnwritten() {
+  std::lock_guard lock(mu_);
+  for (const auto& r : queue_) {
+    std::string json;
+    (void)google::protobuf::util::MessageToJsonString(r, &json);
+    spdlog::error("results: not written to {}: {}", where(), json);
+  }
+  queue_.clear();
 }
 
 wire::ResultList ResultsControl::ListResults(const wire::ListResults& q) {
@@ -115,6 +157,13 @@ wire::ResultList ResultsControl::ListResults(const wire::ListResults& q) {
     }
   } catch (const std::exception& ex) {
     out.set_problem(ex.what());
+  }
+  std::lock_guard lock(mu_);
+  std::string p = out.problem().empty() ? problem_ : out.problem();
+  if (!p.empty()) {
+    // Finished drills the store has not taken yet are not in the list: say how many.
+    if (!queue_.empty()) p += " (" + std::to_string(queue_.size()) + " result(s) queued, not yet written)";
+    out.set_problem(p);
   }
   return out;
 }

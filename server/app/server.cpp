@@ -63,8 +63,8 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
   }
   lo.record_on_start = config_.record_on_start;
   lo.recordings_dir = config_.recordings_dir;
-  if (!config_.results_file.empty()) {
-    results_ = std::make_unique<ResultsControl>(config_.results_file);
+  if (!ResultsLocation(config_).empty()) {
+    results_ = std::make_unique<ResultsControl>(ResultsLocation(config_));
     hub_->SetResultsLister(results_.get());
   }
   loop_ =

@@ -1,53 +1,52 @@
 #pragma once
-/// Trainee results that last: every drill that ended, in an SQLite file
-/// (docs/exercise.md "Results"). The schema is versioned (PRAGMA
-/// user_version) and migrated forward in order when the file is opened; a
-/// file from a newer server is refused rather than guessed at. Not
-/// thread-safe by itself: ResultsControl serialises the calls.
+/// Trainee results that last: every drill that ended, in a store behind one
+/// interface (docs/exercise.md "Results"): an SQLite file by default
+/// (sqlite_store.h) or a PostgreSQL database for a training centre
+/// (pg_store.h), same schema (schema.h), versioned and migrated forward in
+/// order when the store is opened; a store from a newer server is refused
+/// rather than guessed at. Not thread-safe by itself: ResultsControl
+/// serialises the calls.
 
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "coxswain.pb.h"
 
-struct sqlite3;
-
 namespace cox::results {
 
-/// A store that cannot be opened, migrated, written or read: "FILE: what: why".
+/// A store that cannot be opened, migrated, written or read: "WHERE: what: why".
 class StoreError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-inline constexpr int kSchemaVersion = 1;
 inline constexpr uint32_t kDefaultLimit = 200;
 inline constexpr uint32_t kMaxLimit = 5000;
 
 class ResultsStore {
  public:
-  /// Opens (creating it and its folder if missing) and migrates. Throws StoreError.
-  explicit ResultsStore(const std::string& path);
-  ~ResultsStore();
-  ResultsStore(const ResultsStore&) = delete;
-  ResultsStore& operator=(const ResultsStore&) = delete;
+  virtual ~ResultsStore() = default;
 
   /// Stores one result (its id and any other fields as given; id is assigned). Throws StoreError.
-  int64_t Insert(const wire::DrillResult& r);
+  virtual int64_t Insert(const wire::DrillResult& r) = 0;
   /// The results a query asks for (ListResults). Throws StoreError.
-  std::vector<wire::DrillResult> Query(const wire::ListResults& q) const;
+  virtual std::vector<wire::DrillResult> Query(const wire::ListResults& q) const = 0;
 
-  int schema_version() const;
-  const std::string& path() const { return path_; }
-
- private:
-  void Exec(const char* sql, const char* what) const;
-  void Migrate();
-
-  std::string path_;
-  sqlite3* db_{nullptr};
+  /// The schema version the store is at (kSchemaVersion once opened).
+  virtual int schema_version() const = 0;
+  /// Where the results are, for people: "sqlite:/path" or "postgresql://user@host:port/db"
+  /// (never a password).
+  virtual std::string where() const = 0;
 };
+
+/// True for a PostgreSQL connection URI (postgresql:// or postgres://).
+bool IsPostgresUrl(const std::string& s);
+
+/// Opens (creating and migrating) the store `location` names: a PostgreSQL
+/// URI, else an SQLite file path. Throws StoreError.
+std::unique_ptr<ResultsStore> OpenResultsStore(const std::string& location);
 
 }  // namespace cox::results

@@ -1,47 +1,15 @@
-#include "results/results_store.h"
+#include "results/sqlite_store.h"
 
 #include <sqlite3.h>
 
 #include <algorithm>
 #include <filesystem>
 
+#include "results/schema.h"
+
 namespace cox::results {
 
 namespace {
-
-/// Migrations, in order: migration i takes the schema from version i to i + 1.
-/// Never edit one that shipped; add the next.
-const char* const kMigrations[] = {
-    // 0 -> 1: the results table, one row per drill run that ended.
-    R"sql(
-    CREATE TABLE results (
-      id INTEGER PRIMARY KEY AUTOINCREMENT,
-      finished TEXT NOT NULL,          -- wall clock, ISO 8601 UTC
-      sim_time_s REAL NOT NULL,
-      trainee TEXT NOT NULL,
-      boat TEXT NOT NULL,
-      boat_type TEXT NOT NULL,
-      scenario TEXT NOT NULL,
-      drill TEXT NOT NULL,
-      attempt INTEGER NOT NULL,
-      status INTEGER NOT NULL,         -- wire DrillStatus
-      total_pct REAL NOT NULL,
-      elapsed_s REAL NOT NULL,
-      gates_passed INTEGER NOT NULL,
-      gates_missed INTEGER NOT NULL,
-      wrong_way INTEGER NOT NULL,
-      buoy_contacts INTEGER NOT NULL,
-      boat_contacts INTEGER NOT NULL,
-      corridor_exits INTEGER NOT NULL,
-      speed_rms_kn REAL NOT NULL,
-      recording TEXT NOT NULL,
-      score BLOB NOT NULL              -- wire DrillScore: the whole breakdown
-    );
-    CREATE INDEX results_by_trainee ON results (trainee, id);
-    CREATE INDEX results_by_drill ON results (drill, total_pct);
-    )sql",
-};
-static_assert(sizeof(kMigrations) / sizeof(kMigrations[0]) == kSchemaVersion);
 
 /// A prepared statement that finalises itself.
 class Statement {
@@ -69,7 +37,7 @@ void Bind(sqlite3_stmt* st, int i, const std::string& s) {
 
 }  // namespace
 
-ResultsStore::ResultsStore(const std::string& path) : path_(path) {
+SqliteResultsStore::SqliteResultsStore(const std::string& path) : path_(path) {
   std::error_code ec;
   const auto dir = std::filesystem::path(path).parent_path();
   if (!dir.empty()) std::filesystem::create_directories(dir, ec);
@@ -91,9 +59,9 @@ ResultsStore::ResultsStore(const std::string& path) : path_(path) {
   }
 }
 
-ResultsStore::~ResultsStore() { sqlite3_close(db_); }
+SqliteResultsStore::~SqliteResultsStore() { sqlite3_close(db_); }
 
-void ResultsStore::Exec(const char* sql, const char* what) const {
+void SqliteResultsStore::Exec(const char* sql, const char* what) const {
   char* err = nullptr;
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
     const std::string why = err ? err : sqlite3_errmsg(db_);
@@ -102,12 +70,12 @@ void ResultsStore::Exec(const char* sql, const char* what) const {
   }
 }
 
-int ResultsStore::schema_version() const {
+int SqliteResultsStore::schema_version() const {
   Statement st(db_, "PRAGMA user_version;", path_);
   return sqlite3_step(st.get()) == SQLITE_ROW ? sqlite3_column_int(st.get(), 0) : 0;
 }
 
-void ResultsStore::Migrate() {
+void SqliteResultsStore::Migrate() {
   const int have = schema_version();
   if (have > kSchemaVersion) {
     throw StoreError(path_ + ": schema version " + std::to_string(have) + " is newer than this server's (" +
@@ -115,7 +83,7 @@ void ResultsStore::Migrate() {
   }
   for (int v = have; v < kSchemaVersion; ++v) {
     // Each step in one transaction with its version bump: a crash leaves the old version whole.
-    const std::string sql = std::string("BEGIN;") + kMigrations[v] + "PRAGMA user_version = " +
+    const std::string sql = std::string("BEGIN;") + kSqliteMigrations[v] + "PRAGMA user_version = " +
                             std::to_string(v + 1) + ";COMMIT;";
     try {
       Exec(sql.c_str(), ("migration to schema version " + std::to_string(v + 1)).c_str());
@@ -126,13 +94,10 @@ void ResultsStore::Migrate() {
   }
 }
 
-int64_t ResultsStore::Insert(const wire::DrillResult& r) {
-  Statement st(db_,
-               "INSERT INTO results (finished, sim_time_s, trainee, boat, boat_type, scenario, drill, attempt, "
-               "status, total_pct, elapsed_s, gates_passed, gates_missed, wrong_way, buoy_contacts, "
-               "boat_contacts, corridor_exits, speed_rms_kn, recording, score) "
-               "VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?);",
-               path_);
+int64_t SqliteResultsStore::Insert(const wire::DrillResult& r) {
+  const std::string sql =
+      std::string("INSERT INTO results (") + kInsertColumns + ") VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?);";
+  Statement st(db_, sql.c_str(), path_);
   sqlite3_stmt* s = st.get();
   const wire::DrillScore& sc = r.score();
   Bind(s, 1, r.finished());
@@ -160,22 +125,9 @@ int64_t ResultsStore::Insert(const wire::DrillResult& r) {
   return sqlite3_last_insert_rowid(db_);
 }
 
-std::vector<wire::DrillResult> ResultsStore::Query(const wire::ListResults& q) const {
+std::vector<wire::DrillResult> SqliteResultsStore::Query(const wire::ListResults& q) const {
   const uint32_t limit = q.limit() == 0 ? kDefaultLimit : std::min(q.limit(), kMaxLimit);
-  static const char* const kCols =
-      "id, finished, sim_time_s, trainee, boat, boat_type, scenario, drill, attempt, status, total_pct, "
-      "elapsed_s, recording, score";
-  // Empty filters match everything (?1 = '' OR trainee = ?1).
-  std::string sql = std::string("SELECT ") + kCols + " FROM results r WHERE (?1 = '' OR trainee = ?1) AND "
-                    "(?2 = '' OR drill = ?2)";
-  if (q.leaderboard()) {
-    // The best run of each trainee in each drill; ties go to the faster.
-    sql += " AND id = (SELECT id FROM results b WHERE b.trainee = r.trainee AND b.drill = r.drill "
-           "ORDER BY total_pct DESC, elapsed_s ASC, id ASC LIMIT 1) ORDER BY drill, total_pct DESC, elapsed_s ASC";
-  } else {
-    sql += " ORDER BY id DESC";
-  }
-  sql += " LIMIT ?3;";
+  const std::string sql = QuerySql(q.leaderboard()) + ";";
   Statement st(db_, sql.c_str(), path_);
   sqlite3_stmt* s = st.get();
   Bind(s, 1, q.trainee());
