@@ -15,4 +15,4 @@ target_link_libraries(coxswain_proto PUBLIC protobuf::libprotobuf)
 set_target_properties(coxswain_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Framing (length prefix, maximum size, decoder) and value conversions: "wire/framing.h".
-coxswain_module(coxswain_protocol wire coxswain_proto coxswain_sea coxswain_course)
+coxswain_module(coxswain_protocol wire coxswain_proto coxswain_sea coxswain_course coxswain_hull)

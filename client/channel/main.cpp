@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "boat/boat_config.h"
+#include "channel/hull_cache.h"
 #include "channel/camera.h"
 #include "channel/encoder.h"
 #include "channel/renderer.h"
@@ -112,7 +113,8 @@ nlohmann::json StatsJson(const EncoderStats& e, const RenderStats& r, long rende
           {"jpeg_ms_mean", e.jpeg_ms_mean},
           {"latency_ms_mean", e.latency_ms_mean},
           {"latency_ms_max", e.latency_ms_max},
-          {"jpeg_bytes", e.last_jpeg_bytes}};
+          {"jpeg_bytes", e.last_jpeg_bytes},
+          {"type_hulls", r.type_hulls}};
 }
 
 int RunOffline(const Options& o, const CameraDef& cam, Renderer& renderer, Scene scene) {
@@ -189,6 +191,7 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
   Encoder enc(eo, cam.width_px, cam.height_px);
   SeaCache seas;
   CourseCache course(buoys);  // the server's course once it sends one, else --corridor
+  HullCache hulls;            // each boat type's hull, as the server sends them
   cv::Mat img;
   long rendered = 0;
   int connects = 0;
@@ -233,6 +236,15 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
         last = st->tick();
         tick = st->tick();
         const uint64_t arrived = SteadyNowNs();
+        std::string hull_error;
+        for (const std::string& type : hulls.Update(*st, &hull_error)) {
+          const TypeHull* h = hulls.Find(type);
+          renderer.SetTypeMesh(type, h->mesh);
+          const Eigen::Vector3d size = h->hull.MaxCorner() - h->hull.MinCorner();
+          spdlog::info("hull '{}': {:.2f} x {:.2f} x {:.2f} m, {} quads", type, size.x(), size.y(), size.z(),
+                       h->mesh.QuadCount());
+        }
+        if (!hull_error.empty()) spdlog::warn("server hull not drawn: {}", hull_error);
         const Scene scene = SceneFromState(*st, &seas, course.Update(*st));
         const double gap_s = scene.sim_time_s - prev.sim_time_s;
         if (st->has_replay() && st->replay().playing() && have_prev && gap_s > 0 && gap_s < 1.0) {

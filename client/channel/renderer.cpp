@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
@@ -91,6 +92,13 @@ GpuMesh Upload(const Mesh& m) {
   glBindVertexArray(0);
   g.count = static_cast<GLsizei>(m.indices.size());
   return g;
+}
+
+void Free(GpuMesh& m) {
+  glDeleteVertexArrays(1, &m.vao);
+  glDeleteBuffers(1, &m.vbo);
+  glDeleteBuffers(1, &m.ibo);
+  m = GpuMesh{};
 }
 
 // Camera-centred rings: radius grows geometrically so cells stay about
@@ -200,6 +208,7 @@ struct Renderer::Gl {
     int vertices{0};
   } sea[2];
   GpuMesh hull, buoy, box;
+  std::map<std::string, GpuMesh> type_hulls;  ///< by boat type (State.hulls)
   int hull_quads{0};
   cv::Mat bgra;
 };
@@ -272,14 +281,20 @@ Renderer::Renderer(int width_px, int height_px, const hull::VoxelHull& boat_hull
   g.bgra.create(height_, width_, CV_8UC4);
 }
 
+void Renderer::SetTypeMesh(const std::string& type, const Mesh& mesh) {
+  auto [it, fresh] = gl_->type_hulls.try_emplace(type);
+  if (!fresh) Free(it->second);
+  it->second = Upload(mesh);
+  stats_.type_hulls = static_cast<int>(gl_->type_hulls.size());
+}
+
+size_t Renderer::type_meshes() const { return gl_->type_hulls.size(); }
+
 Renderer::~Renderer() {
   Gl& g = *gl_;
   for (GLuint p : {g.sky_prog, g.sea_prog, g.obj_prog}) glDeleteProgram(p);
-  for (GpuMesh* m : {&g.hull, &g.buoy, &g.box}) {
-    glDeleteVertexArrays(1, &m->vao);
-    glDeleteBuffers(1, &m->vbo);
-    glDeleteBuffers(1, &m->ibo);
-  }
+  for (GpuMesh* m : {&g.hull, &g.buoy, &g.box}) Free(*m);
+  for (auto& [type, m] : g.type_hulls) Free(m);
   for (Gl::SeaGrid& sg : g.sea) {
     glDeleteVertexArrays(1, &sg.vao);
     glDeleteBuffers(1, &sg.vbo);
@@ -375,7 +390,9 @@ void Renderer::Render(const Scene& scene, const CameraDef& cam, cv::Mat* bgr) {
     } else {
       glUniform3f(u_tube, 0.95f, 0.42f, 0.08f);
     }
-    draw(g.hull, ModelMatrix(b.orientation.toRotationMatrix(), b.position_m - eye));
+    auto own = b.boat_type.empty() ? g.type_hulls.end() : g.type_hulls.find(b.boat_type);
+    draw(own == g.type_hulls.end() ? g.hull : own->second,
+         ModelMatrix(b.orientation.toRotationMatrix(), b.position_m - eye));
   }
   for (const Buoy& by : scene.buoys) {
     // Port-hand red, starboard-hand green (IALA A lateral marks), other marks yellow.

@@ -15,6 +15,7 @@
 #include "channel/camera.h"
 #include "channel/gl_context.h"
 #include "channel/scene.h"
+#include "channel/hull_mesh.h"
 #include "hull/voxel_hull.h"
 
 namespace cox::channel {
@@ -38,6 +39,7 @@ struct RenderStats {
   double readback_ms{0.0};  ///< glReadPixels + conversion to BGR
   int sea_vertices{0};
   int hull_quads{0};
+  int type_hulls{0};     ///< boat types drawn with their own hull (from the server)
   int waves{0};          ///< components in the shader
   int waves_dropped{0};  ///< components beyond the shader's limit
 };
@@ -45,8 +47,8 @@ struct RenderStats {
 class Renderer {
  public:
   /// Creates the GL context, the framebuffer (width x height) and the meshes.
-  /// `boat_hull` is the hull every boat is drawn with (the State does not say
-  /// which boat file a boat uses). Throws GlError.
+  /// `boat_hull` is the hull a boat is drawn with until its type's hull is
+  /// set (SetTypeMesh, from the server's State.hulls). Throws GlError.
   Renderer(int width_px, int height_px, const hull::VoxelHull& boat_hull,
            const RenderSettings& settings = {});
   ~Renderer();
@@ -56,6 +58,12 @@ class Renderer {
   /// Renders the scene from the camera into *bgr (CV_8UC3, top row first).
   /// The camera's size must be the renderer's. Throws std::invalid_argument.
   void Render(const Scene& scene, const CameraDef& camera, cv::Mat* bgr);
+
+  /// Boats whose BoatPose.boat_type is `type` are drawn with this mesh
+  /// (replacing the type's previous one).
+  void SetTypeMesh(const std::string& type, const Mesh& mesh);
+  /// Types with a mesh of their own.
+  size_t type_meshes() const;
 
   const RenderStats& stats() const { return stats_; }
   /// Leaves the sea out (sky and objects only): tests compare against it to

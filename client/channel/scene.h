@@ -21,6 +21,7 @@ struct BoatPose {
   uint32_t id{0};
   Eigen::Vector3d position_m{0, 0, 0};  ///< world, hull-frame origin (transom keel)
   Eigen::Quaterniond orientation{Eigen::Quaterniond::Identity()};  ///< hull -> world
+  std::string boat_type;  ///< BoatState.boat_type: the hull it is drawn with ("" = the default)
 };
 
 /// A traffic vessel drawn as a box centred on its pose.

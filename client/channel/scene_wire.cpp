@@ -40,6 +40,7 @@ Scene SceneFromState(const wire::State& state, SeaCache* seas, const std::vector
   for (const wire::BoatState& b : state.boats()) {
     BoatPose p;
     p.id = b.id();
+    p.boat_type = b.boat_type();
     p.position_m = {b.position_m().x(), b.position_m().y(), b.position_m().z()};
     const auto& q = b.orientation();
     p.orientation = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());

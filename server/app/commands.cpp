@@ -313,6 +313,7 @@ Outcome CommandProcessor::Spawn(const wire::SpawnBoat& c) {
   const physics::BoatId id = world_.AddBoat(def);
   world_.TakeEvents();  // our own event says it better
   control_.exercise.SetHull(id, def.config);
+  control_.hulls.Add(def.config);
   Outcome o = Changed("boat spawned", "",
                       fmt::format("boat {} '{}' at {} ({})", id, name, Describe(def.spawn),
                                   c.boat_file().empty() ? "default boat" : c.boat_file()),
@@ -434,10 +435,12 @@ Outcome CommandProcessor::ApplyScenario(const std::string& who, const Scenario& 
                                   DescribeWaves(world_.params().sea)));
   std::vector<uint32_t> ids;
   control_.exercise.Load(s.exercise, s.course);
+  control_.hulls.Clear();
   for (const auto& b : s.boats) {
     ids.push_back(world_.AddBoat(b.def));
     o.result.add_boat_ids(ids.back());
     control_.exercise.SetHull(ids.back(), b.def.config);
+    control_.hulls.Add(b.def.config);
   }
   for (const auto& t : s.traffic) o.result.add_traffic_ids(world_.AddTraffic(t));
   world_.TakeEvents();

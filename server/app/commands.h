@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/exercise_control.h"
+#include "app/hull_catalogue.h"
 #include "app/scenario.h"
 #include "coxswain.pb.h"
 #include "net/claims.h"
@@ -25,6 +26,7 @@ struct LoopControl {
   course::Course course;    ///< the scenario's buoys (State.course)
   uint32_t course_revision{0};  ///< +1 whenever `course` is replaced
   ExerciseControl exercise;     ///< the scenario's drills and the scoreboard
+  HullCatalogue hulls;          ///< every boat type's hull (State.hulls)
 };
 inline constexpr double kMinTimeScale = 0.01;
 inline constexpr double kMaxTimeScale = 100.0;
@@ -73,8 +75,6 @@ class CommandProcessor {
   /// An event from someone else's action (replay controls).
   Outcome Announce(const std::string& who, const std::string& what, const std::string& old_value,
                    const std::string& new_value);
-  /// Name of the scenario loaded last.
-  const std::string& scenario() const { return scenario_; }
 
  private:
   Outcome Wind(const wire::SetWind& c);

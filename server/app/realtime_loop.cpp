@@ -323,8 +323,10 @@ void RealtimeLoop::Publish() {
   // The course after a change, then once a second (it is static and can be 40+ buoys).
   const bool with_course = control_.course_revision != course_sent_revision_ ||
                            tick_ - course_sent_tick_ >= course_every_ticks_;
-  BuildState(world_, control_, hub_.claims(), st, motion_, with_course);
+  const bool with_hulls = with_course || control_.hulls.revision() != hulls_sent_revision_;
+  BuildState(world_, control_, hub_.claims(), st, motion_, with_course, with_hulls);
   st->set_tick(++tick_);
+  if (with_hulls) hulls_sent_revision_ = control_.hulls.revision();
   if (with_course) {
     course_sent_revision_ = control_.course_revision;
     course_sent_tick_ = tick_;

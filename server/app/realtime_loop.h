@@ -104,6 +104,8 @@ class RealtimeLoop {
   uint32_t course_sent_revision_{UINT32_MAX};
   uint64_t course_sent_tick_{0};
   uint64_t course_every_ticks_{60};
+  // The boat types' hulls likewise: after a change and with the course once a second.
+  uint32_t hulls_sent_revision_{UINT32_MAX};
 
   // Health: the last kWindow wake-up latenesses and step costs.
   static constexpr size_t kWindow = 512;

@@ -55,7 +55,7 @@ void ToWire(const PlatformSlot& p, wire::Platform* out) {
 
 void BuildState(const physics::World& world, const LoopControl& control,
                 const net::ClaimRegistry& claims, wire::State* out, const MotionOutput* motion,
-                bool with_course) {
+                bool with_course, bool with_hulls) {
   out->Clear();
   out->set_sim_time_s(world.time_s());
   out->set_course_revision(control.course_revision);
@@ -63,6 +63,8 @@ void BuildState(const physics::World& world, const LoopControl& control,
     wire::ToWire(control.course, out->mutable_course());
     control.exercise.DrillsToWire(out->mutable_course());
   }
+  out->set_hulls_revision(control.hulls.revision());
+  if (with_hulls) control.hulls.ToWire(out);
   control.exercise.ScoreboardToWire(out);
   // Environment: the full sea parameters, so clients regenerate the surface.
   const physics::WorldParams& p = world.params();

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "../common/pg_server.h"
 #include "test_server.h"
 
 namespace cox::testing {
@@ -35,6 +36,8 @@ class DrillServer : public ServerTest {
     }
     return nullptr;
   }
+  /// Runs a dash to its end, checks the result is stored in `store`, restarts the server and reads it back.
+  void FinishADrillAndRestart(const app::ServerConfig& c, const std::string& store);
 };
 
 TEST_F(DrillServer, AutopilotHelmsRunTheSlalomAndTheOneOffTheCourseMissesItsGates) {
@@ -134,11 +137,7 @@ TEST_F(DrillServer, ABadDrillFieldIsRefusedByNameAndTheLoadedDrillsStay) {
   EXPECT_EQ(s->scoreboard_size(), 0);
 }
 
-TEST_F(DrillServer, AFinishedDrillIsStoredAndSurvivesAServerRestart) {
-  const auto dir = std::filesystem::temp_directory_path() / ("cox-results-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  app::ServerConfig c;
-  c.results_file = (dir / "results.sqlite").string();
+void DrillServer::FinishADrillAndRestart(const app::ServerConfig& c, const std::string& store) {
   StartServer(c, 4.0);
   // A dash: two lines across the boat's way, 20 and 40 m ahead; ready as it loads.
   Load(R"({"name": "dash", "boats": [{"name": "red"}],
@@ -164,9 +163,9 @@ TEST_F(DrillServer, AFinishedDrillIsStoredAndSurvivesAServerRestart) {
   }
   ASSERT_TRUE(list);
   ASSERT_EQ(list->results_size(), 1) << list->problem();
-  EXPECT_EQ(list->store(), "sqlite:" + c.results_file);
+  EXPECT_EQ(list->store(), store);
 
-  // A new server on the same file: the result is still there, whole.
+  // A new server on the same store: the result is still there, whole.
   alice.reset();
   instructor_.reset();
   server_->Stop();
@@ -185,6 +184,24 @@ TEST_F(DrillServer, AFinishedDrillIsStoredAndSurvivesAServerRestart) {
   EXPECT_EQ(r.status(), wire::DRILL_FINISHED);
   EXPECT_DOUBLE_EQ(r.total_pct(), done->scoreboard(0).total_pct());
   EXPECT_EQ(r.score().gates_passed(), 2u);
+}
+
+TEST_F(DrillServer, AFinishedDrillIsStoredInPostgresAndSurvivesAServerRestart) {
+  PgServer pg;
+  if (!pg.Available()) GTEST_SKIP() << "PostgreSQL's initdb is not installed (deploy/install-deps.sh installs it)";
+  ASSERT_EQ(pg.error(), "");
+  app::ServerConfig c;
+  c.results_url = pg.url();
+  FinishADrillAndRestart(c, pg.url());
+}
+
+TEST_F(DrillServer, AFinishedDrillIsStoredAndSurvivesAServerRestart) {
+  const auto dir = std::filesystem::temp_directory_path() / ("cox-results-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  app::ServerConfig c;
+  c.results_file = (dir / "results.sqlite").string();
+  FinishADrillAndRestart(c, "sqlite:" + c.results_file);
+  if (HasFatalFailure()) return;
   // A visual channel may not read them.
   auto bob = Connect(wire::ROLE_CHANNEL, "cam");
   ASSERT_TRUE(bob->WaitState(0));
