@@ -99,6 +99,9 @@ ScenarioBoat ParseBoat(const json& b, const std::string& src, const std::string&
     if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
     try {
       out.def.config = boat::LoadBoatConfig(p.string());
+      // Its hull too (a mesh that is missing or not closed, a helix point
+      // outside it), so a bad boat type is refused before any boat is replaced.
+      (void)boat::BuildHull(out.def.config);
     } catch (const std::exception& ex) {
       Fail(src, where + ".boat_file", ex.what());
     }

@@ -2,7 +2,7 @@
 // telemetry, the event log and the live channels. Fed by the connection;
 // read by the views, which redraw from it at their own pace (the State
 // arrives at up to 60 Hz; nothing here touches the DOM).
-import type { BoatState, ChannelList, Course, Event as WireEvent, State } from "../gen/coxswain_pb.ts";
+import type { BoatHull, BoatState, ChannelList, Course, Event as WireEvent, State } from "../gen/coxswain_pb.ts";
 
 export interface TrackPoint {
   t: number;  // sim time [s]
@@ -102,6 +102,9 @@ export class Store {
   /// The course's buoys: sent once a second, not in every State.
   course: Course | null = null;
   courseRevision = -1;
+  /// Each boat type's hull (State.hulls: after a change and once a second), by BoatState.boatType.
+  hulls = new Map<string, BoatHull>();
+  hullsRevision = -1;
   private lastTrackT = new Map<number, number>();
   private lastTelemetryT = new Map<number, number>();
   private listeners = new Set<() => void>();
@@ -126,6 +129,10 @@ export class Store {
       this.courseRevision = s.courseRevision;
     } else if (s.courseRevision !== this.courseRevision && this.course) {
       this.course = null;  // stale: the next full one comes within a second
+    }
+    if (s.hulls.length && s.hullsRevision !== this.hullsRevision) {
+      this.hulls = new Map(s.hulls.map((h) => [h.boatType, h]));
+      this.hullsRevision = s.hullsRevision;
     }
     this.stateArrivedMs = performance.now();
     this.statesReceived++;

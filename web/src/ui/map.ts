@@ -299,17 +299,30 @@ export class MapView {
 
   private drawBoat(g: CanvasRenderingContext2D, b: BoatState): void {
     const [px, py] = this.toScreen(b.positionM?.x ?? 0, b.positionM?.y ?? 0);
-    // The hull-frame origin is at the transom: the boat extends forward of it.
-    const len = Math.max(14, kBoatLengthM * this.scale);
-    const beam = Math.max(6, kBoatBeamM * this.scale);
     g.save();
     g.translate(px, py);
     g.rotate((b.headingDeg * Math.PI) / 180);
     g.beginPath();
-    g.moveTo(0, -len);                       // bow
-    g.quadraticCurveTo(beam / 2, -len * 0.55, beam / 2, 0);
-    g.lineTo(-beam / 2, 0);                  // transom
-    g.quadraticCurveTo(-beam / 2, -len * 0.55, 0, -len);
+    const hull = this.store.hulls.get(b.boatType);
+    const xy = hull?.outlineXy;
+    if (xy && xy.length >= 6) {
+      // The type's own plan outline (hull frame: x forward, y to port), to
+      // scale; at least 14 px long when zoomed out. Forward is up, port left.
+      const lengthM = (hull.maxM?.x ?? 0) - (hull.minM?.x ?? 0) || kBoatLengthM;
+      const k = Math.max(this.scale, 14 / lengthM);
+      g.moveTo(-xy[1] * k, -xy[0] * k);
+      for (let i = 2; i + 1 < xy.length; i += 2) g.lineTo(-xy[i + 1] * k, -xy[i] * k);
+      g.closePath();
+    } else {
+      // No hull from the server yet: a generic RIB. The hull-frame origin is
+      // at the transom: the boat extends forward of it.
+      const len = Math.max(14, kBoatLengthM * this.scale);
+      const beam = Math.max(6, kBoatBeamM * this.scale);
+      g.moveTo(0, -len);                       // bow
+      g.quadraticCurveTo(beam / 2, -len * 0.55, beam / 2, 0);
+      g.lineTo(-beam / 2, 0);                  // transom
+      g.quadraticCurveTo(-beam / 2, -len * 0.55, 0, -len);
+    }
     g.fillStyle = boatColour(b.id, 1);
     g.fill();
     g.lineWidth = b.id === this.selected ? 2.5 : 1;
