@@ -35,18 +35,17 @@ test("the map draws each boat with its own type's hull, to scale", async () => {
   await page.waitForFunction(() => window.coxswain.store.hulls.size === 2, null, { timeout: 10000 });
   const types = await page.evaluate(() => [...window.coxswain.store.hulls.keys()].sort());
   assert.deepEqual(types, ["Duarry Brio 620 + Suzuki DF140", "Patrol RIB 870 + Mercury Verado 350"]);
-  // 10 px per metre over both boats, then measure each hull's drawn length.
-  await page.evaluate(() => {
-    const { map } = window.coxswain;
+  // 10 px per metre over both boats (idling ahead in gear), drawn now; then
+  // measure each hull's drawn length in the same frame.
+  const drawn = await page.evaluate(() => {
+    const { store, map } = window.coxswain;
+    const boats = store.state.boats;
     map.setFollow(0);
     map.touched = true;
     map.scale = 10;
-    map.cx = 12.5;
-    map.cy = 4;
-  });
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-  const drawn = await page.evaluate(() => {
-    const { store, map } = window.coxswain;
+    map.cx = boats.reduce((a, b) => a + b.positionM.x, 0) / boats.length;
+    map.cy = boats.reduce((a, b) => a + b.positionM.y, 0) / boats.length + 4;
+    map.draw();
     const canvas = document.querySelector(".map-canvas");
     const g = canvas.getContext("2d");
     const dpr = window.devicePixelRatio || 1;
