@@ -92,7 +92,7 @@ channel::Scene Timeline::SceneAt(double t_s) {
   for (const BoatSample& ba : a.boats) {
     const BoatSample* bb = b.Find(ba.id);
     const BoatSample p = bb ? Lerp(ba, *bb, br.f) : ba;
-    s.boats.push_back({p.id, p.position_m, p.orientation});
+    s.boats.push_back({p.id, p.position_m, p.orientation, {}});  // the default hull (debrief: no boat types yet)
   }
   for (const channel::TrafficBox& ta : a.traffic) {
     channel::TrafficBox t = ta;
