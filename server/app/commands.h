@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/exercise_control.h"
+#include "app/hull_catalogue.h"
 #include "app/scenario.h"
 #include "coxswain.pb.h"
 #include "net/claims.h"
@@ -26,6 +27,7 @@ struct LoopControl {
   course::Course course;    ///< the scenario's buoys (State.course)
   uint32_t course_revision{0};  ///< +1 whenever `course` is replaced
   ExerciseControl exercise;     ///< the scenario's drills and the scoreboard
+  HullCatalogue hulls;          ///< every boat type's hull (State.hulls)
 };
 inline constexpr double kMinTimeScale = 0.01;
 inline constexpr double kMaxTimeScale = 100.0;
