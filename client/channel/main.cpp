@@ -100,8 +100,9 @@ void WriteFileAtomic(const std::string& path, const std::vector<uint8_t>& bytes)
 }
 
 nlohmann::json StatsJson(const EncoderStats& e, const RenderStats& r, long rendered, int connects,
-                         bool connected, uint64_t tick) {
+                         bool connected, uint64_t tick, long between = 0) {
   return {{"frames_rendered", rendered},
+          {"frames_between_states", between},  // replay: drawn between recorded States
           {"frames_encoded", e.encoded},
           {"frames_dropped", e.dropped},
           {"video_frames", e.video_frames},
@@ -194,6 +195,7 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
   HullCache hulls;            // each boat type's hull, as the server sends them
   cv::Mat img;
   long rendered = 0;
+  long drawn_between = 0;  // frames drawn between two replayed States
   int connects = 0;
   uint64_t tick = 0;
   auto last_stats = std::chrono::steady_clock::now();
@@ -271,6 +273,7 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
             const Scene between = InterpolateScene(prev, scene, u);
             renderer.Render(between, cam, &img);
             ++rendered;
+            ++drawn_between;
             enc.Submit({img.clone(), between.sim_time_s, st->tick(), arrived});
           }
           if (mid > 0) std::this_thread::sleep_until(t0 + std::chrono::duration<double>(mid * wall_gap_s / (mid + 1)));
@@ -286,7 +289,7 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
       if (now - last_stats > std::chrono::seconds(1)) {
         last_stats = now;
         const EncoderStats es = enc.stats();
-        WriteStats(o.stats_file, StatsJson(es, renderer.stats(), rendered, connects, true, tick));
+        WriteStats(o.stats_file, StatsJson(es, renderer.stats(), rendered, connects, true, tick, drawn_between));
         spdlog::debug("frames {} dropped {} draw {:.1f} ms", rendered, es.dropped,
                       renderer.stats().draw_ms);
       }
@@ -301,7 +304,7 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
     spdlog::error("{}: cannot write the snapshot", o.snapshot);
   }
   const EncoderStats es = enc.stats();
-  WriteStats(o.stats_file, StatsJson(es, renderer.stats(), rendered, connects, false, tick));
+  WriteStats(o.stats_file, StatsJson(es, renderer.stats(), rendered, connects, false, tick, drawn_between));
   const cox::client::VideoSenderStats vs = sender.stats();
   spdlog::info("stopped: {} frames rendered, {} encoded, {} dropped, {} video frames; sent {}, "
                "replaced {}, capped {}",

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
 
@@ -110,7 +112,7 @@ TEST(ChannelReplay, ShowsTheRecordedPoseWhenPausedAndFramesBetweenStatesWhenPlay
   ASSERT_TRUE(ines) << "server did not come up";
   Child channel({testing::kChannelBin, "--server", "127.0.0.1:" + std::to_string(port), "--boat",
                  "1", "--camera", "top", "--size", "160x120", "--no-corridor", "--jpeg-quality",
-                 "95", "--jpeg", jpeg},
+                 "95", "--jpeg", jpeg, "--stats", (dir / "stats.json").string()},
                 (dir / "channel.log").string());
   // Pause at the State of t = 7 s.
   const double t = 7.0;
@@ -183,10 +185,24 @@ TEST(ChannelReplay, ShowsTheRecordedPoseWhenPausedAndFramesBetweenStatesWhenPlay
       EXPECT_GE(times[i], times[i - 1]) << "frame " << i;
     }
   }
-  EXPECT_GT(between, static_cast<int>(times.size()) / 5)
-      << between << " of " << times.size() << " frames between recorded States";
-  std::printf("channel in replay at 1x: %zu frames in 3 s, %d between recorded States\n",
-              times.size(), between);
+  // The channel's own counts (its stats file, rewritten once a second): on
+  // a loaded machine its encoder and the relay keep the newest frame, which
+  // is the one on the State, so the page may see few of the frames between;
+  // the channel still draws them.
+  nlohmann::json stats;
+  for (int i = 0; i < 300; ++i) {
+    std::ifstream in((dir / "stats.json").string());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    stats = nlohmann::json::parse(text, nullptr, false);
+    if (!stats.is_discarded() && stats.value("frames_between_states", 0L) > 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_FALSE(stats.is_discarded()) << "no stats from the channel";
+  const double drawn = stats.value("frames_rendered", 0.0), mid = stats.value("frames_between_states", 0.0);
+  EXPECT_GT(mid, 0.3 * drawn) << mid << " of " << drawn << " frames drawn between recorded States";
+  EXPECT_GT(between, 0) << "no frame between recorded States reached the page (of " << times.size() << ")";
+  std::printf("channel in replay at 1x: drew %.0f frames, %.0f between States; the page got %zu in 3 s, "
+              "%d between\n", drawn, mid, times.size(), between);
 }
 
 }  // namespace
