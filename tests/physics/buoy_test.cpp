@@ -10,6 +10,7 @@
 
 #include "math/units.h"
 #include "physics/world.h"
+#include "launch.h"
 
 namespace cox::physics {
 namespace {
@@ -25,21 +26,7 @@ sea::SeaParams Swell(double h_m, double period_s) {
 }
 
 BoatId Launch(World& w, double x, double y, double heading_deg, double kn) {
-  BoatDef d;
-  d.name = "alpha";
-  d.spawn = {x, y, heading_deg};
-  d.controls = {0.0, Gear::kNeutral, 0.0};
-  const BoatId id = w.AddBoat(d);
-  const BoatState s = w.Boat(id);
-  BoatRestart r;
-  r.position_m = s.position_m;
-  r.orientation = s.orientation;
-  const double h = DegToRad(heading_deg);
-  r.velocity_mps = Eigen::Vector3d(std::sin(h), std::cos(h), 0.0) * KnotsToMps(kn);
-  r.controls = d.controls;
-  r.engine_omega_revps = s.engine_omega_revps;
-  w.RestoreBoat(id, r);
-  return id;
+  return test_support::Launch(w, "alpha", x, y, heading_deg, kn);
 }
 
 TEST(Buoy, RidesAndTiltsInASwellAndStaysOnItsMooring) {

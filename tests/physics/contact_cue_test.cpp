@@ -13,26 +13,13 @@
 #include "motion/motion_config.h"
 #include "motion/motion_cueing.h"
 #include "physics/world.h"
+#include "launch.h"
 
 namespace cox::physics {
 namespace {
 
 BoatId Launch(World& w, const std::string& name, double y, double heading_deg, double kn) {
-  BoatDef d;
-  d.name = name;
-  d.spawn = {0.0, y, heading_deg};
-  d.controls = {0.0, Gear::kNeutral, 0.0};
-  const BoatId id = w.AddBoat(d);
-  const BoatState s = w.Boat(id);
-  BoatRestart r;
-  r.position_m = s.position_m;
-  r.orientation = s.orientation;
-  const double h = DegToRad(heading_deg);
-  r.velocity_mps = Eigen::Vector3d(std::sin(h), std::cos(h), 0.0) * KnotsToMps(kn);
-  r.controls = d.controls;
-  r.engine_omega_revps = s.engine_omega_revps;
-  w.RestoreBoat(id, r);
-  return id;
+  return test_support::Launch(w, name, 0.0, y, heading_deg, kn);
 }
 
 struct Cue {

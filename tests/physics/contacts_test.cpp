@@ -15,6 +15,7 @@
 #include "math/units.h"
 #include "physics/boat_model.h"
 #include "physics/world.h"
+#include "launch.h"
 
 namespace cox::physics {
 namespace {
@@ -65,24 +66,7 @@ int CubesInside(const VoxelSet& a, const Pose& pa, const VoxelSet& b, const Pose
   return n;
 }
 
-// A boat at (x, y) heading `heading_deg`, afloat, then moving at `kn` ahead, engine in neutral.
-BoatId Launch(World& w, const std::string& name, double x, double y, double heading_deg, double kn) {
-  BoatDef d;
-  d.name = name;
-  d.spawn = {x, y, heading_deg};
-  d.controls = {0.0, Gear::kNeutral, 0.0};
-  const BoatId id = w.AddBoat(d);
-  const BoatState s = w.Boat(id);
-  BoatRestart r;
-  r.position_m = s.position_m;
-  r.orientation = s.orientation;
-  const double h = DegToRad(heading_deg);
-  r.velocity_mps = Eigen::Vector3d(std::sin(h), std::cos(h), 0.0) * KnotsToMps(kn);
-  r.controls = d.controls;
-  r.engine_omega_revps = s.engine_omega_revps;
-  w.RestoreBoat(id, r);
-  return id;
-}
+using test_support::Launch;
 
 struct HeadOn {
   int worst_inside{0};         // most cubes of one hull inside the other at any step
