@@ -66,8 +66,20 @@ test("a drill started from the console is scored live and its gates turn green o
   assert.equal(await red.getByTestId("gates-passed").textContent(), "7/7");
   const gates = await page.evaluate(() => document.querySelector('[data-testid="map"]').dataset.gates);
   assert.equal(gates, "passed,passed,passed,passed,passed,passed,passed");
+  // A clean run: every penalty that marks a fault is zero; what is left is
+  // time over par and the autopilot's helm reversals, which depend on how the
+  // loaded machine paces the helm (sim-timed scoring, wall-timed autopilot).
   const redScore = Number(await red.getAttribute("data-score"));
-  assert.ok(redScore > 90, `red scored ${redScore}`);
+  const scored = (await server.fresh()).scoreboard.find((d) => d.boat_name === "red" && d.drill === "slalom");
+  const points = Object.fromEntries((scored.breakdown ?? []).map((l) => [l.what, l.points ?? 0]));
+  for (const fault of ["gates missed", "wrong way", "speed faults", "buoy contacts", "boat contacts", "corridor exits"]) {
+    assert.equal(points[fault] ?? 0, 0, `red's ${fault}: ${JSON.stringify(scored.breakdown)}`);
+  }
+  // The score is 100 % less its breakdown, and the page shows the server's figure.
+  const off = Object.values(points).reduce((a, b) => a + b, 0);
+  assert.ok(Math.abs(scored.total_pct - (100 - off)) < 1e-6, `${scored.total_pct} vs 100 - ${off}`);
+  assert.equal(redScore.toFixed(1), scored.total_pct.toFixed(1));
+  assert.ok(redScore > 80, `red scored ${redScore}: ${JSON.stringify(scored.breakdown)}`);
 
   // Blue never went: stop it; its gates are missed and it scores lower.
   await page.getByTestId("drill-boat").selectOption({ label: "blue" });

@@ -94,10 +94,14 @@ test("range and bearing, right-click actions, keyboard shortcuts and the zoom ra
   await page.keyboard.press(" ");
   await server.until((s) => !s.environment.paused, "resumed by Space");
   await page.keyboard.press("Escape");
+  // The scale line is written when the map next draws (on the next State under
+  // load), so wait for it rather than read it at once.
+  const scale = (re) => page.waitForFunction((src) => new RegExp(src).test(document.querySelector(".map-info").textContent),
+                                             re.source, { timeout: 10000 });
   for (let i = 0; i < 25; i++) await page.keyboard.press("+");
-  assert.match(await page.locator(".map-info").textContent(), /800\.00 px\/m/, "zooms in to 1 m across");
+  await scale(/800\.00 px\/m/).catch(async () => assert.fail(`zooms in to 1 m across: ${await page.locator(".map-info").textContent()}`));
   for (let i = 0; i < 40; i++) await page.keyboard.press("-");
-  assert.match(await page.locator(".map-info").textContent(), /0\.02 px\/m/, "zooms out past 20 km across");
+  await scale(/ 0\.02 px\/m/).catch(async () => assert.fail(`zooms out past 20 km across: ${await page.locator(".map-info").textContent()}`));
   await server.instructor("remove", "boat3").catch(() => {});
   await page.close();
 });
