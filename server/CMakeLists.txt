@@ -17,7 +17,7 @@ coxswain_module(coxswain_recording recording coxswain_protocol nlohmann_json::nl
   spdlog::spdlog Boost::system Threads::Threads)
 add_subdirectory(tools)
 # Sessions, hub and listener: sockets only, no physics ("net/session.h").
-coxswain_module(coxswain_net net coxswain_protocol Boost::system Threads::Threads spdlog::spdlog)
+coxswain_module(coxswain_net net coxswain_protocol Boost::system Threads::Threads spdlog::spdlog fmt::fmt)
 # HTTP + WebSocket on the web port: the built console and the wire protocol
 # over WebSocket, on the same protocol sessions as TCP ("web/web_listener.h").
 coxswain_module(coxswain_web web coxswain_net)

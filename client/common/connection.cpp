@@ -47,6 +47,7 @@ Connection::Connection(const ConnectOptions& o, StateCallback on_state)
   h->set_token(o.token);
   h->set_identity(o.identity);
   h->set_software(o.software);
+  h->set_claim_key(o.claim_key);
   if (o.boat_id) h->mutable_claim()->set_boat_id(*o.boat_id);
   if (o.boat_name) h->mutable_claim()->set_boat_name(*o.boat_name);
   reader_ = std::thread([this] { ReadLoop(); });

@@ -37,6 +37,7 @@ struct ConnectOptions {
   std::string identity;                   ///< trainee (required), others optional
   std::optional<uint32_t> boat_id;        ///< trainee claim by id
   std::optional<std::string> boat_name;   ///< trainee claim by name
+  std::string claim_key;                  ///< trainee: the key of the boat held (Welcome.claim_key)
   std::string software{"coxswain-client"};
   double timeout_s{5.0};                  ///< connect + handshake
   VideoCallback on_video;                 ///< subscriber: each ChannelFrame received

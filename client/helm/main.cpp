@@ -14,6 +14,7 @@
 
 #include "common/connection.h"
 #include "helm/autopilot.h"
+#include "helm/claim_file.h"
 #include "helm/inputs.h"
 #include "helm/script.h"
 
@@ -81,7 +82,13 @@ int main(int argc, char** argv) {
   cli.add_option("--duration", duration_s, "stop after this many wall seconds (0 = until q / Ctrl-C)");
   cli.add_option("--print-rate", print_hz, "state lines per second (2; 0 = none)");
   cli.add_flag("-q,--quiet", quiet, "print nothing but errors");
+  std::string claim_file;
+  cli.add_option("--claim-file", claim_file,
+                 "where the boat's claim key is kept, so a restarted helm gets the boat back "
+                 "(default ~/.local/state/coxswain/claims/HOST_PORT_IDENTITY.key)");
   CLI11_PARSE(cli, argc, argv);
+  if (claim_file.empty()) claim_file = helm::DefaultClaimFile(o.host, o.port, o.identity);
+  o.claim_key = helm::ReadClaimKey(claim_file);
 
   // The boat claim: a number is an id, anything else a name.
   if (!boat.empty()) {
@@ -121,6 +128,10 @@ int main(int argc, char** argv) {
   try {
     client::Connection c(o);
     const uint32_t my = c.welcome().boat_id();
+    if (const std::string why = helm::WriteClaimKey(claim_file, c.welcome().claim_key()); !why.empty()) {
+      std::fprintf(stderr, "coxswain-helm: warning: %s; a restarted helm will not get boat %u back\n",
+                   why.c_str(), my);
+    }
     if (!quiet) {
       std::printf("coxswain-helm: steering boat %u '%s' as %s\n", my, c.welcome().boat_name().c_str(),
                   o.identity.c_str());

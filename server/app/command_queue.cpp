@@ -2,12 +2,22 @@
 
 namespace cox::app {
 
-void CommandQueue::PushCommand(uint64_t session, const std::string& who, wire::Command cmd) {
+bool CommandQueue::PushCommand(uint64_t session, const std::string& who, wire::Command cmd) {
+  return PushPrepared(Inbound{session, who, std::move(cmd), nullptr, ""});
+}
+
+bool CommandQueue::PushPrepared(Inbound in) {
   std::lock_guard lock(mu_);
-  auto& dest = commands_.size() < kMaxPending ? commands_ : overflow_;
+  if (commands_.size() < kMaxPending) {
+    commands_.push_back(std::move(in));
+    return true;
+  }
   // Overflowed commands keep only what is needed to refuse them.
-  if (&dest == &overflow_ && overflow_.size() >= kMaxPending) return;
-  dest.push_back(Inbound{session, who, std::move(cmd)});
+  if (overflow_.size() >= kMaxRefusals) return false;
+  wire::Command refused;
+  refused.set_request_id(in.command.request_id());
+  overflow_.push_back(Inbound{in.session, std::string(), std::move(refused), nullptr, ""});
+  return true;
 }
 
 void CommandQueue::PushControls(uint32_t boat, const wire::Controls& controls) {

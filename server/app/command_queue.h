@@ -4,6 +4,7 @@
 /// boat (older controls for the same boat are superseded, never queued).
 
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -13,11 +14,17 @@
 
 namespace cox::app {
 
+struct Scenario;
+
 /// One instructor command waiting for the next tick.
 struct Inbound {
   uint64_t session{0};   ///< who gets the CommandResult
   std::string who;       ///< for the event log
   wire::Command command;
+  /// LoadScenario{path}, read beside the loop (app/scenario_reader.h): the
+  /// parsed scenario, or why it could not be read.
+  std::shared_ptr<const Scenario> scenario;
+  std::string prepare_error;
 };
 
 /// A session that joined or left.
@@ -31,10 +38,15 @@ struct Presence {
 
 class CommandQueue : public net::CommandSink {
  public:
-  /// Commands beyond this many pending are refused (a runaway script).
+  /// Commands beyond this many pending are refused (a runaway script): each
+  /// gets its CommandResult (ERROR_OVERLOADED with its request_id), up to
+  /// kMaxRefusals waiting; beyond that a session is flooding and is closed.
   static constexpr size_t kMaxPending = 1024;
+  static constexpr size_t kMaxRefusals = 1u << 16;
 
-  void PushCommand(uint64_t session, const std::string& who, wire::Command cmd) override;
+  bool PushCommand(uint64_t session, const std::string& who, wire::Command cmd) override;
+  /// A LoadScenario read by the ScenarioReader (or refused by it).
+  bool PushPrepared(Inbound in);
   void PushControls(uint32_t boat, const wire::Controls& controls) override;
   void PushPresence(uint64_t session, const std::string& who, wire::Role role, uint32_t boat,
                     bool joined) override;

@@ -88,6 +88,19 @@ void CheckTraffic(const physics::TrafficDef& d) {
   }
 }
 
+/// The wind the instructor and scenarios may set.
+void CheckWind(const physics::WindParams& w) {
+  if (!(std::isfinite(w.speed_mps) && w.speed_mps >= 0 && w.speed_mps <= 60)) {
+    throw Refused{wire::ERROR_OUT_OF_RANGE,
+                  fmt::format("wind speed {:g} m/s ({:.1f} kn) is out of range: allowed 0..60 m/s "
+                              "(0..{:.0f} kn)",
+                              w.speed_mps, w.speed_mps * kMsToKn, 60 * kMsToKn)};
+  }
+  Range("wind direction", w.from_deg, 0.0, 360.0, "deg");
+  Range("gust amplitude", w.gust_mps, 0.0, 30.0, "m/s");
+  Range("gust period", w.gust_period_s, 0.5, 600.0, "s");
+}
+
 physics::TrafficDef TrafficFromWire(const wire::TrafficDef& w) {
   physics::TrafficDef d;
   if (!w.name().empty()) d.name = w.name();
@@ -137,7 +150,8 @@ Outcome CommandProcessor::Changed(const std::string& what, const std::string& ol
   return o;
 }
 
-Outcome CommandProcessor::Apply(const std::string& who, const wire::Command& c, uint64_t session) {
+Outcome CommandProcessor::Apply(const std::string& who, const wire::Command& c, uint64_t session,
+                                const Scenario* scenario) {
   who_ = who;
   Outcome o;
   try {
@@ -155,7 +169,7 @@ Outcome CommandProcessor::Apply(const std::string& who, const wire::Command& c, 
       case wire::Command::kAddTraffic: o = AddTraffic(c.add_traffic()); break;
       case wire::Command::kMoveTraffic: o = MoveTraffic(c.move_traffic()); break;
       case wire::Command::kRemoveTraffic: o = RemoveTraffic(c.remove_traffic()); break;
-      case wire::Command::kLoadScenario: o = Load(c.load_scenario()); break;
+      case wire::Command::kLoadScenario: o = Load(c.load_scenario(), scenario); break;
       case wire::Command::kStartRecording:
         o = StartRecording(c.start_recording(), session, c.request_id());
         break;
@@ -196,15 +210,7 @@ Outcome CommandProcessor::Wind(const wire::SetWind& c) {
   if (c.has_gust_mps()) w.gust_mps = c.gust_mps();
   if (c.has_gust_period_s()) w.gust_period_s = c.gust_period_s();
   if (c.has_seed()) w.seed = c.seed();
-  if (!(std::isfinite(w.speed_mps) && w.speed_mps >= 0 && w.speed_mps <= 60)) {
-    throw Refused{wire::ERROR_OUT_OF_RANGE,
-                  fmt::format("wind speed {:g} m/s ({:.1f} kn) is out of range: allowed 0..60 m/s "
-                              "(0..{:.0f} kn)",
-                              w.speed_mps, w.speed_mps * kMsToKn, 60 * kMsToKn)};
-  }
-  Range("wind direction", w.from_deg, 0.0, 360.0, "deg");
-  Range("gust amplitude", w.gust_mps, 0.0, 30.0, "m/s");
-  Range("gust period", w.gust_period_s, 0.5, 600.0, "s");
+  CheckWind(w);
   world_.SetWind(w);
   return Changed("wind", Describe(old), Describe(w));
 }
@@ -395,7 +401,8 @@ Outcome CommandProcessor::RemoveTraffic(const wire::RemoveTraffic& c) {
 
 // ---------------------------------------------------------------- scenarios
 
-Outcome CommandProcessor::Load(const wire::LoadScenario& c) {
+Outcome CommandProcessor::Load(const wire::LoadScenario& c, const Scenario* prepared) {
+  if (prepared) return ApplyScenario(who_, *prepared);
   Scenario s;
   if (c.source_case() == wire::LoadScenario::kPath) {
     s = LoadScenarioFile(c.path());
@@ -425,6 +432,11 @@ Outcome CommandProcessor::ApplyScenario(const std::string& who, const Scenario& 
       p.set_y_m(s.boats[i].def.spawn.y_m);
       p.set_heading_deg(s.boats[i].def.spawn.heading_deg);
       CheckPose(fmt::format("boats[{}] spawn", i), p);
+      const std::string& name = s.boats[i].def.name;
+      if (name.empty() || name.size() > 64) {
+        throw Refused{wire::ERROR_OUT_OF_RANGE,
+                      fmt::format("boats[{}] name of {} characters; 1..64", i, name.size())};
+      }
       for (size_t j = 0; j < i; ++j) {
         if (s.boats[j].def.name == s.boats[i].def.name) {
           throw Refused{wire::ERROR_INVALID, "two boats named '" + s.boats[i].def.name + "'"};
@@ -432,7 +444,18 @@ Outcome CommandProcessor::ApplyScenario(const std::string& who, const Scenario& 
       }
     }
     if (s.time_scale) Range("time scale", *s.time_scale, kMinTimeScale, kMaxTimeScale, "x");
-    for (const auto& t : s.traffic) CheckTraffic(t);
+    if (s.traffic.size() > kMaxTraffic) {
+      throw Refused{wire::ERROR_OUT_OF_RANGE,
+                    fmt::format("{} traffic vessels; at most {}", s.traffic.size(), kMaxTraffic)};
+    }
+    for (const auto& t : s.traffic) {
+      if (t.name.size() > 64) {
+        throw Refused{wire::ERROR_OUT_OF_RANGE, "traffic name '" + t.name.substr(0, 20) +
+                                                    "...' longer than 64 characters"};
+      }
+      CheckTraffic(t);
+    }
+    if (s.wind) CheckWind(*s.wind);
   });
   try {
     if (s.sea) sea::Sea probe(*s.sea);  // throws for a bad sea, before anything changes

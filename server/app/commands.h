@@ -50,7 +50,10 @@ class CommandProcessor {
   CommandProcessor(physics::World& world, LoopControl& control, net::ClaimRegistry& claims);
 
   /// Validates and applies one command from `session`. Never throws.
-  Outcome Apply(const std::string& who, const wire::Command& command, uint64_t session = 0);
+  /// `scenario`: a LoadScenario{path} already read beside the loop
+  /// (app/scenario_reader.h); without it a path is read here (startup, tests).
+  Outcome Apply(const std::string& who, const wire::Command& command, uint64_t session = 0,
+                const Scenario* scenario = nullptr);
   /// Applies a scenario (server start or LoadScenario). Throws ScenarioError
   /// before changing anything if a value is out of range.
   Outcome ApplyScenario(const std::string& who, const Scenario& scenario);
@@ -98,7 +101,7 @@ class CommandProcessor {
   Outcome AddTraffic(const wire::AddTraffic& c);
   Outcome MoveTraffic(const wire::MoveTraffic& c);
   Outcome RemoveTraffic(const wire::RemoveTraffic& c);
-  Outcome Load(const wire::LoadScenario& c);
+  Outcome Load(const wire::LoadScenario& c, const Scenario* prepared);
   Outcome StartDrill(const wire::StartDrill& c);
   Outcome StopDrill(const wire::StopDrill& c);
   Outcome SendText(const wire::SendText& c);

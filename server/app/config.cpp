@@ -63,7 +63,9 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
                                  "max_clients", "io_threads", "scenario", "log_level",
                                  "motion", "recordings_dir", "results_file", "results_url",
                                  "record_on_start", "record_state_rate_hz", "debrief_program",
-                                 "debrief_timeout_s", "debrief_sched_idle"};
+                                 "debrief_timeout_s", "debrief_sched_idle",
+                                 "max_waiting_connections", "hello_timeout_s", "claim_hold_s",
+                                 "allowed_origins"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     bool ok = false;
     for (const char* k : kKnown) ok = ok || it.key() == k;
@@ -84,6 +86,16 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
   Get(j, src, "max_queue_bytes", &c.max_queue_bytes);
   Get(j, src, "max_clients", &c.max_clients);
   Get(j, src, "io_threads", &c.io_threads);
+  Get(j, src, "max_waiting_connections", &c.max_waiting_connections);
+  Get(j, src, "hello_timeout_s", &c.hello_timeout_s);
+  Get(j, src, "claim_hold_s", &c.claim_hold_s);
+  if (auto it = j.find("allowed_origins"); it != j.end()) {
+    if (!it->is_array()) Fail(src, "allowed_origins", "must be an array of origins (\"https://host:port\")");
+    for (size_t i = 0; i < it->size(); ++i) {
+      if (!(*it)[i].is_string()) Fail(src, "allowed_origins[" + std::to_string(i) + "]", "must be a string");
+      c.allowed_origins.push_back((*it)[i].get<std::string>());
+    }
+  }
   Get(j, src, "scenario", &c.scenario);
   Get(j, src, "log_level", &c.log_level);
   Get(j, src, "recordings_dir", &c.recordings_dir);
@@ -176,6 +188,18 @@ void ValidateServerConfig(const ServerConfig& c, const std::string& src) {
         1024.0 * 1024 * 1024);
   Range(src, "max_clients", static_cast<double>(c.max_clients), 1, 10000);
   Range(src, "io_threads", c.io_threads, 1, 16);
+  Range(src, "max_waiting_connections", static_cast<double>(c.max_waiting_connections), 1, 100000);
+  Range(src, "hello_timeout_s", c.hello_timeout_s, 0.5, 600);
+  Range(src, "claim_hold_s", c.claim_hold_s, 0, 86400);
+  for (size_t i = 0; i < c.allowed_origins.size(); ++i) {
+    const std::string& o = c.allowed_origins[i];
+    const bool ok = o == "*" || ((o.rfind("http://", 0) == 0 || o.rfind("https://", 0) == 0) &&
+                                 o.find('/', o.find("//") + 2) == std::string::npos);
+    if (!ok) {
+      Fail(src, "allowed_origins[" + std::to_string(i) + "]",
+           "'" + o + "' is not an origin (scheme://host[:port], no path) or \"*\"");
+    }
+  }
   Range(src, "record_state_rate_hz", c.record_state_rate_hz, 1, 1000);
   if (c.recordings_dir.empty()) Fail(src, "recordings_dir", "must not be empty");
   Range(src, "debrief_timeout_s", c.debrief_timeout_s, 1, 86400);
@@ -206,6 +230,10 @@ json ServerConfigToJson(const ServerConfig& c) {
               {"max_queue_bytes", c.max_queue_bytes},
               {"max_clients", c.max_clients},
               {"io_threads", c.io_threads},
+              {"max_waiting_connections", c.max_waiting_connections},
+              {"hello_timeout_s", c.hello_timeout_s},
+              {"claim_hold_s", c.claim_hold_s},
+              {"allowed_origins", c.allowed_origins},
               {"scenario", c.scenario},
               {"log_level", c.log_level},
               {"motion", MotionToJson(c)},

@@ -42,7 +42,13 @@ struct ServerConfig {
   std::string instructor_token;           ///< "" = instructor role disabled
   size_t max_frame_bytes{1u << 20};       ///< largest client frame, 1 KiB..64 MiB
   size_t max_queue_bytes{4u << 20};       ///< per-client reliable queue cap
-  size_t max_clients{256};
+  size_t max_clients{256};                ///< admitted clients; instructors have 8 more
+  size_t max_waiting_connections{128};    ///< not yet admitted (silent ones: oldest closed)
+  double hello_timeout_s{10.0};           ///< a protocol client must say Hello within, 0.5..600
+  double claim_hold_s{300.0};             ///< a disconnected trainee's boat waits for its key, 0..86400
+  /// Browser origins besides the console's own that may open /ws (e.g.
+  /// "https://console.centre.example"); "*" allows any (not recommended).
+  std::vector<std::string> allowed_origins;
   int io_threads{1};                      ///< threads running the sessions, 1..16
   std::string scenario;                   ///< scenario file loaded at start ("" = none);
                                           ///< in a config file, relative to that file

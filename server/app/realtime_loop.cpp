@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "app/state_builder.h"
@@ -246,7 +247,12 @@ void RealtimeLoop::ApplyInbound() {
     world_.SetControls(boat, pc);
   }
   for (const auto& in : overflow_) {
-    Send(Refusal(wire::ERROR_OVERLOADED, "too many commands pending; slow down"), in.session);
+    Outcome r = Refusal(wire::ERROR_OVERLOADED,
+                        fmt::format("too many commands pending (over {}); nothing changed; wait for "
+                                    "each result before sending more",
+                                    CommandQueue::kMaxPending));
+    r.result.set_request_id(in.command.request_id());
+    Send(r, in.session);
   }
   // Commands in arrival order; boats changing means a fresh snapshot before
   // the replies, so a client told "spawned" can claim the boat at once.
@@ -260,8 +266,11 @@ void RealtimeLoop::ApplyInbound() {
     } else if (const std::string why = replay_.Refuses(in.command); !why.empty()) {
       o = Refusal(wire::ERROR_INVALID, why);
       o.result.set_request_id(in.command.request_id());
+    } else if (!in.prepare_error.empty()) {
+      o = Refusal(wire::ERROR_INVALID, in.prepare_error);
+      o.result.set_request_id(in.command.request_id());
     } else {
-      o = processor_.Apply(in.who, in.command, in.session);
+      o = processor_.Apply(in.who, in.command, in.session, in.scenario.get());
     }
     if (o.result.ok()) {
       for (const auto& e : o.events) {

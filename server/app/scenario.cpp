@@ -1,5 +1,13 @@
 #include "app/scenario.h"
 
+#include <unistd.h>
+
+#include <sys/stat.h>
+
+#include <fcntl.h>
+
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -231,14 +239,60 @@ Scenario ParseScenario(const json& j, const std::string& src, const std::string&
   return s;
 }
 
+namespace {
+
+/// "parse error at line 3, column 7" of a JSON parse error, without the
+/// bytes it quotes: a file named by path may be anything on the server, and
+/// its contents must not reach the instructor's screen.
+std::string WhereParseFailed(const json::parse_error& e) {
+  const std::string w = e.what();
+  const size_t at = w.find("at line ");
+  if (at == std::string::npos) return fmt::format("parse error at byte {}", e.byte);
+  const size_t end = w.find(':', at);
+  return "parse error " + w.substr(at, end == std::string::npos ? std::string::npos : end - at);
+}
+
+}  // namespace
+
+std::string ReadScenarioBytes(const std::string& path, std::string* text) {
+  if (path.size() < 5 || path.compare(path.size() - 5, 5, ".json") != 0) {
+    return "a scenario file's name ends in .json";
+  }
+  // Non-blocking open: a FIFO or a device never stalls the reader.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return "cannot open the file";
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return "not a regular file";
+  }
+  if (static_cast<uint64_t>(st.st_size) > kMaxScenarioBytes) {
+    ::close(fd);
+    return fmt::format("{} bytes; a scenario file is at most {} MiB", st.st_size,
+                       kMaxScenarioBytes >> 20);
+  }
+  text->assign(static_cast<size_t>(st.st_size), '\0');
+  size_t got = 0;
+  while (got < text->size()) {
+    const ssize_t n = ::read(fd, text->data() + got, text->size() - got);
+    if (n <= 0) break;
+    got += static_cast<size_t>(n);
+  }
+  ::close(fd);
+  text->resize(got);
+  return "";
+}
+
 Scenario LoadScenarioFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot open the file");
+  std::string text;
+  if (const std::string why = ReadScenarioBytes(path, &text); !why.empty()) {
+    throw ScenarioError(path + ": " + why);
+  }
   json j;
   try {
-    j = json::parse(in);
+    j = json::parse(text);
   } catch (const json::parse_error& e) {
-    throw ScenarioError(path + ": not valid JSON: " + e.what());
+    throw ScenarioError(path + ": not valid JSON (" + WhereParseFailed(e) + ")");
   }
   return ParseScenario(j, path, std::filesystem::path(path).parent_path().string());
 }

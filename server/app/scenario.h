@@ -71,6 +71,13 @@ struct Scenario {
 Scenario ParseScenario(const nlohmann::json& j, const std::string& source,
                        const std::string& base_dir);
 /// Reads and parses a scenario file. Throws ScenarioError.
+/// Scenario files are read whole: at most this many bytes.
+inline constexpr uint64_t kMaxScenarioBytes = 8u << 20;
+/// Reads a scenario file (a regular file whose name ends in .json, at most
+/// kMaxScenarioBytes; opened without blocking, so a FIFO or a device is
+/// refused at once) into *text. Returns "" or why not, without the file's
+/// contents.
+std::string ReadScenarioBytes(const std::string& path, std::string* text);
 Scenario LoadScenarioFile(const std::string& path);
 /// Parses scenario text (inline from the instructor; paths relative to the cwd).
 Scenario ParseScenarioText(const std::string& text, const std::string& source);

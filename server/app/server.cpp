@@ -19,9 +19,12 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
   ho.max_frame_bytes = config_.max_frame_bytes;
   ho.max_queue_bytes = config_.max_queue_bytes;
   ho.max_clients = config_.max_clients;
+  ho.max_waiting = config_.max_waiting_connections;
+  ho.hello_timeout_s = config_.hello_timeout_s;
+  ho.claim_hold_s = config_.claim_hold_s;
   ho.physics_rate_hz = config_.physics_rate_hz;
   ho.state_rate_hz = config_.state_rate_hz;
-  hub_ = std::make_unique<net::Hub>(ioc_, ho, &queue_);
+  hub_ = std::make_unique<net::Hub>(ioc_, ho, &reader_);
   LoopOptions lo;
   lo.state_rate_hz = config_.state_rate_hz;
   lo.max_catchup_steps = config_.max_catchup_steps;
@@ -77,6 +80,8 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
     web::WebOptions wo;
     wo.web_root = config_.web_root;
     wo.recordings_dir = config_.recordings_dir;
+    wo.allowed_origins = config_.allowed_origins;
+    wo.instructor_token = config_.instructor_token;
     web_ = std::make_unique<web::WebListener>(ioc_, *hub_, config_.listen_address,
                                               static_cast<uint16_t>(config_.web_port), wo);
     if (!web_->console_built()) {

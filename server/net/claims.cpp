@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <random>
+
+#include <fmt/format.h>
 
 #include "net/snapshot.h"
 
@@ -13,13 +16,51 @@ uint64_t SteadyNowNs() {
                                    .count());
 }
 
+namespace {
+
+/// 128 random bits as hex, from the OS's generator.
+std::string NewClaimKey() {
+  std::random_device rd;
+  std::string out;
+  for (int i = 0; i < 4; ++i) out += fmt::format("{:08x}", rd());
+  return out;
+}
+
+/// Compares keys in time independent of where they differ.
+bool SameKey(const std::string& a, const std::string& b) {
+  unsigned char diff = a.size() == b.size() ? 0 : 1;
+  for (size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    diff |= static_cast<unsigned char>(a[i] ^ b[i]);
+  }
+  return diff == 0 && !a.empty();
+}
+
+}  // namespace
+
+bool ClaimRegistry::Expired(const Holder& h, std::chrono::steady_clock::time_point now) const {
+  return h.session == 0 &&
+         std::chrono::duration<double>(now - h.since_closed).count() > hold_s_;
+}
+
 ClaimRegistry::Result ClaimRegistry::Claim(uint32_t boat, const std::string& identity,
-                                           uint64_t session, std::string* holder) {
+                                           uint64_t session, const std::string& key,
+                                           std::string* holder, std::string* key_out) {
   std::lock_guard lock(mu_);
+  const auto now = std::chrono::steady_clock::now();
+  std::string new_key;
   auto it = by_boat_.find(boat);
-  if (it != by_boat_.end() && it->second.identity != identity) {
-    *holder = it->second.identity;
-    return Result::kTakenByOther;
+  if (it != by_boat_.end() && !Expired(it->second, now)) {
+    if (it->second.identity != identity) {
+      *holder = it->second.identity;
+      return Result::kTakenByOther;
+    }
+    if (!SameKey(key, it->second.key)) {
+      *holder = it->second.identity;
+      return Result::kKeyRequired;
+    }
+    new_key = it->second.key;  // the holder's helm again: same key
+  } else {
+    new_key = NewClaimKey();
   }
   // One boat per identity: release any other boat it held.
   for (auto o = by_boat_.begin(); o != by_boat_.end();) {
@@ -28,7 +69,8 @@ ClaimRegistry::Result ClaimRegistry::Claim(uint32_t boat, const std::string& ide
   for (auto o = parked_.begin(); o != parked_.end();) {
     o = o->second.identity == identity ? parked_.erase(o) : std::next(o);
   }
-  by_boat_[boat] = Holder{identity, session};
+  by_boat_[boat] = Holder{identity, session, new_key, {}};
+  *key_out = new_key;
   return Result::kClaimed;
 }
 
@@ -43,7 +85,10 @@ std::optional<uint32_t> ClaimRegistry::BoatOf(const std::string& identity) const
 std::string ClaimRegistry::OwnerOf(uint32_t boat) const {
   std::lock_guard lock(mu_);
   auto it = by_boat_.find(boat);
-  return it == by_boat_.end() ? std::string() : it->second.identity;
+  // An expired claim shows as free: anyone may take the boat.
+  return it == by_boat_.end() || Expired(it->second, std::chrono::steady_clock::now())
+             ? std::string()
+             : it->second.identity;
 }
 
 uint64_t ClaimRegistry::SteeringSession(uint32_t boat) const {
@@ -66,8 +111,12 @@ bool ClaimRegistry::IsSteering(uint32_t boat, uint64_t session) const {
 
 void ClaimRegistry::SessionClosed(uint64_t session) {
   std::lock_guard lock(mu_);
+  const auto now = std::chrono::steady_clock::now();
   for (auto& [boat, h] : by_boat_) {
-    if (h.session == session) h.session = 0;
+    if (h.session == session) {
+      h.session = 0;
+      h.since_closed = now;
+    }
   }
   for (auto o = parked_.begin(); o != parked_.end();) {
     o = o->second.session == session ? parked_.erase(o) : std::next(o);

@@ -1,9 +1,15 @@
 #pragma once
-/// Which trainee identity holds which boat. A boat stays with its identity
-/// across disconnects, so a trainee who reconnects with the same identity gets
-/// its boat back; the newest session of that identity is the one that steers.
+/// Which trainee identity holds which boat. A claim comes with a claim key,
+/// a random secret the server gives the claiming helm in its Welcome: the
+/// identity is public (every State shows a boat's owner), the key is not.
+/// A boat stays with its holder across disconnects for `hold_s`, so a helm
+/// that reconnects with its key (coxswain-helm keeps it in a file) gets its
+/// boat back and becomes the steering session; the same identity without
+/// the key is refused, and after `hold_s` with no session anyone may claim
+/// the boat (issue 14, "boat hijack").
 /// Thread-safe: sessions (io threads) claim, the loop reads owners for State.
 
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <mutex>
@@ -15,13 +21,18 @@ namespace cox::net {
 
 class ClaimRegistry {
  public:
-  enum class Result { kClaimed, kTakenByOther };
+  enum class Result { kClaimed, kTakenByOther, kKeyRequired };
+
+  explicit ClaimRegistry(double hold_s = 300.0) : hold_s_(hold_s) {}
 
   /// Gives `boat` to `identity` and makes `session` its steering session.
-  /// An identity holds at most one boat: claiming another releases the old.
-  /// Returns kTakenByOther (and *holder) if another identity holds it.
+  /// A boat held (and not expired) by the same identity is taken over only
+  /// with its claim `key`; a free or expired boat gets a new key. The key
+  /// is returned in *key_out. An identity holds at most one boat: claiming
+  /// another releases the old. Returns kTakenByOther (and *holder) if
+  /// another identity holds it, kKeyRequired if `key` is not its key.
   Result Claim(uint32_t boat, const std::string& identity, uint64_t session,
-               std::string* holder);
+               const std::string& key, std::string* holder, std::string* key_out);
   /// The boat this identity holds, if any.
   std::optional<uint32_t> BoatOf(const std::string& identity) const;
   /// The identity holding the boat ("" if free).
@@ -49,8 +60,13 @@ class ClaimRegistry {
   struct Holder {
     std::string identity;
     uint64_t session{0};  ///< 0 = no live session
+    std::string key;      ///< the claim key (hex)
+    std::chrono::steady_clock::time_point since_closed{};  ///< when session became 0
   };
   void Park(uint32_t boat);  ///< with mu_ held
+  /// No session for longer than hold_s (with mu_ held).
+  bool Expired(const Holder& h, std::chrono::steady_clock::time_point now) const;
+  const double hold_s_;
   mutable std::mutex mu_;
   std::map<uint32_t, Holder> by_boat_;
   std::map<uint32_t, Holder> parked_;  ///< claims on boats that left, with a live session

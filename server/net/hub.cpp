@@ -2,6 +2,8 @@
 
 #include <boost/asio/post.hpp>
 #include <spdlog/spdlog.h>
+
+#include <cmath>
 #include <vector>
 
 #include "net/session.h"
@@ -29,6 +31,31 @@ std::string BoatList(const SnapshotPtr& s) {
   return out;
 }
 
+/// Why an identity cannot be used ("" = it can): at most `max` bytes of
+/// UTF-8 without control characters (it is shown in logs, events and every
+/// State's boat owner).
+std::string BadIdentity(const std::string& id, size_t max) {
+  if (id.size() > max) {
+    return "identity of " + std::to_string(id.size()) + " bytes; at most " + std::to_string(max) +
+           " bytes (your name or station)";
+  }
+  for (size_t i = 0; i < id.size();) {
+    const auto c = static_cast<unsigned char>(id[i]);
+    const size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (n == 0 || i + n > id.size()) return "identity is not valid UTF-8 (at byte " + std::to_string(i) + ")";
+    for (size_t k = 1; k < n; ++k) {
+      if ((static_cast<unsigned char>(id[i + k]) & 0xc0) != 0x80) {
+        return "identity is not valid UTF-8 (at byte " + std::to_string(i) + ")";
+      }
+    }
+    if (n == 1 && (c < 0x20 || c == 0x7f)) {
+      return "identity has a control character (at byte " + std::to_string(i) + ")";
+    }
+    i += n;
+  }
+  return "";
+}
+
 Admission Refuse(wire::RefusalCode code, const std::string& reason) {
   Admission a;
   a.reply = wire::MakeRefused(code, reason);
@@ -38,7 +65,7 @@ Admission Refuse(wire::RefusalCode code, const std::string& reason) {
 }  // namespace
 
 Hub::Hub(boost::asio::io_context& ioc, HubOptions options, CommandSink* sink)
-    : ioc_(ioc), options_(std::move(options)), sink_(sink) {}
+    : ioc_(ioc), options_(std::move(options)), sink_(sink), claims_(options_.claim_hold_s), gate_(options_.max_waiting) {}
 
 void Hub::Join(uint64_t id, const std::shared_ptr<Session>& session) {
   std::lock_guard lock(sessions_mu_);
@@ -49,6 +76,7 @@ void Hub::Leave(uint64_t id) {
   {
     std::lock_guard lock(sessions_mu_);
     sessions_.erase(id);
+    admitted_.erase(id);
   }
   // Its subscriptions end; the channels it sent go off the list.
   std::lock_guard lock(video_mu_);
@@ -66,6 +94,11 @@ size_t Hub::client_count() const {
   return sessions_.size();
 }
 
+size_t Hub::admitted_count() const {
+  std::lock_guard lock(sessions_mu_);
+  return admitted_.size();
+}
+
 Admission Hub::Admit(const wire::Hello& hello, uint64_t session, const std::string& remote) {
   const std::string name = hello.identity().empty() ? std::string("anonymous") : hello.identity();
   // Versions first: an incompatible peer learns what this server speaks.
@@ -78,10 +111,49 @@ Admission Hub::Admit(const wire::Hello& hello, uint64_t session, const std::stri
                       std::to_string(wire::kProtocolVersion) +
                       "; use a client and server from the same coxswain release");
   }
-  if (client_count() > options_.max_clients) {
-    return Refuse(wire::REFUSAL_SERVER_FULL,
-                  "server full (" + std::to_string(options_.max_clients) + " clients)");
+  if (const std::string why = BadIdentity(hello.identity(), options_.max_identity_bytes); !why.empty()) {
+    spdlog::warn("session {} ({}): refused a Hello: {}", session, remote, why);
+    return Refuse(wire::REFUSAL_BAD_HELLO, why);
   }
+  // A slot: max_clients admitted sessions, and a reserve above it that only
+  // an instructor with the right token may take, so a full server still
+  // lets the instructor in to see why. Taken before a trainee's claim (a
+  // refused trainee claims nothing) and given back on any refusal below.
+  if (hello.role() == wire::ROLE_INSTRUCTOR) {
+    // Guessing the token: after a few wrong ones, this address waits.
+    if (const double wait = logins_.WaitS(AddressOf(remote), LoginThrottle::Clock::now()); wait > 0) {
+      spdlog::warn("session {} ({}): refused instructor {}: too many wrong tokens, {:.0f} s to wait",
+                   session, remote, name, wait);
+      return Refuse(wire::REFUSAL_BAD_TOKEN,
+                    fmt::format("too many wrong instructor tokens from {}; try again in {:.0f} s",
+                                AddressOf(remote), std::ceil(wait)));
+    }
+  }
+  const bool instructor = hello.role() == wire::ROLE_INSTRUCTOR &&
+                          !options_.instructor_token.empty() &&
+                          SameSecret(hello.token(), options_.instructor_token);
+  {
+    std::lock_guard lock(sessions_mu_);
+    const size_t cap = options_.max_clients + (instructor ? options_.instructor_reserve : 0);
+    if (admitted_.size() >= cap) {
+      spdlog::warn("session {} ({}): refused {}: server full ({} clients)", session, remote, name,
+                   admitted_.size());
+      return Refuse(wire::REFUSAL_SERVER_FULL,
+                    "server full (" + std::to_string(options_.max_clients) + " clients" +
+                        (instructor ? " and the instructors' reserve" : "") + "); try later");
+    }
+    admitted_.insert(session);
+  }
+  struct SlotBack {
+    Hub* hub;
+    uint64_t session;
+    bool keep{false};
+    ~SlotBack() {
+      if (keep) return;
+      std::lock_guard lock(hub->sessions_mu_);
+      hub->admitted_.erase(session);
+    }
+  } slot{this, session};
   Admission a;
   switch (hello.role()) {
     case wire::ROLE_INSTRUCTOR:
@@ -92,10 +164,12 @@ Admission Hub::Admit(const wire::Hello& hello, uint64_t session, const std::stri
                       "the instructor role is disabled on this server: no token configured "
                       "(set instructor_token in the config or COXSWAIN_TOKEN)");
       }
-      if (!SameSecret(hello.token(), options_.instructor_token)) {
+      if (!instructor) {
+        logins_.Failed(AddressOf(remote), LoginThrottle::Clock::now());
         spdlog::warn("session {} ({}): refused instructor {}: wrong token", session, remote, name);
         return Refuse(wire::REFUSAL_BAD_TOKEN, "wrong instructor token");
       }
+      logins_.Succeeded(AddressOf(remote));
       break;
     case wire::ROLE_TRAINEE:
       a = AdmitTrainee(hello, session);
@@ -113,6 +187,7 @@ Admission Hub::Admit(const wire::Hello& hello, uint64_t session, const std::stri
                     "Hello without a role: say instructor, trainee, channel or observer");
   }
   // Welcome: what the client needs to know to follow the stream.
+  slot.keep = true;
   a.ok = true;
   a.who = std::string(wire::RoleName(hello.role())) + " " + name + " (session " +
           std::to_string(session) + ")";
@@ -124,6 +199,7 @@ Admission Hub::Admit(const wire::Hello& hello, uint64_t session, const std::stri
   w->set_physics_rate_hz(options_.physics_rate_hz);
   w->set_state_rate_hz(options_.state_rate_hz);
   w->set_server("coxswain-server");
+  w->set_claim_key(a.claim_key);
   if (a.boat != 0) {
     if (auto s = Latest()) {
       for (const auto& b : s->boats) {
@@ -175,16 +251,26 @@ Admission Hub::AdmitTrainee(const wire::Hello& hello, uint64_t session) {
                       "claim a boat by id or name (you held none before); " + BoatList(s));
       }
   }
-  std::string holder;
-  if (claims_.Claim(boat, hello.identity(), session, &holder) ==
-      ClaimRegistry::Result::kTakenByOther) {
-    return Refuse(wire::REFUSAL_BOAT_TAKEN, "boat " + std::to_string(boat) +
-                                                " is held by trainee '" + holder +
-                                                "'; claim another boat");
+  std::string holder, key;
+  switch (claims_.Claim(boat, hello.identity(), session, hello.claim_key(), &holder, &key)) {
+    case ClaimRegistry::Result::kTakenByOther:
+      return Refuse(wire::REFUSAL_BOAT_TAKEN, "boat " + std::to_string(boat) +
+                                                  " is held by trainee '" + holder +
+                                                  "'; claim another boat");
+    case ClaimRegistry::Result::kKeyRequired:
+      return Refuse(wire::REFUSAL_BOAT_TAKEN,
+                    "boat " + std::to_string(boat) + " is held by '" + holder +
+                        "' and taking it over needs the claim key its helm was given " +
+                        (hello.claim_key().empty() ? "(none sent)" : "(the one sent is not it)") +
+                        "; restart coxswain-helm on the station that claimed it, or ask the "
+                        "instructor to remove and spawn the boat");
+    case ClaimRegistry::Result::kClaimed:
+      break;
   }
   Admission a;
   a.ok = true;
   a.boat = boat;
+  a.claim_key = key;
   return a;
 }
 
@@ -265,12 +351,28 @@ bool Hub::PublishVideo(uint64_t session, wire::ChannelFrame frame, std::string* 
   std::vector<uint64_t> to;
   {
     std::lock_guard lock(video_mu_);
-    auto [it, added] = channels_.try_emplace(name);
-    if (!added && it->second.session != session) {
+    auto found = channels_.find(name);
+    if (found != channels_.end() && found->second.session != session) {
       *why = "channel '" + name + "' is already sent by session " +
-             std::to_string(it->second.session) + "; choose another --name";
+             std::to_string(found->second.session) + "; choose another --name";
       return false;
     }
+    if (found == channels_.end()) {
+      // Each live channel keeps its newest frame: bounded per session and in all.
+      size_t own = 0;
+      for (const auto& [n, c] : channels_) own += c.session == session ? 1 : 0;
+      if (own >= kMaxChannelsPerSession) {
+        *why = "a channel session sends at most " + std::to_string(kMaxChannelsPerSession) +
+               " channel names; '" + name + "' would be one more";
+        return false;
+      }
+      if (channels_.size() >= options_.max_channels) {
+        *why = "the server relays at most " + std::to_string(options_.max_channels) +
+               " live channels";
+        return false;
+      }
+    }
+    auto [it, added] = channels_.try_emplace(name);
     if (added) spdlog::info("session {}: channel '{}' is live", session, name);
     it->second.session = session;
     it->second.info = std::move(info);

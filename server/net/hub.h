@@ -17,6 +17,8 @@
 
 #include "coxswain.pb.h"
 #include "net/claims.h"
+#include "net/connection_gate.h"
+#include "net/login_throttle.h"
 #include "net/snapshot.h"
 
 namespace cox::net {
@@ -29,7 +31,9 @@ class CommandSink {
  public:
   virtual ~CommandSink() = default;
   /// An instructor command; `who` names the sender for the event log.
-  virtual void PushCommand(uint64_t session, const std::string& who, wire::Command cmd) = 0;
+  /// Every command gets a CommandResult, a refusal when too many wait; false
+  /// = a flood beyond even that (the session is closed).
+  virtual bool PushCommand(uint64_t session, const std::string& who, wire::Command cmd) = 0;
   /// A trainee's controls for its own boat (already checked).
   virtual void PushControls(uint32_t boat, const wire::Controls& controls) = 0;
   /// A session was admitted (joined) or an admitted session ended: the loop
@@ -70,10 +74,16 @@ struct HubOptions {
   std::string instructor_token;          ///< "" = instructors refused
   size_t max_frame_bytes{1u << 20};      ///< largest accepted client frame [bytes]
   size_t max_queue_bytes{4u << 20};      ///< reliable send queue cap per session [bytes]
-  size_t max_clients{256};
+  size_t max_clients{256};              ///< admitted sessions (instructors have a reserve above it)
+  size_t instructor_reserve{8};          ///< instructors admitted beyond max_clients
+  size_t max_waiting{128};               ///< connections not yet admitted (ConnectionGate)
+  double hello_timeout_s{10.0};          ///< a protocol session must say Hello within this
+  size_t max_identity_bytes{64};         ///< Hello.identity, UTF-8
+  size_t max_channels{64};               ///< live video channels on the server
   double physics_rate_hz{240.0};         ///< told to clients in Welcome
   double state_rate_hz{60.0};
   double close_linger_s{2.0};            ///< how long a closing session may drain
+  double claim_hold_s{300.0};            ///< a disconnected trainee's boat waits this long for its key
 };
 
 /// What Admit() decided for a Hello.
@@ -82,10 +92,14 @@ struct Admission {
   wire::ServerMessage reply;   ///< Welcome or Refused
   uint32_t boat{0};            ///< trainee: the boat it steers
   std::string who;             ///< "trainee alice (session 4)", for events and logs
+  std::string claim_key;       ///< trainee: the boat's claim key, told in the Welcome
 };
 
 class Hub {
  public:
+  /// Channel names one channel session may send under (a 270° view is three).
+  static constexpr size_t kMaxChannelsPerSession = 4;
+
   Hub(boost::asio::io_context& ioc, HubOptions options, CommandSink* sink);
 
   const HubOptions& options() const { return options_; }
@@ -96,7 +110,12 @@ class Hub {
   uint64_t NextSessionId() { return next_session_.fetch_add(1); }
   void Join(uint64_t id, const std::shared_ptr<Session>& session);
   void Leave(uint64_t id);
+  /// Connected sessions (admitted or still in their handshake).
   size_t client_count() const;
+  /// Admitted sessions.
+  size_t admitted_count() const;
+  /// Connections waiting for their Hello or request (bounded, oldest evicted).
+  ConnectionGate& gate() { return gate_; }
 
   /// Decides a Hello (version, role, token, boat claim). Thread-safe.
   Admission Admit(const wire::Hello& hello, uint64_t session, const std::string& remote);
@@ -154,10 +173,13 @@ class Hub {
   DebriefService* debriefs_{nullptr};
   ResultsLister* results_{nullptr};
   ClaimRegistry claims_;
+  ConnectionGate gate_;
+  LoginThrottle logins_;
   std::atomic<uint64_t> next_session_{1};
 
   mutable std::mutex sessions_mu_;
   std::map<uint64_t, std::weak_ptr<Session>> sessions_;
+  std::set<uint64_t> admitted_;  ///< under sessions_mu_
 
   mutable std::mutex latest_mu_;
   SnapshotPtr latest_;

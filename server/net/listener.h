@@ -5,6 +5,8 @@
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -28,15 +30,25 @@ class Listener : public std::enable_shared_from_this<Listener> {
 
   void Start();
   void Stop();
+  /// Out of file descriptors, the listener evicts the oldest silent
+  /// connection of `gate` (set before Start) and pauses accepting briefly
+  /// instead of spinning on EMFILE.
+  void SetGate(ConnectionGate* gate) { gate_ = gate; }
   /// The bound port (useful with port 0).
   uint16_t port() const { return port_; }
 
  private:
   void DoAccept();
+  /// accept() failed for want of resources: back off, then accept again.
+  void BackOff(const boost::system::error_code& ec);
 
   boost::asio::io_context& ioc_;
   boost::asio::ip::tcp::acceptor acceptor_;
+  boost::asio::steady_timer backoff_;
   OnAccept on_accept_;
+  ConnectionGate* gate_{nullptr};
+  uint64_t failures_{0};  ///< accept failures since the last log line
+  std::chrono::steady_clock::time_point last_log_{};
   uint16_t port_{0};
 };
 

@@ -14,7 +14,8 @@ Session::Session(asio::any_io_executor executor, Hub& hub, std::string remote)
       id_(hub.NextSessionId()),
       remote_(std::move(remote)),
       executor_(std::move(executor)),
-      linger_(executor_) {}
+      linger_(executor_),
+      hello_timer_(executor_) {}
 
 Session::~Session() {
   spdlog::debug(
@@ -26,7 +27,45 @@ Session::~Session() {
 void Session::Start() {
   hub_.Join(id_, shared_from_this());
   spdlog::info("session {}: connected from {}", id_, remote_);
-  asio::post(executor_, [self = shared_from_this()] { self->StartRead(); });
+  asio::post(executor_, [self = shared_from_this()] {
+    self->WaitForHello();
+    self->StartRead();
+  });
+}
+
+void Session::WaitForHello() {
+  // Evicted as the oldest of too many silent connections: closed on its strand.
+  std::weak_ptr<Session> weak = shared_from_this();
+  gate_ticket_ = hub_.gate().Enter([weak, ex = executor_] {
+    asio::post(ex, [weak] {
+      auto self = weak.lock();
+      if (!self || self->phase_ != Phase::kHandshake) return;
+      self->gate_ticket_ = 0;
+      spdlog::warn("session {} ({}): evicted: the oldest of {} connections without a Hello",
+                   self->id_, self->remote_, self->hub_.gate().max_waiting());
+      self->SendAndClose(wire::MakeError(
+          wire::ERROR_OVERLOADED, "too many connections are waiting without a Hello; the oldest "
+                                  "(this one) is closed; say Hello as soon as you connect"));
+    });
+  });
+  hello_timer_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(hub_.options().hello_timeout_s)));
+  hello_timer_.async_wait([self = shared_from_this()](error_code ec) {
+    if (ec || self->phase_ != Phase::kHandshake) return;
+    spdlog::warn("session {} ({}): no Hello within {:g} s; closing", self->id_, self->remote_,
+                 self->hub_.options().hello_timeout_s);
+    self->StopWaiting();
+    self->SendAndClose(wire::MakeError(
+        wire::ERROR_UNEXPECTED,
+        fmt::format("no Hello within {:g} s of connecting; closing",
+                    self->hub_.options().hello_timeout_s)));
+  });
+}
+
+void Session::StopWaiting() {
+  hub_.gate().Leave(gate_ticket_);
+  gate_ticket_ = 0;
+  hello_timer_.cancel();
 }
 
 void Session::fail(error_code ec, const char* what) {
@@ -117,6 +156,7 @@ bool Session::HandlePayload(std::string_view payload) {
 }
 
 void Session::HandleHello(const wire::Hello& hello) {
+  StopWaiting();
   Admission a = hub_.Admit(hello, id_, remote_);
   if (!a.ok) {
     SendAndClose(a.reply);
@@ -199,7 +239,13 @@ void Session::HandleCommand(const wire::Command& command) {
     Send(hub_.Debrief(who_, command));
     return;
   }
-  hub_.sink().PushCommand(id_, who_, command);
+  if (!hub_.sink().PushCommand(id_, who_, command)) {
+    spdlog::warn("session {} ({}): {} flooded the command queue; closing", id_, remote_, who_);
+    SendAndClose(wire::MakeError(wire::ERROR_OVERLOADED,
+                                 "tens of thousands of commands waiting: wait for each result "
+                                 "before sending more; closing",
+                                 command.request_id()));
+  }
 }
 
 void Session::HandleChannelFrame(wire::ChannelFrame* frame) {
@@ -398,6 +444,7 @@ void Session::CloseNow() {
   if (phase_ == Phase::kClosed) return;
   phase_ = Phase::kClosed;
   linger_.cancel();
+  StopWaiting();
   CloseTransport();
   queue_.clear();
   pending_state_.reset();

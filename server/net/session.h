@@ -108,8 +108,15 @@ class Session : public std::enable_shared_from_this<Session> {
   void Send(const wire::ServerMessage& m);
   void MaybeWrite();
 
+  /// Not admitted yet: waits in the hub's ConnectionGate (evicted when the
+  /// oldest of too many) and must say Hello within hello_timeout_s.
+  void WaitForHello();
+  void StopWaiting();
+
   boost::asio::any_io_executor executor_;
   boost::asio::steady_timer linger_;
+  boost::asio::steady_timer hello_timer_;
+  uint64_t gate_ticket_{0};
   Phase phase_{Phase::kHandshake};
 
   // Write side: one write in flight; reliable queue; one waiting State.

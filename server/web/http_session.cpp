@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <boost/asio/dispatch.hpp>
+#include <boost/asio/post.hpp>
 #include <boost/beast/core/error.hpp>
 #include <boost/beast/http/error.hpp>
 #include <boost/beast/http/file_body.hpp>
@@ -13,6 +14,7 @@
 #include <filesystem>
 
 #include "net/tcp_session.h"
+#include "web/access.h"
 #include "web/file_range_body.h"
 #include "web/static_files.h"
 #include "web/ws_session.h"
@@ -38,6 +40,8 @@ HttpSession::HttpSession(asio::ip::tcp::socket socket, net::Hub& hub,
       hub_(hub),
       options_(std::move(options)) {}
 
+HttpSession::~HttpSession() { hub_.gate().Leave(gate_ticket_); }
+
 void HttpSession::Start() {
   asio::dispatch(stream_.get_executor(), [self = shared_from_this()] { self->DoRead(); });
 }
@@ -50,11 +54,27 @@ void HttpSession::DoRead() {
   parser_->body_limit(options_->body_limit);
   stream_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(options_->idle_timeout_s)));
+  // Waiting for a request counts against the hub's gate of silent
+  // connections; the oldest of too many is closed (net/connection_gate.h).
+  std::weak_ptr<HttpSession> weak = shared_from_this();
+  gate_ticket_ = hub_.gate().Enter([weak, ex = stream_.get_executor()] {
+    asio::post(ex, [weak] {
+      if (auto self = weak.lock()) {
+        self->gate_ticket_ = 0;
+        spdlog::debug("http {}: evicted: the oldest of too many idle connections", self->remote_);
+        error_code ec;
+        self->stream_.socket().shutdown(asio::ip::tcp::socket::shutdown_both, ec);
+        self->stream_.socket().close(ec);
+      }
+    });
+  });
   http::async_read_header(stream_, buffer_, *parser_,
                           [self = shared_from_this()](error_code ec, size_t) { self->OnRead(ec); });
 }
 
 void HttpSession::OnRead(error_code ec) {
+  hub_.gate().Leave(gate_ticket_);
+  gate_ticket_ = 0;
   if (ec == http::error::end_of_stream || ec == beast::error::timeout ||
       ec == asio::error::connection_reset || ec == asio::error::eof ||
       ec == asio::error::operation_aborted) {
@@ -108,6 +128,22 @@ void HttpSession::Handle() {
                "WebSocket client (ws://HOST:PORT/ws)\n");
       return;
     }
+    // A browser page of another site must not drive the protocol with the
+    // visitor's browser (cross-site WebSocket): the console's own origin,
+    // or one the config allows.
+    const auto origin = req.find(http::field::origin);
+    const auto host = req.find(http::field::host);
+    const std::string_view o = origin == req.end() ? std::string_view() : std::string_view(origin->value().data(), origin->value().size());
+    const std::string_view h = host == req.end() ? std::string_view() : std::string_view(host->value().data(), host->value().size());
+    if (!OriginAllowed(o, h, options_->allowed_origins)) {
+      spdlog::warn("http {}: refused a WebSocket from origin '{}' (host '{}')", remote_,
+                   std::string(o), std::string(h));
+      SendText(403, "WebSocket from origin " + std::string(o) +
+                        " refused: only the console's own origin, or one listed in the server "
+                        "config's allowed_origins, may open /ws\n",
+               true);
+      return;
+    }
     // The connection becomes a protocol session on the same strand.
     stream_.expires_never();
     std::make_shared<WsSession>(stream_.release_socket(), hub_)->Accept(parser_->release());
@@ -118,6 +154,18 @@ void HttpSession::Handle() {
     return;
   }
   constexpr std::string_view kDebrief = "/debrief/";
+  constexpr std::string_view kRecordingsPrefix = "/recordings/";
+  const bool records = path.substr(0, kDebrief.size()) == kDebrief ||
+                       path.substr(0, kRecordingsPrefix.size()) == kRecordingsPrefix;
+  if (records && !CarriesToken(req, options_->instructor_token)) {
+    // Whole exercises with the trainees' names: the instructor's only.
+    spdlog::warn("http {}: refused {} without the instructor token", remote_, std::string(path));
+    SendText(401, options_->instructor_token.empty()
+                      ? "recordings and debriefs are not served: this server has no instructor token\n"
+                      : "recordings and debriefs need the instructor token: log in to the console "
+                        "as instructor (cookie cox_token) or send Authorization: Bearer TOKEN\n");
+    return;
+  }
   if (path.substr(0, kDebrief.size()) == kDebrief) {
     ServeDebrief(path.substr(kDebrief.size()));
     return;
@@ -306,6 +354,7 @@ void HttpSession::SendText(unsigned status, std::string text, bool close) {
   // The text may quote the target: never let a browser sniff it as HTML.
   res.set("X-Content-Type-Options", "nosniff");
   if (status == 405) res.set(http::field::allow, "GET, HEAD");
+  if (status == 401) res.set(http::field::www_authenticate, "Bearer realm=\"coxswain\"");
   res.keep_alive(!close && req.keep_alive());
   // HEAD gets the headers only.
   const bool head = req.method() == http::verb::head;

@@ -26,6 +26,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   HttpSession(boost::asio::ip::tcp::socket socket, net::Hub& hub,
               std::shared_ptr<const WebOptions> options);
 
+  ~HttpSession();
   void Start();
 
  private:
@@ -54,6 +55,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   std::shared_ptr<const WebOptions> options_;
   std::optional<boost::beast::http::request_parser<boost::beast::http::string_body>> parser_;
   std::shared_ptr<void> response_;  ///< the response being written
+  uint64_t gate_ticket_{0};         ///< waiting for a request (net::ConnectionGate)
 };
 
 }  // namespace cox::web

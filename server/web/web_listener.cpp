@@ -13,6 +13,7 @@ WebListener::WebListener(boost::asio::io_context& ioc, net::Hub& hub, const std:
       ioc, address, port, [&hub, opts = options_](boost::asio::ip::tcp::socket s) {
         std::make_shared<HttpSession>(std::move(s), hub, opts)->Start();
       });
+  listener_->SetGate(&hub.gate());
 }
 
 bool WebListener::console_built() const {

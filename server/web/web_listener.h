@@ -7,6 +7,7 @@
 #include <boost/asio/io_context.hpp>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "net/hub.h"
 #include "net/listener.h"
@@ -20,6 +21,12 @@ struct WebOptions {
   size_t header_limit{16 * 1024};  ///< request line + headers [bytes]; above: 431
   size_t body_limit{64 * 1024};    ///< announced request body [bytes]; above: 413 (never read)
   double idle_timeout_s{30.0};     ///< a connection with no complete request is closed
+  /// Origins besides the console's own (the request's Host) that may open
+  /// /ws; "*" = any. A request without Origin (not a browser) is allowed.
+  std::vector<std::string> allowed_origins;
+  /// Recordings and debrief outputs need it (cookie cox_token or
+  /// Authorization: Bearer); "" = they are not served.
+  std::string instructor_token;
 };
 
 class WebListener {

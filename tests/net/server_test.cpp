@@ -392,15 +392,20 @@ TEST_F(Server, AReconnectingTraineeGetsItsBoatBack) {
   StartServer();
   Load(ScenarioJson({{"red", 0, 0, 0}, {"blue", 40, 0, 0}}));
   uint32_t boat = 0;
+  std::string key;
   {
     auto t = Connect(wire::ROLE_TRAINEE, "tess", "blue");
     boat = t->welcome().boat_id();
+    key = t->welcome().claim_key();
   }
-  // Someone else cannot take it meanwhile...
+  // Someone else cannot take it meanwhile, nor someone who only knows her name...
   EXPECT_THROW(Connect(wire::ROLE_TRAINEE, "theo", "blue"), client::ConnectError);
-  // ...and tess gets it back without naming it.
-  auto again = Connect(wire::ROLE_TRAINEE, "tess");
-  EXPECT_EQ(again->welcome().boat_id(), boat);
+  EXPECT_THROW(Connect(wire::ROLE_TRAINEE, "tess"), client::ConnectError);
+  // ...and tess's helm, with the key it was given, gets it back without naming it.
+  auto o = Options(wire::ROLE_TRAINEE, "tess");
+  o.claim_key = key;
+  client::Connection again(o);
+  EXPECT_EQ(again.welcome().boat_id(), boat);
 }
 
 TEST_F(Server, AStalledClientNeverStallsTheOthers) {

@@ -25,10 +25,11 @@ using client::ConnectOptions;
 
 class FakeSink : public CommandSink {
  public:
-  void PushCommand(uint64_t, const std::string& who, wire::Command cmd) override {
+  bool PushCommand(uint64_t, const std::string& who, wire::Command cmd) override {
     std::lock_guard lock(mu);
     commands.push_back(std::move(cmd));
     whos.push_back(who);
+    return true;
   }
   void PushControls(uint32_t boat, const wire::Controls& c) override {
     std::lock_guard lock(mu);
@@ -195,14 +196,18 @@ TEST_F(SessionTest, ABoatHeldByAnotherIdentityIsRefused) {
 }
 
 TEST_F(SessionTest, AReconnectingTraineeGetsItsBoatBack) {
+  std::string key;
   {
     auto a = Opts(wire::ROLE_TRAINEE, "carol");
     a.boat_name = "red";
     Connection c(a);
     EXPECT_EQ(c.welcome().boat_id(), 1u);
+    key = c.welcome().claim_key();
   }
-  // No claim this time: the identity's boat.
-  Connection again(Opts(wire::ROLE_TRAINEE, "carol"));
+  // No claim this time: the identity's boat, with the key its Welcome gave.
+  auto o = Opts(wire::ROLE_TRAINEE, "carol");
+  o.claim_key = key;
+  Connection again(o);
   EXPECT_EQ(again.welcome().boat_id(), 1u);
   EXPECT_TRUE(again.SendControls(0.2, wire::GEAR_FORWARD, 0));
   auto none = again.WaitError(0.3);

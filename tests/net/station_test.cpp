@@ -91,9 +91,11 @@ TEST_F(Station, AParkedClaimEndsWithItsSession) {
   StartServer();
   Load(ScenarioJson({{"red", 0, 0, 0}}));
   uint32_t red = 0;
+  std::string key;
   {
     auto tess = Connect(wire::ROLE_TRAINEE, "tess", "red");
     red = tess->welcome().boat_id();
+    key = tess->welcome().claim_key();
     wire::Command rm;
     rm.mutable_remove_boat()->set_boat_id(red);
     ASSERT_TRUE(Run(rm).ok());
@@ -109,9 +111,11 @@ TEST_F(Station, JoinsAndLeavesAreEventsAndALateConsoleGetsTheLogSoFar) {
   StartServer();
   Load(ScenarioJson({{"red", 0, 0, 0}}));
   uint32_t red = 0;
+  std::string key;
   {
     auto tess = Connect(wire::ROLE_TRAINEE, "tess", "red");
     red = tess->welcome().boat_id();
+    key = tess->welcome().claim_key();
     const auto seen = EventsUntil(instructor_.get(), [](const auto& es) { return Has(es, "joined", "trainee tess"); });
     ASSERT_TRUE(Has(seen, "joined", "trainee tess"));
     for (const auto& e : seen) {
@@ -141,7 +145,10 @@ TEST_F(Station, JoinsAndLeavesAreEventsAndALateConsoleGetsTheLogSoFar) {
   EXPECT_FALSE(Has(got, "left", "theo"));
   for (size_t i = 1; i < got.size(); ++i) EXPECT_LE(got[i - 1].sim_time_s(), got[i].sim_time_s());
   // A trainee gets no log (it is not a console).
-  auto tom = Connect(wire::ROLE_TRAINEE, "tess", "red");
+  auto o = Options(wire::ROLE_TRAINEE, "tess");
+  o.boat_name = "red";
+  o.claim_key = key;  // her helm again (coxswain-helm keeps the key)
+  auto tom = std::make_unique<client::Connection>(o);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   for (const auto& e : tom->TakeEvents()) {
     EXPECT_FALSE(e.what() == "left" && e.new_value().find("tess") != std::string::npos)

@@ -307,3 +307,53 @@ TEST_F(WebSocketTest, ClientThatNeverReadsDoesNotSlowTheOthersOrGrowMemory) {
 
 }  // namespace
 }  // namespace cox::testing
+
+namespace cox::testing {
+namespace {
+
+/// The upgrade request a browser on `origin` sends for /ws.
+HttpReply Upgrade(uint16_t port, const std::string& origin) {
+  namespace http = beast::http;
+  boost::asio::io_context ioc;
+  beast::tcp_stream stream(ioc);
+  stream.connect(boost::asio::ip::tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), port));
+  http::request<http::string_body> req{http::verb::get, "/ws", 11};
+  const std::string host = "127.0.0.1:" + std::to_string(port);
+  req.set(http::field::host, host);
+  req.set(http::field::upgrade, "websocket");
+  req.set(http::field::connection, "Upgrade");
+  req.set(http::field::sec_websocket_key, "dGhlIHNhbXBsZSBub25jZQ==");
+  req.set(http::field::sec_websocket_version, "13");
+  if (!origin.empty()) req.set(http::field::origin, origin == "self" ? "http://" + host : origin);
+  http::write(stream, req);
+  beast::flat_buffer buffer;
+  http::response_parser<http::string_body> parser;
+  http::read_header(stream, buffer, parser);
+  HttpReply r;
+  r.status = parser.get().result_int();
+  if (r.status != 101) http::read(stream, buffer, parser);
+  r.body = parser.get().body();
+  return r;
+}
+
+TEST_F(WebSocketTest, APageOfAnotherSiteCannotOpenTheProtocol) {
+  StartWebServer();
+  // Another site's page in the instructor's browser (cross-site WebSocket).
+  const auto evil = Upgrade(web_port(), "http://evil.example");
+  EXPECT_EQ(evil.status, 403u);
+  EXPECT_NE(evil.body.find("origin http://evil.example refused"), std::string::npos) << evil.body;
+  // The console's own origin and non-browser clients (no Origin) are fine.
+  EXPECT_EQ(Upgrade(web_port(), "self").status, 101u);
+  EXPECT_EQ(Upgrade(web_port(), "").status, 101u);
+}
+
+TEST_F(WebSocketTest, AnOriginListedInTheConfigMayOpenTheProtocol) {
+  app::ServerConfig c;
+  c.allowed_origins = {"https://console.centre.example"};
+  StartWebServer(true, 4.0, c);
+  EXPECT_EQ(Upgrade(web_port(), "https://console.centre.example").status, 101u);
+  EXPECT_EQ(Upgrade(web_port(), "https://console.centre.example.evil").status, 403u);
+}
+
+}  // namespace
+}  // namespace cox::testing

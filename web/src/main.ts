@@ -118,6 +118,41 @@ function wsUrl(): string {
   return `${proto}//${location.host}/ws`;
 }
 
+/// The host a ?ws= URL points at when it is not the server that served this
+/// page ("" when it is, or when there is no ?ws=). The token must not go to
+/// another host on the strength of a link (issue 14): the instructor says so.
+function foreignWsHost(): string {
+  const explicit = params.get("ws");
+  if (!explicit) return "";
+  try {
+    const u = new URL(explicit, location.href);
+    return u.host === location.host ? "" : u.host || explicit;
+  } catch {
+    return explicit;
+  }
+}
+let foreignConfirmed = false;
+const foreignNote = el("p", { class: "login-warning", "data-testid": "login-foreign", hidden: true });
+const foreignYes = el("button", { type: "button", "data-testid": "login-foreign-confirm" }) as HTMLButtonElement;
+if (foreignWsHost()) {
+  foreignNote.hidden = false;
+  foreignNote.textContent = `This link connects the console to ${foreignWsHost()}, not to ${location.host} ` +
+    "that served this page. Your instructor token would be sent there.";
+  foreignYes.textContent = `Send my token to ${foreignWsHost()}`;
+  foreignNote.append(el("br", {}), foreignYes);
+  loginForm.insertBefore(foreignNote, loginMsg);
+}
+foreignYes.onclick = () => { foreignConfirmed = true; foreignNote.hidden = true; login(Role.INSTRUCTOR); };
+
+/// The download cookie: recordings and debrief videos are the instructor's
+/// (the server asks for the token); SameSite keeps other sites from using it.
+function setTokenCookie(token: string | null): void {
+  const secure = location.protocol === "https:" ? "; Secure" : "";
+  document.cookie = token
+    ? `cox_token=${encodeURIComponent(token)}; Path=/; SameSite=Strict${secure}`
+    : `cox_token=; Path=/; Max-Age=0; SameSite=Strict${secure}`;
+}
+
 function setEnabled(on: boolean): void {
   env.setEnabled(on);
   session.setEnabled(on);
@@ -132,6 +167,13 @@ function setEnabled(on: boolean): void {
 }
 
 function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
+  if (role === Role.INSTRUCTOR && foreignWsHost() && !foreignConfirmed) {
+    loginMsg.textContent = `Not connected: confirm above that your token may go to ${foreignWsHost()}.`;
+    loginForm.hidden = false;
+    app.hidden = true;
+    foreignYes.focus();
+    return;
+  }
   const identity = nameIn.value.trim() || "console";
   sessionStorage.setItem("cox.who", identity);
   if (role === Role.INSTRUCTOR) sessionStorage.setItem("cox.token", tokenIn.value);
@@ -152,6 +194,8 @@ function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
       roleBadge.textContent = instructor ? `instructor ${identity}` : "observer";
       roleBadge.className = `role ${instructor ? "instructor" : "observer"}`;
       setEnabled(instructor);
+      // Same-origin only: a foreign server's console sets its own.
+      setTokenCookie(instructor && !foreignWsHost() ? tokenIn.value : null);
       video.resubscribe();
       debrief.refresh();
       results.refresh();
@@ -187,6 +231,9 @@ logout.onclick = () => {
   conn?.stop();
   conn = null;
   sessionStorage.removeItem("cox.role");
+  sessionStorage.removeItem("cox.token");
+  setTokenCookie(null);
+  tokenIn.value = "";
   app.hidden = true;
   loginForm.hidden = false;
   loginMsg.textContent = "Logged out.";
