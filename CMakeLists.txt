@@ -12,6 +12,8 @@ endif()
 option(COXSWAIN_WERROR "Treat compiler warnings as errors" OFF)
 option(COXSWAIN_BUILD_TESTS "Build tests and benchmarks" ON)
 option(COXSWAIN_BUILD_WEB "Build the web console (needs Node.js and npm)" ON)
+# libFuzzer targets (tests/fuzz, the `fuzz` preset: clang with -fsanitize=fuzzer).
+option(COXSWAIN_FUZZ "Build the libFuzzer targets" OFF)
 # Where the built web console goes; coxswain-server serves it from here by default.
 set(COXSWAIN_WEB_DIST ${CMAKE_BINARY_DIR}/web/dist)
 
@@ -41,4 +43,7 @@ endif()
 if(COXSWAIN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(COXSWAIN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,7 +1,11 @@
 # Project-wide compile flags and a helper that makes one static library per
 # source folder, so each module (sea, hull, physics, ...) builds on its own.
 
-set(COXSWAIN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wno-unused-parameter)
+set(COXSWAIN_WARNINGS -Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND COXSWAIN_WARNINGS -Wshadow=local)  # GCC's spelling (the fuzz build uses clang)
+endif()
+list(APPEND COXSWAIN_WARNINGS -Wno-unused-parameter)
 if(COXSWAIN_WERROR)
   list(APPEND COXSWAIN_WARNINGS -Werror)
 endif()

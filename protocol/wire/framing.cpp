@@ -1,5 +1,7 @@
 #include "wire/framing.h"
 
+#include "wire/utf8.h"
+
 #include <limits>
 #include <stdexcept>
 
@@ -103,7 +105,7 @@ ServerMessage MakeError(ErrorCode code, const std::string& reason, uint64_t requ
   ServerMessage m;
   auto* e = m.mutable_error();
   e->set_code(code);
-  e->set_reason(reason);
+  e->set_reason(Utf8Safe(reason));
   e->set_request_id(request_id);
   return m;
 }
@@ -112,7 +114,7 @@ ServerMessage MakeRefused(RefusalCode code, const std::string& reason) {
   ServerMessage m;
   auto* r = m.mutable_refused();
   r->set_code(code);
-  r->set_reason(reason);
+  r->set_reason(Utf8Safe(reason));
   r->set_server_protocol_version(kProtocolVersion);
   return m;
 }

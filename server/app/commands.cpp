@@ -1,5 +1,7 @@
 #include "app/commands.h"
 
+#include "wire/utf8.h"
+
 #include <cmath>
 #include <spdlog/fmt/fmt.h>
 #include <stdexcept>
@@ -126,7 +128,7 @@ Outcome Refusal(wire::ErrorCode code, const std::string& reason) {
   Outcome o;
   o.result.set_ok(false);
   o.result.set_code(code);
-  o.result.set_reason(reason);
+  o.result.set_reason(wire::Utf8Safe(reason));
   return o;
 }
 

@@ -9,6 +9,11 @@ namespace cox::net {
 namespace asio = boost::asio;
 using boost::system::error_code;
 
+namespace {
+/// What a queued message costs besides its bytes (see Enqueue).
+constexpr size_t kQueuedMessageOverheadBytes = 128;
+}  // namespace
+
 Session::Session(asio::any_io_executor executor, Hub& hub, std::string remote)
     : hub_(hub),
       id_(hub.NextSessionId()),
@@ -367,13 +372,17 @@ void Session::Close() {
 
 void Session::Enqueue(std::shared_ptr<const std::string> frame) {
   // A client that stopped reading must not grow the queue without bound.
-  if (queued_bytes_ + frame->size() > hub_.options().max_queue_bytes) {
+  // Each message costs its bytes and its bookkeeping (the shared string, its
+  // control block, the deque slot): a queue of small events is counted as
+  // what it holds, not as its payload alone.
+  const size_t cost = frame->size() + kQueuedMessageOverheadBytes;
+  if (queued_bytes_ + cost > hub_.options().max_queue_bytes) {
     spdlog::warn("session {} ({}): send queue over {} bytes (client not reading); closing", id_,
                  remote_, hub_.options().max_queue_bytes);
     CloseNow();
     return;
   }
-  queued_bytes_ += frame->size();
+  queued_bytes_ += cost;
   queue_.push_back(std::move(frame));
   MaybeWrite();
 }
@@ -390,7 +399,7 @@ void Session::SendAndClose(const wire::ServerMessage& m) {
   pending_state_.reset();
   pending_video_.clear();
   auto f = std::make_shared<const std::string>(wire::EncodeMessage(m));
-  queued_bytes_ = f->size();
+  queued_bytes_ = f->size() + kQueuedMessageOverheadBytes;
   queue_.push_back(std::move(f));
   phase_ = Phase::kClosing;
   // A deadline, in case the peer never reads.
@@ -408,7 +417,7 @@ void Session::MaybeWrite() {
   if (!queue_.empty()) {
     in_flight_ = std::move(queue_.front());
     queue_.pop_front();
-    queued_bytes_ -= in_flight_->size();
+    queued_bytes_ -= in_flight_->size() + kQueuedMessageOverheadBytes;
   } else if (pending_state_ && phase_ == Phase::kActive) {
     in_flight_ = std::move(pending_state_);
     pending_state_.reset();

@@ -34,7 +34,7 @@ Reply Get(uint16_t port, const std::string& target, const std::string& range = "
   stream.connect(boost::asio::ip::tcp::endpoint(boost::asio::ip::make_address("127.0.0.1"), port));
   http::request<http::empty_body> req{verb, target, 11};
   req.set(http::field::host, "127.0.0.1");
-  req.set(http::field::authorization, std::string("Bearer ") + kToken);  // the outputs are the instructor's
+  req.set(http::field::authorization, std::string("Bearer ") + kDebriefToken);  // the outputs are the instructor's
   if (!range.empty()) req.set(http::field::range, range);
   http::write(stream, req);
   beast::flat_buffer buf;
