@@ -56,6 +56,9 @@ inline app::ServerConfig DebriefServerConfig(const std::string& recordings_dir) 
   c.log_level = "warn";
   c.recordings_dir = recordings_dir;
   c.debrief_program = kDebriefProgram;
+  // The recorded trainees' claims end with their sessions, so a test may
+  // connect a trainee of the same name again without the claim key.
+  c.claim_hold_s = 0;
   return c;
 }
 
