@@ -6,6 +6,8 @@ set -euo pipefail
 PACKAGES=(
   # toolchain
   build-essential cmake ninja-build pkg-config git clang-format
+  # libFuzzer targets (tests/fuzz): clang with its fuzzer and sanitizer runtimes
+  clang libclang-rt-14-dev
   # physics and maths
   libsimbody-dev libeigen3-dev
   # networking, logging, command lines, config

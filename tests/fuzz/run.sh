@@ -38,12 +38,12 @@ for t in "${targets[@]}"; do
   log="build/fuzz/fuzz_$t.log"
   if build/fuzz/tests/fuzz/fuzz_"$t" -max_total_time="$seconds" -max_len=65536 -timeout=10 \
        -rss_limit_mb=2048 -artifact_prefix="$crashes/${t}-" -print_final_stats=1 "${dirs[@]}" > "$log" 2>&1; then
-    runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
-    cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo '?')
+    runs=$(grep -ao 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
+    cov=$(grep -ao 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo '?')
     echo "ok: $runs runs, coverage $cov edges"
   else
     echo "FAILED (see $log; input in $crashes/)"
-    grep -m5 -E 'ERROR|SUMMARY|==[0-9]+==' "$log" || tail -5 "$log"
+    grep -a -m5 -E 'ERROR|SUMMARY|==[0-9]+==' "$log" || tail -5 "$log"
     failed+=("$t")
   fi
 done
