@@ -24,6 +24,7 @@
 #include "channel/hull_cache.h"
 #include "channel/camera.h"
 #include "channel/encoder.h"
+#include "channel/frame_grid.h"
 #include "channel/renderer.h"
 #include "channel/scene.h"
 #include "channel/scene_wire.h"
@@ -245,9 +246,13 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
                               ? static_cast<uint64_t>(std::max(1.0, std::round(rate_hz / o.frame_grid_hz)))
                               : 1;
     if (grid > 1) spdlog::info("frame grid: every {} States ({:.1f} Hz of {:.0f} Hz)", grid, rate_hz / grid, rate_hz);
+    // A channel too slow for its grid renders every 2nd, 4th... grid State,
+    // the same ones as its slow neighbours (channel/frame_grid.h).
+    cox::channel::FrameGrid frame_grid(grid);
+    uint64_t grid_multiple = 1;
     while (!g_stop && !conn->closed()) {
       auto st = conn->WaitState(last, 0.5);
-      if (st && grid > 1 && !st->has_replay() && st->tick() % grid != 0) {
+      if (st && o.frame_grid_hz > 0.0 && !st->has_replay() && !frame_grid.Takes(st->tick())) {
         last = st->tick();  // off the grid: wait for the next State on it
         st.reset();
       }
@@ -299,6 +304,14 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
         renderer.Render(scene, cam, &img);
         ++rendered;
         enc.Submit({img.clone(), scene.sim_time_s, st->tick(), arrived});
+        if (o.frame_grid_hz > 0.0 && !st->has_replay()) {
+          frame_grid.Rendered(st->tick());
+          if (frame_grid.multiple() != grid_multiple) {
+            grid_multiple = frame_grid.multiple();
+            spdlog::info("frame grid: every {} States ({:.1f} Hz), to keep in step at this machine's pace",
+                         frame_grid.period_ticks(), rate_hz / static_cast<double>(frame_grid.period_ticks()));
+          }
+        }
         if (o.max_frames > 0 && rendered >= o.max_frames) g_stop = true;
       }
       const auto now = std::chrono::steady_clock::now();
