@@ -1,5 +1,7 @@
 #include "common/connection.h"
 
+#include <sys/socket.h>
+
 #include <boost/asio/connect.hpp>
 #include <boost/asio/read.hpp>
 #include <boost/asio/write.hpp>
@@ -74,12 +76,13 @@ Connection::Connection(const ConnectOptions& o, StateCallback on_state)
 Connection::~Connection() { Close(); }
 
 void Connection::Close() {
-  boost::system::error_code ec;
-  {
-    std::lock_guard lock(write_mu_);
-    socket_.shutdown(tcp::socket::shutdown_both, ec);
-  }
+  // shutdown(2) on the descriptor, not under write_mu_: a Send blocked in
+  // write() behind a peer that stopped reading holds that lock, and the
+  // shutdown is what ends its write (EPIPE) — Close never waits for it.
+  if (socket_.is_open()) ::shutdown(socket_.native_handle(), SHUT_RDWR);
   if (reader_.joinable() && reader_.get_id() != std::this_thread::get_id()) reader_.join();
+  std::lock_guard lock(write_mu_);
+  boost::system::error_code ec;
   socket_.close(ec);
 }
 

@@ -117,3 +117,63 @@ TEST(InstructorCommands, LinesSplitWithQuotesAndComments) {
 
 }  // namespace
 }  // namespace cox
+
+// ---------------------------------------------------------------- Connection
+
+#include <boost/asio/read.hpp>
+#include <boost/asio/write.hpp>
+#include <future>
+#include <thread>
+
+#include "common/connection.h"
+#include "wire/framing.h"
+
+namespace cox {
+namespace {
+
+namespace asio = boost::asio;
+
+TEST(Connection, CloseNeverWaitsBehindASendTheServerDoesNotRead) {
+  // A server that welcomes, then never reads again: the client's sends fill
+  // the socket buffers and one blocks in write().
+  asio::io_context ioc;
+  asio::ip::tcp::acceptor acceptor(ioc, {asio::ip::make_address("127.0.0.1"), 0});
+  const uint16_t port = acceptor.local_endpoint().port();
+  std::promise<void> done_serving;
+  std::thread server([&] {
+    asio::ip::tcp::socket s(ioc);
+    acceptor.accept(s);
+    std::array<unsigned char, 4> len{};
+    asio::read(s, asio::buffer(len));
+    std::string hello((len[0] << 24) | (len[1] << 16) | (len[2] << 8) | len[3], '\0');
+    asio::read(s, asio::buffer(hello));
+    wire::ServerMessage w;
+    w.mutable_welcome()->set_protocol_version(wire::kProtocolVersion);
+    w.mutable_welcome()->set_role(wire::ROLE_OBSERVER);
+    asio::write(s, asio::buffer(wire::EncodeMessage(w)));
+    done_serving.get_future().wait();  // never reads: the client's writes back up
+  });
+  client::ConnectOptions o;
+  o.port = port;
+  auto c = std::make_unique<client::Connection>(o);
+  std::atomic<bool> blocked_send_returned{false};
+  std::thread sender([&] {
+    const std::string big(256 * 1024, 'x');
+    // Raw bytes of a valid frame length are enough: the server never parses them.
+    while (c->SendRaw(wire::EncodeFrame(big))) {
+    }
+    blocked_send_returned = true;
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // let the buffers fill
+  auto closing = std::async(std::launch::async, [&] { c->Close(); });
+  // A hang here is the bug; seconds of slack for a loaded machine.
+  EXPECT_EQ(closing.wait_for(std::chrono::seconds(20)), std::future_status::ready)
+      << "Close() waited behind a blocked send";
+  sender.join();
+  EXPECT_TRUE(blocked_send_returned);
+  done_serving.set_value();
+  server.join();
+}
+
+}  // namespace
+}  // namespace cox
