@@ -1,5 +1,7 @@
 #include "channel/encoder.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <opencv2/imgcodecs.hpp>
@@ -59,7 +61,8 @@ EncoderStats Encoder::stats() const {
 
 void Encoder::Run() {
   std::vector<uint8_t> jpeg;
-  const std::vector<int> params = {cv::IMWRITE_JPEG_QUALITY, opts_.jpeg_quality};
+  int quality = opts_.jpeg_quality;
+  bool told_oversized = false;
   for (;;) {
     Frame f;
     {
@@ -72,9 +75,27 @@ void Encoder::Run() {
     }
     // JPEG for the live view, then the recording.
     const uint64_t t0 = SteadyNowNs();
+    bool oversized = false;
     if (opts_.jpeg) {
-      cv::imencode(".jpg", f.bgr, jpeg, params);
-      if (opts_.on_jpeg) opts_.on_jpeg(jpeg, f);
+      cv::imencode(".jpg", f.bgr, jpeg, {cv::IMWRITE_JPEG_QUALITY, quality});
+      // Over the server's frame cap: lower the quality until it fits (the
+      // server would refuse the frame and close the connection).
+      const size_t cap = max_jpeg_bytes_.load();
+      while (cap > 0 && jpeg.size() > cap && quality > kMinJpegQuality) {
+        const size_t was = jpeg.size();
+        quality = std::max(kMinJpegQuality, quality - 10);
+        cv::imencode(".jpg", f.bgr, jpeg, {cv::IMWRITE_JPEG_QUALITY, quality});
+        spdlog::warn("JPEG of {} bytes is over the server's frame cap of {} bytes: quality lowered to {}",
+                     was, cap, quality);
+      }
+      oversized = cap > 0 && jpeg.size() > cap;
+      if (oversized && !told_oversized) {
+        spdlog::error("JPEG of {} bytes is over the server's frame cap of {} bytes even at quality {}; "
+                      "frames are not sent (use a smaller --size or raise the server's max_frame_bytes)",
+                      jpeg.size(), cap, quality);
+        told_oversized = true;
+      }
+      if (opts_.on_jpeg && !oversized) opts_.on_jpeg(jpeg, f);
     }
     const uint64_t t1 = SteadyNowNs();
     if (recorder_) recorder_->Add(f.bgr, f.sim_time_s);
@@ -90,6 +111,8 @@ void Encoder::Run() {
         stats_.latency_ms_max = std::max(stats_.latency_ms_max, lat);
       }
       stats_.last_jpeg_bytes = jpeg.size();
+      stats_.jpeg_quality = quality;
+      stats_.oversized += oversized ? 1 : 0;
       stats_.video_frames = recorder_ ? recorder_->frames_written() : 0;
       busy_ = false;
     }

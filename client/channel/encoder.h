@@ -6,6 +6,7 @@
 
 #include <condition_variable>
 #include <cstdint>
+#include <atomic>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -45,6 +46,8 @@ struct EncoderStats {
   double jpeg_ms_mean{0.0};
   double latency_ms_mean{0.0};  ///< state arrival -> frame encoded
   double latency_ms_max{0.0};
+  int jpeg_quality{0};         ///< the quality in use (lowered to fit the server's cap)
+  uint64_t oversized{0};       ///< JPEGs over the cap even at the lowest quality (not sent)
 };
 
 class Encoder {
@@ -61,6 +64,12 @@ class Encoder {
   /// Waits until every queued frame is encoded.
   void Flush();
   EncoderStats stats() const;
+  /// The largest JPEG the server takes (its max_frame_bytes less the
+  /// message around it; 0 = no cap). A bigger one is encoded again at a
+  /// lower quality (down to kMinJpegQuality), which then stays: told once
+  /// by the server's Welcome, never learned by being disconnected.
+  void SetMaxJpegBytes(size_t bytes) { max_jpeg_bytes_ = bytes; }
+  static constexpr int kMinJpegQuality = 20;
 
  private:
   void Run();
@@ -73,6 +82,7 @@ class Encoder {
   bool busy_{false};
   bool stop_{false};
   EncoderStats stats_;
+  std::atomic<size_t> max_jpeg_bytes_{0};
   std::thread worker_;
 };
 

@@ -117,6 +117,8 @@ nlohmann::json StatsJson(const EncoderStats& e, const RenderStats& r, long rende
           {"latency_ms_mean", e.latency_ms_mean},
           {"latency_ms_max", e.latency_ms_max},
           {"jpeg_bytes", e.last_jpeg_bytes},
+          {"jpeg_quality", e.jpeg_quality},
+          {"jpeg_oversized", e.oversized},
           {"type_hulls", r.type_hulls}};
 }
 
@@ -234,6 +236,9 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
                  conn->welcome().server(), conn->welcome().session_id(),
                  conn->welcome().state_rate_hz(), name);
     sender.Attach(conn.get());
+    // The server's frame cap, less the ChannelFrame around the JPEG.
+    const uint64_t cap = conn->welcome().max_frame_bytes();
+    enc.SetMaxJpegBytes(cap > 4096 ? static_cast<size_t>(cap - 1024) : 0);
     uint64_t last = 0;
     // A replay's recorded States (30 Hz) are sparser than a live stream: the
     // frames in between are interpolated, spread over the gap, so video stays smooth.

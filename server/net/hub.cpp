@@ -200,6 +200,7 @@ Admission Hub::Admit(const wire::Hello& hello, uint64_t session, const std::stri
   w->set_state_rate_hz(options_.state_rate_hz);
   w->set_server("coxswain-server");
   w->set_claim_key(a.claim_key);
+  w->set_max_frame_bytes(options_.max_frame_bytes);
   if (a.boat != 0) {
     if (auto s = Latest()) {
       for (const auto& b : s->boats) {

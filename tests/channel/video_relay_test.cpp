@@ -6,6 +6,8 @@
 
 #include <chrono>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <fstream>
 #include <mutex>
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
@@ -86,6 +88,53 @@ TEST(ChannelVideo, ObserverReceivesTheChannelsJpegFramesThroughTheServer) {
     for (size_t i = 1; i < seqs.size(); ++i) EXPECT_GT(seqs[i], seqs[i - 1]);
   }
   EXPECT_EQ(channel.Stop(), 0);
+}
+
+TEST(ChannelVideo, AFrameOverTheServersCapLowersTheQualityNotTheConnection) {
+  if (access(testing::kServerBin.c_str(), X_OK) != 0) {
+    GTEST_SKIP() << testing::kServerBin << " not built (build the coxswain-server target)";
+  }
+  // A server that takes messages of 12 KiB at most: a 480x384 sea at
+  // quality 80 is well over it (the issue: the channel was closed, came
+  // back, sent the same frame, and looped).
+  const int port = ::cox::testing::FreeLoopbackPort();
+  const auto dir = TempDir();
+  {
+    std::ofstream cfg(dir / "server.json");
+    cfg << R"({"listen_address": "127.0.0.1", "port": )" << port
+        << R"(, "web_port": -1, "max_frame_bytes": 12288, "log_level": "info"})";
+  }
+  Child server({testing::kServerBin, "--config", (dir / "server.json").string()}, (dir / "server.log").string());
+  client::ConnectOptions o;
+  o.port = static_cast<uint16_t>(port);
+  o.role = wire::ROLE_OBSERVER;
+  o.identity = "web";
+  auto watcher = ConnectObserver(o);
+  ASSERT_TRUE(watcher) << "server did not start on port " << port;
+  ASSERT_TRUE(watcher->SubscribeVideo("wide"));
+  const std::string stats = (dir / "stats.json").string();
+  Child channel({testing::kChannelBin, "--server", "127.0.0.1:" + std::to_string(port), "--size", "480x384",
+                 "--name", "wide", "--send-fps", "30", "--jpeg-quality", "95", "--stats", stats},
+                (dir / "channel.log").string());
+  auto first = watcher->WaitVideo("wide", 0, 30.0);
+  ASSERT_TRUE(first) << "no frame from the channel; see " << dir;
+  auto later = watcher->WaitVideo("wide", first->sequence() + 10, 20.0);
+  ASSERT_TRUE(later);
+  EXPECT_LE(later->jpeg().size(), 12288u - 1024u);
+  const std::vector<uint8_t> bytes(later->jpeg().begin(), later->jpeg().end());
+  EXPECT_FALSE(cv::imdecode(bytes, cv::IMREAD_COLOR).empty());
+  EXPECT_EQ(channel.Stop(), 0);
+  // One connection all along; the channel said why its quality went down.
+  std::ifstream in(stats);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("connects").get<int>(), 1) << j.dump();
+  EXPECT_LT(j.at("jpeg_quality").get<int>(), 95) << j.dump();
+  std::ifstream log(dir / "channel.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("over the server's frame cap of 11264 bytes: quality lowered"), std::string::npos) << text;
+  std::ifstream slog(dir / "server.log");
+  const std::string stext((std::istreambuf_iterator<char>(slog)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(stext.find("oversized"), std::string::npos) << stext;
 }
 
 }  // namespace
