@@ -29,6 +29,7 @@ export class ScoreboardPanel {
   private table: HTMLTableSectionElement;
   private detail: HTMLElement;
   private open = "";  // key of the row whose breakdown is shown
+  private readonly rows = new Map<string, HTMLElement>();  // by run key, the rows shown
   private canChange = false;
 
   constructor(private readonly conn: () => Connection | null, private readonly fb: Feedback) {
@@ -79,15 +80,38 @@ export class ScoreboardPanel {
     this.root.hidden = !(course?.drills.length || s.scoreboard.length);
     if (this.root.hidden) return;
     this.syncOptions(s, course);
-    const rows = s.scoreboard.map((d) => this.row(d));
+    // Rows are kept and updated in place: a row rebuilt at every update
+    // would slip from under the pointer between press and release.
+    const rows = s.scoreboard.map((d) => this.keep(this.row(d)));
     if (!rows.length) {
       rows.push(el("tr", {}, el("td", { colspan: 13, class: "hint" },
         course?.drills.length ? "No drill run yet: pick a drill and a boat, then Start." : "This scenario has no drills.")));
     }
-    this.table.replaceChildren(...rows);
+    const same = rows.length === this.table.children.length && rows.every((r, i) => this.table.children[i] === r);
+    if (!same) this.table.replaceChildren(...rows);
+    for (const k of [...this.rows.keys()]) {
+      if (!s.scoreboard.some((d) => key(d) === k)) this.rows.delete(k);
+    }
     const open = s.scoreboard.find((d) => key(d) === this.open);
     this.detail.hidden = !open;
     if (open) this.showDetail(open);
+  }
+
+  /// The row already shown for this run, brought up to date from `fresh`
+  /// (or `fresh` itself for a new run).
+  private keep(fresh: HTMLElement): HTMLElement {
+    const k = fresh.dataset.key ?? "";
+    const old = this.rows.get(k);
+    if (!old) {
+      this.rows.set(k, fresh);
+      return fresh;
+    }
+    if (old.outerHTML !== fresh.outerHTML) {
+      for (const a of [...old.attributes]) if (!fresh.hasAttribute(a.name)) old.removeAttribute(a.name);
+      for (const a of [...fresh.attributes]) old.setAttribute(a.name, a.value);
+      old.replaceChildren(...fresh.childNodes);
+    }
+    return old;
   }
 
   private row(d: DrillScore): HTMLElement {
