@@ -9,12 +9,18 @@ namespace cox::net {
 namespace asio = boost::asio;
 using boost::system::error_code;
 
+namespace {
+/// What a queued message costs besides its bytes (see Enqueue).
+constexpr size_t kQueuedMessageOverheadBytes = 128;
+}  // namespace
+
 Session::Session(asio::any_io_executor executor, Hub& hub, std::string remote)
     : hub_(hub),
       id_(hub.NextSessionId()),
       remote_(std::move(remote)),
       executor_(std::move(executor)),
-      linger_(executor_) {}
+      linger_(executor_),
+      hello_timer_(executor_) {}
 
 Session::~Session() {
   spdlog::debug(
@@ -26,7 +32,45 @@ Session::~Session() {
 void Session::Start() {
   hub_.Join(id_, shared_from_this());
   spdlog::info("session {}: connected from {}", id_, remote_);
-  asio::post(executor_, [self = shared_from_this()] { self->StartRead(); });
+  asio::post(executor_, [self = shared_from_this()] {
+    self->WaitForHello();
+    self->StartRead();
+  });
+}
+
+void Session::WaitForHello() {
+  // Evicted as the oldest of too many silent connections: closed on its strand.
+  std::weak_ptr<Session> weak = shared_from_this();
+  gate_ticket_ = hub_.gate().Enter([weak, ex = executor_] {
+    asio::post(ex, [weak] {
+      auto self = weak.lock();
+      if (!self || self->phase_ != Phase::kHandshake) return;
+      self->gate_ticket_ = 0;
+      spdlog::warn("session {} ({}): evicted: the oldest of {} connections without a Hello",
+                   self->id_, self->remote_, self->hub_.gate().max_waiting());
+      self->SendAndClose(wire::MakeError(
+          wire::ERROR_OVERLOADED, "too many connections are waiting without a Hello; the oldest "
+                                  "(this one) is closed; say Hello as soon as you connect"));
+    });
+  });
+  hello_timer_.expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(hub_.options().hello_timeout_s)));
+  hello_timer_.async_wait([self = shared_from_this()](error_code ec) {
+    if (ec || self->phase_ != Phase::kHandshake) return;
+    spdlog::warn("session {} ({}): no Hello within {:g} s; closing", self->id_, self->remote_,
+                 self->hub_.options().hello_timeout_s);
+    self->StopWaiting();
+    self->SendAndClose(wire::MakeError(
+        wire::ERROR_UNEXPECTED,
+        fmt::format("no Hello within {:g} s of connecting; closing",
+                    self->hub_.options().hello_timeout_s)));
+  });
+}
+
+void Session::StopWaiting() {
+  hub_.gate().Leave(gate_ticket_);
+  gate_ticket_ = 0;
+  hello_timer_.cancel();
 }
 
 void Session::fail(error_code ec, const char* what) {
@@ -117,6 +161,7 @@ bool Session::HandlePayload(std::string_view payload) {
 }
 
 void Session::HandleHello(const wire::Hello& hello) {
+  StopWaiting();
   Admission a = hub_.Admit(hello, id_, remote_);
   if (!a.ok) {
     SendAndClose(a.reply);
@@ -199,7 +244,13 @@ void Session::HandleCommand(const wire::Command& command) {
     Send(hub_.Debrief(who_, command));
     return;
   }
-  hub_.sink().PushCommand(id_, who_, command);
+  if (!hub_.sink().PushCommand(id_, who_, command)) {
+    spdlog::warn("session {} ({}): {} flooded the command queue; closing", id_, remote_, who_);
+    SendAndClose(wire::MakeError(wire::ERROR_OVERLOADED,
+                                 "tens of thousands of commands waiting: wait for each result "
+                                 "before sending more; closing",
+                                 command.request_id()));
+  }
 }
 
 void Session::HandleChannelFrame(wire::ChannelFrame* frame) {
@@ -321,13 +372,17 @@ void Session::Close() {
 
 void Session::Enqueue(std::shared_ptr<const std::string> frame) {
   // A client that stopped reading must not grow the queue without bound.
-  if (queued_bytes_ + frame->size() > hub_.options().max_queue_bytes) {
+  // Each message costs its bytes and its bookkeeping (the shared string, its
+  // control block, the deque slot): a queue of small events is counted as
+  // what it holds, not as its payload alone.
+  const size_t cost = frame->size() + kQueuedMessageOverheadBytes;
+  if (queued_bytes_ + cost > hub_.options().max_queue_bytes) {
     spdlog::warn("session {} ({}): send queue over {} bytes (client not reading); closing", id_,
                  remote_, hub_.options().max_queue_bytes);
     CloseNow();
     return;
   }
-  queued_bytes_ += frame->size();
+  queued_bytes_ += cost;
   queue_.push_back(std::move(frame));
   MaybeWrite();
 }
@@ -344,7 +399,7 @@ void Session::SendAndClose(const wire::ServerMessage& m) {
   pending_state_.reset();
   pending_video_.clear();
   auto f = std::make_shared<const std::string>(wire::EncodeMessage(m));
-  queued_bytes_ = f->size();
+  queued_bytes_ = f->size() + kQueuedMessageOverheadBytes;
   queue_.push_back(std::move(f));
   phase_ = Phase::kClosing;
   // A deadline, in case the peer never reads.
@@ -362,7 +417,7 @@ void Session::MaybeWrite() {
   if (!queue_.empty()) {
     in_flight_ = std::move(queue_.front());
     queue_.pop_front();
-    queued_bytes_ -= in_flight_->size();
+    queued_bytes_ -= in_flight_->size() + kQueuedMessageOverheadBytes;
   } else if (pending_state_ && phase_ == Phase::kActive) {
     in_flight_ = std::move(pending_state_);
     pending_state_.reset();
@@ -398,6 +453,7 @@ void Session::CloseNow() {
   if (phase_ == Phase::kClosed) return;
   phase_ = Phase::kClosed;
   linger_.cancel();
+  StopWaiting();
   CloseTransport();
   queue_.clear();
   pending_state_.reset();
