@@ -283,6 +283,8 @@ BoatState BoatBody::State() const {
   BoatState b;
   b.id = id_;
   b.name = def_.name;
+  b.spawn = def_.spawn;
+  b.com_m = k.com_m;
   b.position_m = k.com_m - R * model_.com_hull_m;
   b.orientation = Eigen::Quaterniond(R);
   b.heading_deg = std::fmod(RadToDeg(std::atan2(R(0, 0), R(1, 0))) + 360.0, 360.0);

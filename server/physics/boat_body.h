@@ -69,6 +69,8 @@ class BoatBody {
   BoatState State() const;
   const BoatModel& model() const { return model_; }
   const BoatDef& def() const { return def_; }
+  /// Where Reset(def().spawn) puts it from now on.
+  void SetSpawn(const Pose2& p) { def_.spawn = p; }
   BoatId id() const { return id_; }
   int resets() const { return resets_; }
   void CountReset() { ++resets_; }

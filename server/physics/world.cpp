@@ -61,7 +61,7 @@ World::World(const WorldParams& params) : params_(params) {
   dt_ = 1.0 / params.rate_hz;
   shadow_interval_ = std::max(1, static_cast<int>(std::lround(params.rate_hz / kShadowRate_hz)));
   sea_ = std::make_unique<sea::Sea>(params.sea);
-  wind_ = std::make_unique<WindField>(params.wind);
+  wind_ = std::make_unique<WindField>(params.wind, params.squall);
   traffic_ = std::make_unique<TrafficSet>();
   CheckContacts(params.contacts);
   contacts_ = std::make_unique<Contacts>(params.contacts);
@@ -106,6 +106,13 @@ bool World::ResetBoat(BoatId id, const Pose2& pose) {
   return true;
 }
 
+bool World::SetSpawn(BoatId id, const Pose2& pose) {
+  auto it = boats_.find(id);
+  if (it == boats_.end()) return false;
+  it->second->SetSpawn(pose);
+  return true;
+}
+
 bool World::PerturbBoat(BoatId id, double dz_m, double roll_deg, double pitch_deg) {
   auto it = boats_.find(id);
   if (it == boats_.end()) return false;
@@ -128,9 +135,15 @@ void World::SetSea(const sea::SeaParams& p) {
 }
 
 void World::SetWind(const WindParams& w) {
-  auto next = std::make_unique<WindField>(w);
+  auto next = std::make_unique<WindField>(w, params_.squall);  // a squall on its way stays
   wind_ = std::move(next);
   params_.wind = w;
+}
+
+void World::SetSquall(const std::optional<SquallFront>& f) {
+  auto next = std::make_unique<WindField>(params_.wind, f);  // throws before anything changes
+  wind_ = std::move(next);
+  params_.squall = f;
 }
 
 void World::SetShadow(const ShadowParams& s) {
@@ -246,9 +259,10 @@ void World::ComputeShadows() {
     occluders_.push_back(BoatOccluder(b->model(), b->ComWorld(), b->Rotation(), index++));
   }
   traffic_->AppendOccluders(&occluders_);
-  const Eigen::Vector3d dir = wind_->Direction();
   index = 0;
   for (auto& [id, b] : boats_) {
+    // The wind's direction where this boat is (a squall front turns it).
+    const Eigen::Vector3d dir = wind_->DirectionAt(b->ComWorld(), time_s_);
     ComputeShadowMask(b->model(), b->ComWorld(), b->Rotation(), index++, occluders_, dir,
                       params_.shadow.reach_m, 0.0, &shadows_[id]);
   }

@@ -41,6 +41,9 @@ class World {
   /// Puts the boat back at its spawn pose at rest (or at `pose`), engine idling.
   bool ResetBoat(BoatId id);
   bool ResetBoat(BoatId id, const Pose2& pose);
+  /// Where ResetBoat(id) (and a reset for bad numbers) puts the boat from now
+  /// on; the boat stays where it is. Returns false if no such boat.
+  bool SetSpawn(BoatId id, const Pose2& pose);
   /// Displaces a boat from where it is (BoatBody::Perturb): decay tests.
   bool PerturbBoat(BoatId id, double dz_m, double roll_deg, double pitch_deg);
   /// Clamps to the ranges in Controls. Returns false if no such boat.
@@ -49,6 +52,9 @@ class World {
   /// Environment, live. Throw std::invalid_argument for out-of-range values.
   void SetSea(const sea::SeaParams& p);
   void SetWind(const WindParams& w);
+  /// A squall line arriving (squall_front.h), or none. The wind (SetWind)
+  /// stays the wind ahead of it.
+  void SetSquall(const std::optional<SquallFront>& f);
   void SetShadow(const ShadowParams& s);
 
   TrafficId AddTraffic(const TrafficDef& def);

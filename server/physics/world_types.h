@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,17 @@ struct WindParams {
   double gust_mps{0.0};        ///< gust amplitude (0 = steady), 0..30
   double gust_period_s{10.0};  ///< typical gust period, > 0
   uint64_t seed{7};            ///< gust pattern
+};
+
+/// A squall line arriving (squall_front.h): a straight front moving over the
+/// area; ahead of it the old wind, behind it `behind`, a ramp between.
+struct SquallFront {
+  double from_deg{300.0};   ///< where the front comes FROM (nautical); it moves toward from_deg + 180
+  double speed_mps{8.0};    ///< its ground speed, 0.5..40
+  double x_m{0.0}, y_m{0.0};  ///< a point the line passes...
+  double pass_s{0.0};       ///< ...at this sim time (the centre of the ramp)
+  double ramp_m{150.0};     ///< width of the change across the line, 1..5000
+  WindParams behind{};      ///< the squall's wind
 };
 
 /// Wind shadowing from other ships (seed 000 §2.1).
@@ -101,6 +113,8 @@ struct BoatState {
   int resets{0};               ///< how many times this boat was reset for bad numbers
   Failures failures{};         ///< the instructor's failures in force (failures.h)
   bool engine_running{true};   ///< false while stopped (a failure, or cleared but not restarted in neutral)
+  Pose2 spawn{};               ///< where a reset puts it (BoatDef::spawn, or World::SetSpawn): its CoM
+  Eigen::Vector3d com_m{0, 0, 0};  ///< world, the centre of mass (what a Pose2 places)
 };
 
 /// A boat as a recorded State gives it back (World::RestoreBoat, replay take-over).
@@ -202,6 +216,7 @@ struct WorldParams {
   double rate_hz{240.0};       ///< physics rate, 30..5000
   sea::SeaParams sea{};
   WindParams wind{};
+  std::optional<SquallFront> squall{};  ///< a squall line arriving (none = the wind everywhere)
   ShadowParams shadow{};
   ContactParams contacts{};
 };
