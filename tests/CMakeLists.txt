@@ -44,6 +44,15 @@ if(COXSWAIN_BUILD_WEB)
   endforeach()
 endif()
 
+# deploy/demo.sh with its ports taken (tests/deploy, Node's test runner, no
+# browser): it must stop with a clear message and start no helm.
+if(COXSWAIN_BUILD_WEB)
+  add_test(NAME deploy_demo_ports COMMAND ${COXSWAIN_NODE} --test --test-reporter=spec
+           ${CMAKE_CURRENT_SOURCE_DIR}/deploy/demo_ports.test.mjs)
+  set_tests_properties(deploy_demo_ports PROPERTIES LABELS deploy TIMEOUT 200
+    ENVIRONMENT "COXSWAIN_BIN_DIR=${PROJECT_BINARY_DIR};COXSWAIN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
+
 # Benchmarks: tests/bench/<name>_bench.cpp -> bench_<name> (Google Benchmark).
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
 foreach(src ${bench_srcs})

@@ -117,6 +117,8 @@ std::string CommandHelp() {
          "  wind [--speed KN | --speed-mps M/S] [--from DEG] [--gust KN | --gust-mps M/S] [--gust-period S]\n"
          "  swell [--component H,T,FROM[,Q]]... [--sea-state WMO | --hs M --tp S] [--spectrum jonswap|pm]\n"
          "        [--from DEG] [--spread DEG] [--components N] [--seed N]   (nothing = calm sea)\n"
+         "  squall --from DEG --wind KN [--wind-from DEG] [--gust KN] [--gust-period S] [--front-speed KN]\n"
+         "         [--in S] [--x M --y M] [--ramp M]   (a squall line reaching X,Y in S seconds)   squall clear\n"
          "  shadow on|off [--reach M]          current --east M/S --north M/S\n"
          "  pause      resume      time-scale X\n"
          "  reset BOAT [--x M --y M --heading DEG]\n"
@@ -124,7 +126,11 @@ std::string CommandHelp() {
          "  remove BOAT\n"
          "  traffic-add NAME --waypoints x,y:x,y [--speed M/S] [--length M] [--beam M] [--height M] [--no-loop]\n"
          "  traffic-move ID --waypoints x,y:x,y [same options]      traffic-remove ID\n"
-         "  scenario FILE [--server-path]      (default: send the local file's contents)\n"
+         "  scenario FILE [--server-path]      (default: send the local file's contents; a bare NAME\n"
+         "                                     with --server-path: a scenario saved on the server)\n"
+         "  save-scenario NAME [--overwrite]   (the live world as NAME.json in the server's scenarios_dir)\n"
+         "  reset-pose BOAT --x M --y M [--heading DEG]   (where the boat's reset returns it)\n"
+         "  buoy-add X Y [--name NAME] [--side port|starboard|mark]   buoy-move INDEX X Y   buoy-remove INDEX\n"
          "  record start [--name NAME]      record stop      recordings [--json]\n"
          "  replay start NAME [--speed X] [--paused]   replay play|pause|stop\n"
          "  replay seek SECONDS | replay seek --event N   replay speed X (0.25..16)\n"
@@ -201,6 +207,18 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
     app.add_option("--spread", spread, "deg");
     app.add_option("--components", components, "count");
     app.add_option("--seed", seed, "seed");
+  } else if (verb == "squall") {
+    app.add_option("action", onoff, "clear");
+    app.add_option("--from", from, "deg: where the front comes from");
+    app.add_option("--wind", kn, "knots behind the front");
+    app.add_option("--wind-from", hs, "deg (default: the front's)");
+    app.add_option("--gust", gust_kn, "knots");
+    app.add_option("--gust-period", gust_period, "s");
+    app.add_option("--front-speed", speed, "knots (default 15)");
+    app.add_option("--in", value, "s until the line reaches X,Y (default 60)");
+    app.add_option("--x", x, "m");
+    app.add_option("--y", y, "m");
+    app.add_option("--ramp", reach, "m (default 150)");
   } else if (verb == "shadow") {
     app.add_option("state", onoff, "on|off");
     app.add_option("--reach", reach, "m");
@@ -236,6 +254,22 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
   } else if (verb == "scenario") {
     app.add_option("file", file)->required();
     app.add_flag("--server-path", server_path, "the path is on the server");
+  } else if (verb == "save-scenario") {
+    app.add_option("name", name, "file name in the server's scenarios_dir (.json appended)")->required();
+    app.add_flag("--overwrite", server_path, "replace a saved scenario of that name");
+  } else if (verb == "reset-pose") {
+    app.add_option("boat", boat, "id or name")->required();
+    app.add_option("--x", x)->required();
+    app.add_option("--y", y)->required();
+    app.add_option("--heading", heading);
+  } else if (verb == "buoy-add" || verb == "buoy-move") {
+    if (verb == "buoy-move") app.add_option("index", components, "index in the course")->required();
+    app.add_option("x", x, "m east")->required();
+    app.add_option("y", y, "m north")->required();
+    app.add_option("--name", name);
+    app.add_option("--side", onoff, "port|starboard|mark");
+  } else if (verb == "buoy-remove") {
+    app.add_option("index", components, "index in the course")->required();
   } else if (verb == "record") {
     app.add_option("action", onoff, "start|stop")->required();
     app.add_option("--name", name, "file name ([A-Za-z0-9._-]; default: date + scenario)");
@@ -310,6 +344,26 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
       ss->set_seed(seed ? seed : 1);
       ss->set_steepness(0.5);
     }
+  } else if (verb == "squall") {
+    auto* q = cmd.mutable_set_squall();
+    if (onoff == "clear") {
+      q->set_clear(true);
+    } else {
+      if (!onoff.empty()) throw std::invalid_argument("squall: say clear, or give --from and --wind\n" + CommandHelp());
+      if (std::isnan(from) || std::isnan(kn)) throw std::invalid_argument("squall: --from DEG and --wind KN are needed");
+      q->set_from_deg(from);
+      q->set_speed_mps((app.count("--front-speed") ? speed : 15.0) * kKnToMs);
+      q->set_x_m(x);
+      q->set_y_m(y);
+      q->set_arrive_s(std::isnan(value) ? 60.0 : value);
+      q->set_ramp_m(std::isnan(reach) ? 0.0 : reach);
+      auto* w = q->mutable_wind();
+      w->set_speed_mps(kn * kKnToMs);
+      w->set_from_deg(std::isnan(hs) ? from : hs);
+      w->set_gust_mps(std::isnan(gust_kn) ? 0.0 : gust_kn * kKnToMs);
+      w->set_gust_period_s(std::isnan(gust_period) ? 6.0 : gust_period);
+      w->set_seed(7);
+    }
   } else if (verb == "shadow") {
     auto* s = cmd.mutable_shadow();
     if (onoff == "on") s->set_enabled(true);
@@ -377,6 +431,33 @@ Parsed ParseCommand(const std::vector<std::string>& words) {
       ss << in.rdbuf();
       cmd.mutable_load_scenario()->set_json(ss.str());
     }
+  } else if (verb == "save-scenario") {
+    cmd.mutable_save_scenario()->set_name(name);
+    cmd.mutable_save_scenario()->set_overwrite(server_path);
+  } else if (verb == "reset-pose") {
+    uint32_t id = 0;
+    SetBoat(boat, &id, &p);
+    auto* r = cmd.mutable_set_reset_pose();
+    r->set_boat_id(id);
+    r->mutable_pose()->set_x_m(x);
+    r->mutable_pose()->set_y_m(y);
+    r->mutable_pose()->set_heading_deg(heading);
+  } else if (verb == "buoy-add" || verb == "buoy-move") {
+    auto* b = cmd.mutable_set_buoy();
+    if (verb == "buoy-move") {
+      if (components < 0) throw std::invalid_argument("buoy-move: INDEX is 0 or more");
+      b->set_index(static_cast<uint32_t>(components));
+    }
+    b->set_x_m(x);
+    b->set_y_m(y);
+    b->set_name(name);
+    if (onoff == "port") b->set_side(wire::BUOY_PORT);
+    else if (onoff == "starboard") b->set_side(wire::BUOY_STARBOARD);
+    else if (onoff == "mark") b->set_side(wire::BUOY_MARK);
+    else if (!onoff.empty()) throw std::invalid_argument(verb + ": --side is port, starboard or mark");
+  } else if (verb == "buoy-remove") {
+    if (components < 0) throw std::invalid_argument("buoy-remove: INDEX is 0 or more");
+    cmd.mutable_remove_buoy()->set_index(static_cast<uint32_t>(components));
   } else if (verb == "record") {
     if (onoff == "start") {
       cmd.mutable_start_recording()->set_name(name);

@@ -206,6 +206,7 @@ int Run(client::Connection& c, instructor::Parsed p, bool quiet) {
     if (p.command.has_send_text()) p.command.mutable_send_text()->set_boat_id(id);
     if (p.command.has_set_failure()) p.command.mutable_set_failure()->set_boat_id(id);
     if (p.command.has_person_overboard()) p.command.mutable_person_overboard()->set_from_boat(id);
+    if (p.command.has_set_reset_pose()) p.command.mutable_set_reset_pose()->set_boat_id(id);
   }
   const wire::CommandResult r = c.Execute(p.command, 30.0);
   if (!r.ok()) {
@@ -218,6 +219,7 @@ int Run(client::Connection& c, instructor::Parsed p, bool quiet) {
     for (auto id : r.traffic_ids()) ids += " traffic " + std::to_string(id);
     if (!r.recording().empty()) ids += " recording " + r.recording();
     if (r.person_id() != 0) ids += " person " + std::to_string(r.person_id());
+    if (!r.saved_path().empty()) ids += " saved " + r.saved_path();
     std::cout << "ok" << ids << "\n" << std::flush;
   }
   return 0;

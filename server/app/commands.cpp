@@ -1,12 +1,15 @@
 #include "app/commands.h"
 
 #include <cmath>
+#include <filesystem>
 #include <spdlog/fmt/fmt.h>
 #include <stdexcept>
 
 #include "app/buoys.h"
 #include "app/command_checks.h"
 #include "app/recording_control.h"
+#include "app/scenario_writer.h"
+#include "app/squall_wire.h"
 #include "boat/boat_config.h"
 #include "sea/gerstner.h"
 #include "wire/sea_convert.h"
@@ -143,6 +146,7 @@ Outcome CommandProcessor::Apply(const std::string& who, const wire::Command& c, 
   try {
     switch (c.cmd_case()) {
       case wire::Command::kWind: o = Wind(c.wind()); break;
+      case wire::Command::kSetSquall: o = Squall(c.set_squall()); break;
       case wire::Command::kSwell: o = Swell(c.swell()); break;
       case wire::Command::kShadow: o = Shadow(c.shadow()); break;
       case wire::Command::kCurrent: o = Current(c.current()); break;
@@ -168,6 +172,10 @@ Outcome CommandProcessor::Apply(const std::string& who, const wire::Command& c, 
       case wire::Command::kSetFailure: o = SetFailure(c.set_failure()); break;
       case wire::Command::kPersonOverboard: o = PersonOverboard(c.person_overboard()); break;
       case wire::Command::kRemovePerson: o = RemovePerson(c.remove_person()); break;
+      case wire::Command::kSetBuoy: o = SetBuoy(c.set_buoy()); break;
+      case wire::Command::kRemoveBuoy: o = RemoveBuoy(c.remove_buoy()); break;
+      case wire::Command::kSetResetPose: o = SetResetPose(c.set_reset_pose()); break;
+      case wire::Command::kSaveScenario: o = SaveScenario(c.save_scenario()); break;
       default: o = Refusal(wire::ERROR_INVALID, "empty or unknown command (newer client?)");
     }
   } catch (const Refused& r) {
@@ -207,6 +215,44 @@ Outcome CommandProcessor::Wind(const wire::SetWind& c) {
   Range("gust period", w.gust_period_s, 0.5, 600.0, "s");
   world_.SetWind(w);
   return Changed("wind", Describe(old), Describe(w));
+}
+
+Outcome CommandProcessor::Squall(const wire::SetSquall& c) {
+  const std::optional<physics::SquallFront> old = world_.params().squall;
+  auto describe = [](const std::optional<physics::SquallFront>& f) {
+    if (!f) return std::string("none");
+    return fmt::format("front from {:.0f} deg at {:.1f} m/s passing ({:.0f}, {:.0f}) m at {:.0f} s; behind it {}",
+                       f->from_deg, f->speed_mps, f->x_m, f->y_m, f->pass_s, Describe(f->behind));
+  };
+  if (c.clear()) {
+    world_.SetSquall(std::nullopt);
+    return Changed("squall", describe(old), "none");
+  }
+  Range("squall front direction", c.from_deg(), 0.0, 360.0, "deg");
+  Range("squall front speed", c.speed_mps(), 0.5, 40.0, "m/s");
+  Range("squall x", c.x_m(), -kMaxPosition_m, kMaxPosition_m, "m");
+  Range("squall y", c.y_m(), -kMaxPosition_m, kMaxPosition_m, "m");
+  Range("squall arrival", c.arrive_s(), 0.0, 3600.0, "s from now");
+  if (c.ramp_m() != 0) Range("squall ramp", c.ramp_m(), 1.0, 5000.0, "m");
+  const physics::WindParams w = WindFromWire(c.wind());
+  if (!(std::isfinite(w.speed_mps) && w.speed_mps >= 0 && w.speed_mps <= 60)) {
+    throw Refused{wire::ERROR_OUT_OF_RANGE,
+                  fmt::format("squall wind speed {:g} m/s ({:.1f} kn) is out of range: allowed 0..60 m/s "
+                              "(0..{:.0f} kn)", w.speed_mps, w.speed_mps * kMsToKn, 60 * kMsToKn)};
+  }
+  Range("squall wind direction", w.from_deg, 0.0, 360.0, "deg");
+  Range("squall gust amplitude", w.gust_mps, 0.0, 30.0, "m/s");
+  Range("squall gust period", w.gust_period_s, 0.5, 600.0, "s");
+  physics::SquallFront f;
+  f.from_deg = c.from_deg();
+  f.speed_mps = c.speed_mps();
+  f.x_m = c.x_m();
+  f.y_m = c.y_m();
+  f.pass_s = world_.time_s() + c.arrive_s();
+  if (c.ramp_m() != 0) f.ramp_m = c.ramp_m();
+  f.behind = w;
+  world_.SetSquall(f);
+  return Changed("squall", describe(old), describe(f));
 }
 
 Outcome CommandProcessor::Swell(const wire::SetSwell& c) {
@@ -300,6 +346,9 @@ Outcome CommandProcessor::Spawn(const wire::SpawnBoat& c) {
   def.spawn = FromWire(c.spawn());
   if (!c.boat_file().empty()) def.config = boat::LoadBoatConfig(c.boat_file());
   const physics::BoatId id = AddNamedBoat(def);
+  boat_file_of_[id] = c.boat_file().empty()
+                          ? std::string()
+                          : std::filesystem::absolute(c.boat_file()).lexically_normal().string();
   world_.TakeEvents();  // our own event says it better
   control_.exercise.SetHull(id, def.config);
   control_.hulls.Add(def.config);
@@ -352,6 +401,7 @@ Outcome CommandProcessor::Remove(const wire::RemoveBoat& c) {
   }
   const std::string name = world_.Boat(c.boat_id()).name;
   world_.RemoveBoat(c.boat_id());
+  boat_file_of_.erase(c.boat_id());
   world_.TakeEvents();
   control_.exercise.BoatRemoved(c.boat_id(), world_.time_s());
   claims_.BoatRemoved(c.boat_id());
@@ -398,7 +448,14 @@ Outcome CommandProcessor::RemoveTraffic(const wire::RemoveTraffic& c) {
 Outcome CommandProcessor::Load(const wire::LoadScenario& c) {
   Scenario s;
   if (c.source_case() == wire::LoadScenario::kPath) {
-    s = LoadScenarioFile(c.path());
+    // A bare name is a saved scenario's (SaveScenario) when there is one.
+    std::string path = c.path();
+    if (path.find('/') == std::string::npos && CheckScenarioName(path).empty()) {
+      const std::filesystem::path saved = std::filesystem::path(scenarios_dir_) / ScenarioFileName(path);
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(saved, ec)) path = saved.string();
+    }
+    s = LoadScenarioFile(path);
   } else if (c.source_case() == wire::LoadScenario::kJson) {
     s = ParseScenarioText(c.json(), "scenario from " + who_);
   } else {
@@ -425,6 +482,12 @@ Outcome CommandProcessor::ApplyScenario(const std::string& who, const Scenario& 
       p.set_y_m(s.boats[i].def.spawn.y_m);
       p.set_heading_deg(s.boats[i].def.spawn.heading_deg);
       CheckPose(fmt::format("boats[{}] spawn", i), p);
+      if (const auto& q = s.boats[i].pose) {
+        p.set_x_m(q->x_m);
+        p.set_y_m(q->y_m);
+        p.set_heading_deg(q->heading_deg);
+        CheckPose(fmt::format("boats[{}] pose", i), p);
+      }
       for (size_t j = 0; j < i; ++j) {
         if (s.boats[j].def.name == s.boats[i].def.name) {
           throw Refused{wire::ERROR_INVALID, "two boats named '" + s.boats[i].def.name + "'"};
@@ -443,6 +506,14 @@ Outcome CommandProcessor::ApplyScenario(const std::string& who, const Scenario& 
   const size_t old_boats = world_.Boats().size();
   const size_t old_traffic = world_.Traffic().size();
   if (s.wind) world_.SetWind(*s.wind);
+  // A new exercise: its own squall line, or none.
+  if (s.squall) {
+    physics::SquallFront f = s.squall->front;
+    f.pass_s = world_.time_s() + s.squall->arrive_s;
+    world_.SetSquall(f);
+  } else {
+    world_.SetSquall(std::nullopt);
+  }
   if (s.sea) world_.SetSea(*s.sea);
   if (s.shadow) world_.SetShadow(*s.shadow);
   if (s.time_scale) control_.time_scale = *s.time_scale;
@@ -459,9 +530,13 @@ Outcome CommandProcessor::ApplyScenario(const std::string& who, const Scenario& 
                                   DescribeWaves(world_.params().sea)));
   std::vector<uint32_t> ids;
   control_.exercise.Load(s.exercise, s.course);
+  exercise_json_ = s.exercise ? s.exercise_json : nlohmann::json();
   control_.hulls.Clear();
+  boat_file_of_.clear();
   for (const auto& b : s.boats) {
     ids.push_back(AddNamedBoat(b.def));
+    boat_file_of_[ids.back()] = b.boat_path;
+    if (b.pose) world_.ResetBoat(ids.back(), *b.pose);  // starts there, resets to its spawn
     o.result.add_boat_ids(ids.back());
     control_.exercise.SetHull(ids.back(), b.def.config);
     control_.hulls.Add(b.def.config);
@@ -480,6 +555,10 @@ Outcome CommandProcessor::ApplyScenario(const std::string& who, const Scenario& 
   pending_casualties_ = s.casualties;
   casualties_t0_s_ = world_.time_s();
   scenario_ = s.name;
+  // Those at 0 s are part of the world as it loads (a saved scenario's
+  // failures and people in the water), even on a paused server.
+  for (auto& e : DueCasualties()) o.events.push_back(std::move(e));
+  who_ = who;
   o.boats_changed = true;
   return o;
 }

@@ -68,6 +68,8 @@ class CommandProcessor {
 
   /// Name of the scenario loaded last.
   const std::string& scenario() const { return scenario_; }
+  /// Where SaveScenario writes and a LoadScenario of a bare name looks first.
+  void SetScenariosDir(const std::string& dir) { scenarios_dir_ = dir; }
   /// Recording (null = none): StartRecording / StopRecording go there.
   void SetRecording(RecordingControl* recording) { recording_ = recording; }
   /// Results and events for recording starts, stops and failures the
@@ -87,6 +89,7 @@ class CommandProcessor {
 
  private:
   Outcome Wind(const wire::SetWind& c);
+  Outcome Squall(const wire::SetSquall& c);
   Outcome Swell(const wire::SetSwell& c);
   Outcome Shadow(const wire::SetShadow& c);
   Outcome Current(const wire::SetCurrent& c);
@@ -106,6 +109,15 @@ class CommandProcessor {
   Outcome SetFailure(const wire::SetFailure& c);
   Outcome PersonOverboard(const wire::PersonOverboard& c);
   Outcome RemovePerson(const wire::RemovePerson& c);
+  // The course's buoys and boats' reset poses from the map: map_commands.cpp.
+  Outcome SetBuoy(const wire::SetBuoy& c);
+  Outcome RemoveBuoy(const wire::RemoveBuoy& c);
+  Outcome SetResetPose(const wire::SetResetPose& c);
+  /// Buoys moved, added or removed: a new course revision, the floating
+  /// buoys moored afresh where charted.
+  void CourseChanged();
+  // The live world as a scenario file: save_scenario.cpp.
+  Outcome SaveScenario(const wire::SaveScenario& c);
   Outcome StartRecording(const wire::StartRecording& c, uint64_t session, uint64_t request);
   Outcome StopRecording(uint64_t session, uint64_t request);
 
@@ -125,6 +137,9 @@ class CommandProcessor {
   std::string who_;   ///< sender of the command being applied
   std::string scenario_;  ///< name of the scenario loaded last (recording headers)
   std::map<std::string, physics::BoatId> id_of_name_;  ///< every boat name of this run
+  std::map<physics::BoatId, std::string> boat_file_of_;  ///< each boat's file, absolute ("" = default)
+  nlohmann::json exercise_json_;                        ///< the loaded scenario's drills as written
+  std::string scenarios_dir_{"scenarios"};
   std::vector<ScheduledCasualty> pending_casualties_;  ///< the loaded scenario's, not yet due
   double casualties_t0_s_{0.0};                        ///< sim time the scenario loaded
   uint64_t seq_{0};

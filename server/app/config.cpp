@@ -61,7 +61,7 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
                                  "max_catchup_steps", "time_scale", "start_paused",
                                  "instructor_token", "max_frame_bytes", "max_queue_bytes",
                                  "max_clients", "io_threads", "scenario", "log_level",
-                                 "motion", "recordings_dir", "results_file", "results_url",
+                                 "motion", "recordings_dir", "scenarios_dir", "results_file", "results_url",
                                  "record_on_start", "record_state_rate_hz", "debrief_program",
                                  "debrief_timeout_s", "debrief_sched_idle"};
   for (auto it = j.begin(); it != j.end(); ++it) {
@@ -87,6 +87,7 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
   Get(j, src, "scenario", &c.scenario);
   Get(j, src, "log_level", &c.log_level);
   Get(j, src, "recordings_dir", &c.recordings_dir);
+  Get(j, src, "scenarios_dir", &c.scenarios_dir);
   Get(j, src, "results_file", &c.results_file);
   Get(j, src, "results_url", &c.results_url);
   Get(j, src, "record_on_start", &c.record_on_start);
@@ -143,6 +144,9 @@ ServerConfig LoadServerConfig(const std::string& path) {
   if (std::filesystem::path(c.recordings_dir).is_relative()) {
     c.recordings_dir = (std::filesystem::path(path).parent_path() / c.recordings_dir).string();
   }
+  if (std::filesystem::path(c.scenarios_dir).is_relative()) {
+    c.scenarios_dir = (std::filesystem::path(path).parent_path() / c.scenarios_dir).string();
+  }
   // The motion file likewise (deploy/server-with-platform.json -> deploy/motion/).
   if (!c.motion_file.empty()) {
     std::filesystem::path m(c.motion_file);
@@ -178,6 +182,7 @@ void ValidateServerConfig(const ServerConfig& c, const std::string& src) {
   Range(src, "io_threads", c.io_threads, 1, 16);
   Range(src, "record_state_rate_hz", c.record_state_rate_hz, 1, 1000);
   if (c.recordings_dir.empty()) Fail(src, "recordings_dir", "must not be empty");
+  if (c.scenarios_dir.empty()) Fail(src, "scenarios_dir", "must not be empty");
   Range(src, "debrief_timeout_s", c.debrief_timeout_s, 1, 86400);
   if (!c.results_url.empty() && !results::IsPostgresUrl(c.results_url)) {
     std::string why = results::RedactPostgresUrl(c.results_url);
@@ -210,6 +215,7 @@ json ServerConfigToJson(const ServerConfig& c) {
               {"log_level", c.log_level},
               {"motion", MotionToJson(c)},
               {"recordings_dir", c.recordings_dir},
+              {"scenarios_dir", c.scenarios_dir},
               {"results_file", c.results_file},
               {"results_url", results::RedactPostgresUrl(c.results_url)},
               {"record_on_start", c.record_on_start},

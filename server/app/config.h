@@ -55,6 +55,9 @@ struct ServerConfig {
   /// Recordings (docs/recording.md): the folder (created if missing; in a
   /// config file relative to that file, else to the working directory).
   std::string recordings_dir{"recordings"};
+  /// Saved scenarios (SaveScenario; a LoadScenario of a bare name looks here
+  /// first): created by the first save; relative like recordings_dir.
+  std::string scenarios_dir{"scenarios"};
   /// Trainee results (docs/exercise.md): an SQLite file, created if missing
   /// (relative like recordings_dir); "" = keep no results.
   std::string results_file{"results.sqlite"};

@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
                                   "motion-platform config (docs/motion.md); replaces the config's");
   auto* o_recdir = cli.add_option("--recordings-dir", flags.recordings_dir,
                                   "recordings folder (default recordings, created if missing)");
+  auto* o_scendir = cli.add_option("--scenarios-dir", flags.scenarios_dir,
+                                   "saved scenarios folder (default scenarios, created by the first save)");
   auto* o_record = cli.add_flag("--record", flags.record_on_start,
                                 "start recording when the server starts (docs/recording.md)");
   auto* o_replay = cli.add_option(
@@ -110,6 +112,7 @@ int main(int argc, char** argv) {
     if (o_io->count()) cfg.io_threads = flags.io_threads;
     if (o_motion->count()) cox::app::LoadMotionInto(cfg, motion_path);
     if (o_recdir->count()) cfg.recordings_dir = flags.recordings_dir;
+    if (o_scendir->count()) cfg.scenarios_dir = flags.scenarios_dir;
     if (o_record->count()) cfg.record_on_start = flags.record_on_start;
     if (o_recrate->count()) cfg.record_state_rate_hz = flags.record_state_rate_hz;
     if (o_replay->count()) cfg.replay_file = flags.replay_file;

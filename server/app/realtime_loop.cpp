@@ -33,6 +33,7 @@ RealtimeLoop::RealtimeLoop(physics::World& world, CommandQueue& queue, net::Hub&
       processor_(world, control_, hub.claims()),
       replay_(world, control_, processor_, hub, recording, options.recordings_dir) {
   processor_.SetRecording(recording);
+  processor_.SetScenariosDir(options.scenarios_dir);
   control_.paused = options.start_paused;
   control_.time_scale = options.time_scale;
   course_every_ticks_ = static_cast<uint64_t>(std::max(1.0, std::round(options.state_rate_hz)));

@@ -35,6 +35,7 @@ struct LoopOptions {
   bool record_on_start{false};  ///< start a recording (automatic name) with the loop
   std::string replay_file;      ///< replay this recording from the start ("" = live)
   std::string recordings_dir{"recordings"};  ///< where ReplayStart names are looked up
+  std::string scenarios_dir{"scenarios"};    ///< where SaveScenario writes
 };
 
 /// Loop health, for logs and the State's LoopStats.

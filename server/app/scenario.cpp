@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "boat/boat_config.h"
+#include "physics/squall_front.h"
+#include "physics/wind_field.h"
 
 namespace cox::app {
 
@@ -53,22 +55,48 @@ physics::Pose2 ParsePose(const json& j, const std::string& src, const std::strin
   return p;
 }
 
-void ParseEnvironment(const json& e, const std::string& src, Scenario* s) {
-  OnlyKeys(e, src, "environment", {"wind", "sea", "shadow", "time_scale"});
-  if (auto it = e.find("wind"); it != e.end()) {
-    OnlyKeys(*it, src, "environment.wind",
-             {"speed_mps", "from_deg", "gust_mps", "gust_period_s", "seed"});
-    physics::WindParams w;
-    w.speed_mps = Number(*it, src, "environment.wind", "speed_mps", w.speed_mps);
-    w.from_deg = Number(*it, src, "environment.wind", "from_deg", w.from_deg);
-    w.gust_mps = Number(*it, src, "environment.wind", "gust_mps", w.gust_mps);
-    w.gust_period_s = Number(*it, src, "environment.wind", "gust_period_s", w.gust_period_s);
-    if (auto sd = it->find("seed"); sd != it->end()) {
-      if (!sd->is_number_unsigned()) Fail(src, "environment.wind.seed", "must be an unsigned integer");
-      w.seed = sd->get<uint64_t>();
-    }
-    s->wind = w;
+physics::WindParams ParseWind(const json& j, const std::string& src, const std::string& where) {
+  OnlyKeys(j, src, where, {"speed_mps", "from_deg", "gust_mps", "gust_period_s", "seed"});
+  physics::WindParams w;
+  w.speed_mps = Number(j, src, where, "speed_mps", w.speed_mps);
+  w.from_deg = Number(j, src, where, "from_deg", w.from_deg);
+  w.gust_mps = Number(j, src, where, "gust_mps", w.gust_mps);
+  w.gust_period_s = Number(j, src, where, "gust_period_s", w.gust_period_s);
+  if (auto sd = j.find("seed"); sd != j.end()) {
+    if (!sd->is_number_unsigned()) Fail(src, where + ".seed", "must be an unsigned integer");
+    w.seed = sd->get<uint64_t>();
   }
+  return w;
+}
+
+ScenarioSquall ParseSquall(const json& j, const std::string& src) {
+  const std::string where = "environment.squall";
+  OnlyKeys(j, src, where, {"from_deg", "speed_mps", "x_m", "y_m", "arrive_s", "ramp_m", "wind"});
+  ScenarioSquall q;
+  physics::SquallFront& f = q.front;
+  f.from_deg = Number(j, src, where, "from_deg", f.from_deg);
+  f.speed_mps = Number(j, src, where, "speed_mps", f.speed_mps);
+  f.x_m = Number(j, src, where, "x_m", f.x_m);
+  f.y_m = Number(j, src, where, "y_m", f.y_m);
+  f.ramp_m = Number(j, src, where, "ramp_m", f.ramp_m);
+  q.arrive_s = Number(j, src, where, "arrive_s", 60.0);
+  if (!(q.arrive_s >= -86400.0 && q.arrive_s <= 86400.0)) Fail(src, where + ".arrive_s", "must be -86400..86400 s after the load");
+  auto w = j.find("wind");
+  if (w == j.end()) Fail(src, where + ".wind", "the squall's wind is missing");
+  f.behind = ParseWind(*w, src, where + ".wind");
+  try {
+    physics::CheckSquallFront(f);
+    physics::WindField probe(f.behind);
+  } catch (const std::invalid_argument& e) {
+    Fail(src, where, e.what());
+  }
+  return q;
+}
+
+void ParseEnvironment(const json& e, const std::string& src, Scenario* s) {
+  OnlyKeys(e, src, "environment", {"wind", "sea", "shadow", "time_scale", "squall"});
+  if (auto it = e.find("wind"); it != e.end()) s->wind = ParseWind(*it, src, "environment.wind");
+  if (auto it = e.find("squall"); it != e.end()) s->squall = ParseSquall(*it, src);
   if (auto it = e.find("sea"); it != e.end()) {
     try {
       s->sea = it->get<sea::SeaParams>();
@@ -91,7 +119,7 @@ void ParseEnvironment(const json& e, const std::string& src, Scenario* s) {
 
 ScenarioBoat ParseBoat(const json& b, const std::string& src, const std::string& where,
                        const std::string& base_dir) {
-  OnlyKeys(b, src, where, {"name", "boat_file", "spawn"});
+  OnlyKeys(b, src, where, {"name", "boat_file", "spawn", "pose"});
   ScenarioBoat out;
   out.def.name = Text(b, src, where, "name", "boat");
   out.boat_file = Text(b, src, where, "boat_file", "");
@@ -101,6 +129,7 @@ ScenarioBoat ParseBoat(const json& b, const std::string& src, const std::string&
     if (p.is_relative() && !base_dir.empty()) p = std::filesystem::path(base_dir) / p;
     try {
       out.def.config = boat::LoadBoatConfig(p.string());
+      out.boat_path = std::filesystem::absolute(p).lexically_normal().string();
       // Its hull too (a mesh that is missing or not closed, a helix point
       // outside it), so a bad boat type is refused before any boat is replaced.
       (void)boat::BuildHull(out.def.config);
@@ -109,6 +138,7 @@ ScenarioBoat ParseBoat(const json& b, const std::string& src, const std::string&
     }
   }
   if (auto it = b.find("spawn"); it != b.end()) out.def.spawn = ParsePose(*it, src, where + ".spawn");
+  if (auto it = b.find("pose"); it != b.end()) out.pose = ParsePose(*it, src, where + ".pose");
   return out;
 }
 
@@ -223,6 +253,7 @@ Scenario ParseScenario(const json& j, const std::string& src, const std::string&
   if (auto it = j.find("exercise"); it != j.end()) {
     try {
       s.exercise = exercise::ParseExercise(*it, s.course, src, "exercise");
+      s.exercise_json = *it;
     } catch (const exercise::ExerciseError& e) {
       throw ScenarioError(e.what());
     }

@@ -5,9 +5,12 @@
 ///   { "name": "two boats",
 ///     "environment": { "wind": {"speed_mps", "from_deg", "gust_mps", "gust_period_s", "seed"},
 ///                      "sea": <SeaParams JSON, shared/sea/sea_params.h>,
-///                      "shadow": {"enabled", "reach_m"}, "time_scale": 1 },
+///                      "shadow": {"enabled", "reach_m"}, "time_scale": 1,
+///                      "squall": {"from_deg", "speed_mps", "x_m", "y_m", "arrive_s" (after the load;
+///                                 < 0: passed that long ago), "ramp_m", "wind": {as "wind"}} },
 ///     "boats":   [ {"name", "boat_file" (relative to the scenario; "" = default boat),
-///                   "spawn": {"x_m", "y_m", "heading_deg"}} ],
+///                   "spawn": {"x_m", "y_m", "heading_deg"} (where it starts and resets to),
+///                   "pose": {"x_m", "y_m", "heading_deg"} (where it starts, if not at its spawn)} ],
 ///     "traffic": [ {"name", "length_m", "beam_m", "height_m", "speed_mps", "loop",
 ///                   "waypoints": [{"x_m", "y_m"}]} ],
 ///     "course": <shared/course/course.h: buoys and/or a corridor>,
@@ -37,6 +40,8 @@ class ScenarioError : public std::runtime_error {
 struct ScenarioBoat {
   physics::BoatDef def{};
   std::string boat_file;  ///< as written ("" = the default boat)
+  std::string boat_path;  ///< the file it was read from, absolute ("" = the default boat)
+  std::optional<physics::Pose2> pose;  ///< where it starts when not at def.spawn
 };
 
 /// A failure or a person in the water the scenario puts on at a sim time
@@ -52,9 +57,16 @@ struct ScheduledCasualty {
   std::optional<std::pair<double, double>> position;  ///< a placed person, x_m / y_m
 };
 
+/// A squall line in a scenario: the front passes (x_m, y_m) arrive_s after the load.
+struct ScenarioSquall {
+  physics::SquallFront front;  ///< pass_s unused: the load time + arrive_s
+  double arrive_s{0.0};
+};
+
 struct Scenario {
   std::string name{"scenario"};
   std::optional<physics::WindParams> wind;
+  std::optional<ScenarioSquall> squall;  ///< none = no squall after the load
   std::optional<sea::SeaParams> sea;
   std::optional<physics::ShadowParams> shadow;
   std::optional<double> time_scale;
@@ -63,6 +75,7 @@ struct Scenario {
   course::Course course;  ///< no buoys when the scenario has no "course"
   std::optional<exercise::Exercise> exercise;  ///< drills (docs/exercise.md)
   std::vector<ScheduledCasualty> casualties;   ///< in at_s order
+  nlohmann::json exercise_json;  ///< the "exercise" section as written (null = none), for saving
 };
 
 /// Parses a scenario; boat files are loaded (relative to base_dir) and

@@ -1,9 +1,11 @@
 #include "app/state_builder.h"
 
+
 #include "app/buoys.h"
 #include "app/casualty_wire.h"
 #include "app/wire_vec.h"
 #include "app/engine_warnings.h"
+#include "app/squall_wire.h"
 #include "app/take_over.h"
 
 #include "wire/course_convert.h"
@@ -75,6 +77,7 @@ void BuildState(const physics::World& world, const LoopControl& control,
   env->mutable_shadow()->set_reach_m(p.shadow.reach_m);
   env->set_paused(control.paused);
   env->set_time_scale(control.time_scale);
+  if (p.squall) SquallToWire(*p.squall, env->mutable_squall());
   // Boats.
   for (const physics::BoatState& b : world.Boats()) {
     auto* w = out->add_boats();
@@ -110,6 +113,9 @@ void BuildState(const physics::World& world, const LoopControl& control,
     w->set_shadowed_faces(b.shadowed_faces);
     w->set_resets(b.resets);
     w->set_boat_type(control.exercise.BoatType(b.id));
+    w->mutable_reset_pose()->set_x_m(b.spawn.x_m);
+    w->mutable_reset_pose()->set_y_m(b.spawn.y_m);
+    w->mutable_reset_pose()->set_heading_deg(b.spawn.heading_deg);
     ToWire(b.failures, w->mutable_failures());
     w->set_engine_stopped(!b.engine_running);
     const double redline = control.exercise.RedlineRpm(b.id);

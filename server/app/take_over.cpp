@@ -6,6 +6,7 @@
 #include <set>
 
 #include "app/casualty_wire.h"
+#include "app/squall_wire.h"
 #include "app/wire_vec.h"
 #include "app/state_builder.h"
 #include "wire/sea_convert.h"
@@ -95,6 +96,9 @@ TakeOverReport ApplyTakeOver(const wire::State& state, physics::World& world,
     physics::World scratch;
     scratch.RestoreTraffic(traffic);
   }
+  std::optional<physics::SquallFront> squall;
+  if (env.has_squall()) squall = SquallFromWire(env.squall());
+  world.SetSquall(squall);  // its checks throw before the wind below changes
   world.SetWind(wind);
   world.SetSea(sea);
   world.SetShadow(shadow);

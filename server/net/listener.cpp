@@ -1,6 +1,8 @@
 #include "net/listener.h"
 
 #include <boost/asio/strand.hpp>
+#include <stdexcept>
+#include <string>
 #include <spdlog/spdlog.h>
 
 #include "net/tcp_session.h"
@@ -19,10 +21,16 @@ Listener::Listener(asio::io_context& ioc, const std::string& address, uint16_t p
                    OnAccept on_accept)
     : ioc_(ioc), acceptor_(ioc), on_accept_(std::move(on_accept)) {
   const tcp::endpoint ep(asio::ip::make_address(address), port);
-  acceptor_.open(ep.protocol());
-  acceptor_.set_option(asio::socket_base::reuse_address(true));
-  acceptor_.bind(ep);
-  acceptor_.listen(asio::socket_base::max_listen_connections);
+  // A port taken (another server, a demo already running) names itself.
+  try {
+    acceptor_.open(ep.protocol());
+    acceptor_.set_option(asio::socket_base::reuse_address(true));
+    acceptor_.bind(ep);
+    acceptor_.listen(asio::socket_base::max_listen_connections);
+  } catch (const boost::system::system_error& e) {
+    throw std::runtime_error("cannot listen on " + address + ":" + std::to_string(port) + ": " +
+                             e.code().message());
+  }
   port_ = acceptor_.local_endpoint().port();
 }
 
