@@ -14,32 +14,39 @@
 #     the debrief of red's slalom with coxswain-debrief: a chase-camera MP4 with the HUD,
 #     track and telemetry plots, CSV and summary in out/debrief/.
 # Environment: DEMO_PORT (default 7700), DEMO_WEB_PORT (8080), DEMO_SECONDS (default: until
-# Ctrl-C).
+# Ctrl-C); for the tests (tests/deploy): DEMO_SKIP_BUILD=1 (no install, no build: the programs
+# in DEMO_BIN, default build/release, are used as they are), DEMO_SKIP_MANOEUVRES=1 (no step 1),
+# DEMO_OUT (default out).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash deploy/install-deps.sh
-cmake --preset release
-cmake --build --preset release --parallel 2 \
-  --target coxswain-sim coxswain-server coxswain-helm coxswain-instructor coxswain-debrief \
-  coxswain-channel coxswain_console
-bin=build/release
-mkdir -p out
+if [[ ${DEMO_SKIP_BUILD:-0} != 1 ]]; then
+  bash deploy/install-deps.sh
+  cmake --preset release
+  cmake --build --preset release --parallel 2 \
+    --target coxswain-sim coxswain-server coxswain-helm coxswain-instructor coxswain-debrief \
+    coxswain-channel coxswain_console
+fi
+bin=${DEMO_BIN:-build/release}
+out=${DEMO_OUT:-out}
+mkdir -p "$out"
 
-echo "== 1. manoeuvres (plots and CSV in out/)"
-for m in float accel cruise brake turn swell; do
-  "$bin/server/tools/coxswain-sim" manoeuvre "$m" --csv "out/$m.csv" --plot "out/$m.png"
-done
+if [[ ${DEMO_SKIP_MANOEUVRES:-0} != 1 ]]; then
+  echo "== 1. manoeuvres (plots and CSV in $out/)"
+  for m in float accel cruise brake turn swell; do
+    "$bin/server/tools/coxswain-sim" manoeuvre "$m" --csv "$out/$m.csv" --plot "$out/$m.png"
+  done
+fi
 
 echo "== 2. networked exercise"
 port=${DEMO_PORT:-7700}
 web_port=${DEMO_WEB_PORT:-8080}
 seconds=${DEMO_SECONDS:-0}
 export COXSWAIN_TOKEN=${COXSWAIN_TOKEN:-demo-token}
-ready=out/server.ready
+ready=$out/server.ready
 rm -f "$ready"
 "$bin/server/coxswain-server" --port "$port" --listen 127.0.0.1 \
   --web-port "$web_port" --scenario deploy/scenarios/seed000_drills.json \
-  --results out/results.sqlite --recordings-dir out/recordings --record \
+  --results "$out/results.sqlite" --recordings-dir "$out/recordings" --record \
   --ready-file "$ready" --log-level warn &
 server=$!
 red=
@@ -63,16 +70,16 @@ instr() { "$bin/client/coxswain-instructor" --host 127.0.0.1 --port "$port" "$@"
 instr drill start slalom --boat red
 instr drill start cruise --boat blue
 "$bin/client/coxswain-helm" --host 127.0.0.1 --port "$port" -i alice -b red --speed 10 --arrive 6 \
-  --autopilot 0,70:-20,100:0,130:-20,160:0,190:-20,220:0,250:-20,280:-20,330 > out/helm-red.log 2>&1 &
+  --autopilot 0,70:-20,100:0,130:-20,160:0,190:-20,220:0,250:-20,280:-20,330 > "$out/helm-red.log" 2>&1 &
 red=$!
 "$bin/client/coxswain-helm" --host 127.0.0.1 --port "$port" -i bob -b blue --speed 20 \
-  --autopilot 5,30:5,700 > out/helm-blue.log 2>&1 &
+  --autopilot 5,30:5,700 > "$out/helm-blue.log" 2>&1 &
 blue=$!
 # One visual channel on red (boat 1, the scenario's first boat on this fresh server): its
 # video is live in the console's Video panel (a 15 fps preview) and at its full rate on
 # red's screen page (/screen/red-chase); red's instruments are at /helm/red.
 "$bin/client/coxswain-channel" --server "127.0.0.1:$port" --boat 1 --camera chase --size 640x360 \
-  --name red-chase > out/channel-red.log 2>&1 &
+  --name red-chase > "$out/channel-red.log" 2>&1 &
 channel=$!
 cat <<MSG
 
@@ -85,7 +92,7 @@ cat <<MSG
 
       http://127.0.0.1:$web_port/screen/red-chase    http://127.0.0.1:$web_port/helm/red
 
-  Trainee results: $(pwd)/out/results.sqlite   Recording: $(pwd)/out/recordings/
+  Trainee results: $(cd "$out" && pwd)/results.sqlite   Recording: $(cd "$out" && pwd)/recordings/
   $( ((seconds > 0)) && echo "Stops by itself after $seconds s." || echo "Ctrl-C stops it and makes the debrief video." )
 ==================================================================================
 
@@ -114,11 +121,11 @@ kill -INT $server
 wait $server || true
 trap - EXIT
 echo "== 3. debrief of red's slalom (chase camera, up to the first 60 s; docs/debrief.md)"
-rec=$(ls -t out/recordings/*.coxrec | head -1)
+rec=$(ls -t "$out"/recordings/*.coxrec | head -1)
 # The slalom is the first minute; a shorter run is debriefed whole.
 span=()
 ((t > 65)) && span=(--to 60)
-"$bin/client/coxswain-debrief" "$rec" --boat red --camera chase "${span[@]}" --out out/debrief
-echo "demo: manoeuvre plots and CSV in out/, helm logs in out/helm-*.log, trainee results in"
-echo "      out/results.sqlite, the recording in out/recordings/, its debrief video, plots,"
-echo "      CSV and summary in out/debrief/"
+"$bin/client/coxswain-debrief" "$rec" --boat red --camera chase "${span[@]}" --out "$out/debrief"
+echo "demo: manoeuvre plots and CSV in $out/, helm logs in $out/helm-*.log, trainee results in"
+echo "      $out/results.sqlite, the recording in $out/recordings/, its debrief video, plots,"
+echo "      CSV and summary in $out/debrief/"

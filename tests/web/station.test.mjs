@@ -5,7 +5,7 @@
 // boats keep their colour and row across a scenario load; a trainee who
 // leaves is shown as gone; joins and leaves are events, and a console that
 // comes late sees the events before it; labels never cover vessels; the
-// layout holds at 1024x768, 1600x1000 and 2560x1440.
+// layout holds at 1024x768, 1600x1000, 1920x1080 and 2560x1440.
 import assert from "node:assert/strict";
 import { spawn } from "node:child_process";
 import { writeFileSync } from "node:fs";
@@ -286,7 +286,7 @@ test("map labels cover no vessel and no other label", async () => {
   await page.close();
 });
 
-for (const [w, h] of [[1024, 768], [1600, 1000], [2560, 1440]]) {
+for (const [w, h] of [[1024, 768], [1600, 1000], [1920, 1080], [2560, 1440]]) {
   test(`the layout holds at ${w}x${h}: a wide map, no control clipped or overlapped`, async () => {
     const page = await openConsole(browser, server, kToken);
     await page.setViewportSize({ width: w, height: h });
@@ -315,6 +315,11 @@ for (const [w, h] of [[1024, 768], [1600, 1000], [2560, 1440]]) {
             problems.push(`${a.dataset.testid ?? a.id ?? a.tagName} overlaps ${b.dataset.testid ?? b.id ?? b.tagName}`);
           }
         }
+      }
+      // The header (with the units) fits the window: nothing off its right edge.
+      for (const e of document.querySelectorAll("header button, header select, header span")) {
+        const b = box(e);
+        if (b.width > 0 && b.right > window.innerWidth + 1) problems.push(`${e.dataset.testid ?? e.className ?? e.tagName} is off the header's right edge`);
       }
       const table = document.querySelector('[data-testid="boats-table"]');
       const tp = table.parentElement.getBoundingClientRect();

@@ -22,6 +22,7 @@ import { ReplayBar } from "./ui/replay.ts";
 import { ResultsPanel } from "./ui/results.ts";
 import { ScoreboardPanel } from "./ui/scoreboard.ts";
 import { SessionPanel } from "./ui/session.ts";
+import { units, type DistanceUnit, type SpeedUnit } from "./ui/units.ts";
 import { VideoPanel } from "./ui/video.ts";
 
 const store = new Store();
@@ -46,8 +47,19 @@ const debrief = new DebriefPanel(getConn, fb);
 recordings.body.append(debrief.root);
 recordings.rowActions.push((r) => button("Video…", "Make a debrief video of this recording", "recording-make-video", () => debrief.select(r)));
 const logout = el("button", { "data-testid": "logout", title: "Leave and log in again" }, "Log out") as HTMLButtonElement;
+// Display units (remembered in this browser): speeds kn or m/s, distances m or nm.
+const speedUnit = el("select", { "data-testid": "units-speed", title: "Speeds in knots or metres per second" },
+  el("option", { value: "kn" }, "kn"), el("option", { value: "m/s" }, "m/s")) as HTMLSelectElement;
+const distanceUnit = el("select", { "data-testid": "units-distance", title: "Distances in metres or nautical miles" },
+  el("option", { value: "m" }, "m"), el("option", { value: "nm" }, "nm")) as HTMLSelectElement;
+speedUnit.value = units.speed;
+distanceUnit.value = units.distance;
+const setUnits = () => units.set(speedUnit.value as SpeedUnit, distanceUnit.value as DistanceUnit);
+speedUnit.onchange = setUnits;
+distanceUnit.onchange = setUnits;
+const unitsBox = el("span", { class: "units", title: "Display units" }, speedUnit, distanceUnit);
 const header = el("header", {}, el("h1", {}, "coxswain"), el("span", { class: "sub" }, "instructor console"),
-  roleBadge, status, simClock, health, recordings.indicator, logout);
+  roleBadge, status, simClock, health, recordings.indicator, unitsBox, logout);
 
 const map = new MapView(store);
 const boats = new BoatsPanel(store, getConn, fb);
@@ -69,6 +81,12 @@ const select = (id: number) => {
   platform.update(store.boat(id));
 };
 map.onSelect = select;
+// A squall line is sent to reach the boats' centre (the origin without boats).
+env.squallTarget = () => {
+  const b = store.state?.boats ?? [];
+  if (!b.length) return [0, 0];
+  return [b.reduce((a, x) => a + (x.positionM?.x ?? 0), 0) / b.length, b.reduce((a, x) => a + (x.positionM?.y ?? 0), 0) / b.length];
+};
 // Right click on the map (instructors): move the selected boat there, spawn a
 // boat there, or place traffic waypoints.
 map.onAction = (a) => {
@@ -83,6 +101,20 @@ map.onAction = (a) => {
       value: { name: "", boatFile: "", spawn: { xM: a.xM, yM: a.yM, headingDeg: a.headingDeg } } }));
   } else if (a.kind === "person-here") {
     casualties.place(a.xM, a.yM);
+  } else if (a.kind === "buoy-add") {
+    void fb.run(c, "buoy placed", null, (cc) => cc.command({ case: "setBuoy",
+      value: { name: "", xM: a.xM, yM: a.yM, side: a.side } }));
+  } else if (a.kind === "buoy-move") {
+    const name = store.course?.buoys[a.index]?.name ?? `buoy ${a.index}`;
+    void fb.run(c, `buoy ${name} moved`, null, (cc) => cc.command({ case: "setBuoy",
+      value: { index: a.index, name: "", xM: a.xM, yM: a.yM } }));
+  } else if (a.kind === "buoy-remove") {
+    const name = store.course?.buoys[a.index]?.name ?? `buoy ${a.index}`;
+    void fb.run(c, `buoy ${name} removed`, null, (cc) => cc.command({ case: "removeBuoy", value: { index: a.index } }));
+  } else if (a.kind === "reset-pose") {
+    const b = store.boat(a.boatId);
+    void fb.run(c, `${b?.name ?? "boat"}'s reset pose set`, null, (cc) => cc.command({ case: "setResetPose",
+      value: { boatId: a.boatId, pose: { xM: a.xM, yM: a.yM, headingDeg: a.headingDeg } } }));
   } else {
     session.addWaypoint(a.xM, a.yM);
   }
@@ -222,6 +254,7 @@ store.subscribe(() => {
   } else {
     health.textContent = "";
   }
+  env.simTimeS = s.simTimeS;
   if (s.environment) env.update(s.environment);
   boats.update(s.boats);
   casualties.update(s);

@@ -9,6 +9,7 @@ import { kTelemetryMinutes } from "../model/store.ts";
 import { button, el, panel } from "./dom.ts";
 import type { Feedback } from "./feedback.ts";
 import { bearing, boatColour, fmt } from "./format.ts";
+import { units } from "./units.ts";
 
 const kGear: Record<number, string> = { [Gear.NEUTRAL]: "N", [Gear.FORWARD]: "F", [Gear.REVERSE]: "R" };
 
@@ -52,6 +53,7 @@ export class BoatsPanel {
   private windowSel: HTMLSelectElement;
   private rows = new Map<number, HTMLTableRowElement>();
   private lastPlotMs = 0;
+  private speedHead: HTMLElement;
   selected = 0;
   onSelect: (id: number) => void = () => {};
   onFollow: (id: number) => void = () => {};
@@ -60,7 +62,10 @@ export class BoatsPanel {
     const [p, body] = panel("Boats", "boats");
     this.root = p;
     this.table = el("tbody") as HTMLTableSectionElement;
-    const head = el("thead", {}, el("tr", {}, ...["", "Boat", "Trainee", "kn", "Hdg", "rpm", "Thr", "Gear", "Helm"].map((h) => el("th", {}, h))));
+    this.speedHead = el("th", { "data-testid": "boats-speed-unit" }, units.speed);
+    const head = el("thead", {}, el("tr", {}, ...["", "Boat", "Trainee"].map((h) => el("th", {}, h)), this.speedHead,
+      ...["Hdg", "rpm", "Thr", "Gear", "Helm"].map((h) => el("th", {}, h))));
+    units.onChange(() => { this.speedHead.textContent = units.speed; });
     body.append(el("table", { class: "boats", "data-testid": "boats-table" }, head, this.table));
     this.title = el("h3", { "data-testid": "boat-detail-title" }, "Select a boat");
     this.windowSel = el("select", { title: "How much history the plots show" },
@@ -124,7 +129,7 @@ export class BoatsPanel {
       }
       const cells = [
         el("span", { class: "swatch", style: `background:${boatColour(b.name, 1)}` }),
-        b.name, b.owner ? (b.ownerConnected ? b.owner : `${b.owner} (left)`) : "—", fmt(b.speedKn, 1), bearing(b.headingDeg), fmt(b.engineRpm, 0),
+        b.name, b.owner ? (b.ownerConnected ? b.owner : `${b.owner} (left)`) : "—", fmt(units.fromKn(b.speedKn), 1), bearing(b.headingDeg), fmt(b.engineRpm, 0),
         `${fmt(b.throttle * 100, 0)}%`, kGear[b.gear] ?? "?", `${fmt(b.helmDeg, 0)}°`,
       ];
       if (tr.childElementCount !== cells.length) tr.replaceChildren(...cells.map(() => el("td")));

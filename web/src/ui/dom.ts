@@ -46,6 +46,11 @@ export function showExact(input: HTMLInputElement, value: number, shown: string)
   exact.set(input, { shown, value });
 }
 
+/// The server's exact value behind a field (undefined before the first showExact).
+export function exactValue(input: HTMLInputElement): number | undefined {
+  return exact.get(input)?.value;
+}
+
 /// True while the field still shows the server's value.
 export function untouched(input: HTMLInputElement): boolean {
   const e = exact.get(input);

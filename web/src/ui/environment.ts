@@ -1,13 +1,15 @@
 // The environment panel: wind, waves (explicit swell trains and/or a
 // spectral sea state with a preview of its spectrum), wind shadowing and
 // current, each applied live with one command. Speeds are shown in knots as
-// instructors think of them; the wire carries m/s.
+// instructors think of them, or m/s (the header's units, ui/units.ts); the
+// wire carries m/s.
 import { Spectrum, type Environment, type SeaState } from "../gen/coxswain_pb.ts";
 import type { Connection } from "../net/connection.ts";
-import { el, num, numberInput, panel, readExact, showExact, untouched } from "./dom.ts";
+import { el, exactValue, num, numberInput, panel, readExact, showExact, untouched } from "./dom.ts";
 import type { Feedback } from "./feedback.ts";
 import { fmt, kMpsToKn } from "./format.ts";
 import { Section } from "./section.ts";
+import { units, type SpeedUnit } from "./units.ts";
 
 /// WMO sea-state code 3700: the band of significant wave height per code,
 /// shown as the option text and used for the spectrum preview (the server
@@ -42,6 +44,10 @@ export class EnvironmentPanel {
   private presetButtons: HTMLButtonElement[] = [];
   private lastWindFrom: number | undefined;
   private wind!: { speed: HTMLInputElement; from: HTMLInputElement; gust: HTMLInputElement; period: HTMLInputElement; sec: Section };
+  private squall!: { from: HTMLInputElement; frontSpeed: HTMLInputElement; arrive: HTMLInputElement; speed: HTMLInputElement;
+                     gust: HTMLInputElement; period: HTMLInputElement; ramp: HTMLInputElement; sec: Section; info: HTMLElement };
+  /// Where a squall line is sent to arrive (main.ts: the boats' centre).
+  squallTarget: () => [number, number] = () => [0, 0];
   private shadow!: { enabled: HTMLInputElement; reach: HTMLInputElement; sec: Section };
   private current!: { speed: HTMLInputElement; toward: HTMLInputElement; sec: Section; exact: [number, number] | null };
   private sea!: {
@@ -53,11 +59,32 @@ export class EnvironmentPanel {
   constructor(private readonly conn: () => Connection | null, private readonly fb: Feedback) {
     const [p, body] = panel("Environment", "environment");
     this.root = p;
-    body.append(this.buildPresets(), this.buildWind().root, this.buildSea().root, this.buildShadow().root, this.buildCurrent().root);
+    const squall = this.buildSquall();
+    body.append(this.buildPresets(), this.buildWind().root, squall.root, this.buildSea().root, this.buildShadow().root,
+                this.buildCurrent().root);
+    units.onChange((was) => this.reunit(was.speed));
+  }
+
+  /// The speed fields in the new unit: one nobody touched shows the server's
+  /// exact value again (and still sends it), a typed one is converted.
+  private reunit(was: SpeedUnit): void {
+    for (const [input, digits] of [[this.wind.speed, 1], [this.wind.gust, 1], [this.current.speed, 2],
+                                   [this.squall.speed, 1], [this.squall.gust, 1], [this.squall.frontSpeed, 1]] as const) {
+      const unit = input.parentElement?.querySelector(".unit");
+      if (unit) unit.textContent = units.speed;
+      const exact = exactValue(input);
+      if (exact !== undefined && untouched(input)) {
+        showExact(input, exact, fmt(units.fromMps(exact), digits));
+      } else if (input.value.trim() !== "") {
+        input.value = fmt(units.fromMps(units.toMps(num(input), was)), digits + 1);
+      }
+    }
   }
 
   /// One click to a typical weather: wind (kn, gusts) and a wind sea (WMO
-  /// code) from where the wind blows; the squall also veers the wind 60°.
+  /// code) from where the wind blows. The squall is a squall line arriving:
+  /// a front from 60° right of the wind reaching the boats in a minute, 35 kn
+  /// gusting ±15 behind it (the Squall line form below, applied).
   private buildPresets(): HTMLElement {
     const status = el("span", { class: "status", "data-testid": "preset-status" });
     const presets: [string, string, number, number, number, number, number][] = [
@@ -65,7 +92,6 @@ export class EnvironmentPanel {
       ["Calm", "3 kn, no waves", 3, 1, 10, -1, 0],
       ["Moderate", "14 kn (Beaufort 4) gusting ±4, WMO 3 slight sea", 14, 4, 10, 3, 0],
       ["Rough", "25 kn (Beaufort 6) gusting ±8, WMO 5 rough sea", 25, 8, 8, 5, 0],
-      ["Squall", "a squall line: the wind veers 60° to 35 kn gusting ±15 (6 s), WMO 4", 35, 15, 6, 4, 60],
     ];
     const buttons = presets.map(([name, title, kn, gust, period, wmo, veer]) => {
       const b = el("button", { title, "data-testid": `preset-${name.toLowerCase()}` }, name) as HTMLButtonElement;
@@ -82,6 +108,21 @@ export class EnvironmentPanel {
       };
       return b;
     });
+    const squall = el("button", { title: "A squall line arriving: a front from 60° right of the wind reaches the boats in 60 s, moving at 15 kn; behind it 35 kn gusting ±15 (6 s)",
+                                  "data-testid": "preset-squall" }, "Squall") as HTMLButtonElement;
+    squall.onclick = () => {
+      const from = (((this.lastWindFrom ?? 0) + 60) % 360 + 360) % 360;
+      const f = this.squall;
+      showExact(f.from, from, fmt(from, 0));
+      showExact(f.frontSpeed, 15 / kMpsToKn, fmt(units.fromMps(15 / kMpsToKn), 1));
+      f.arrive.value = "60";
+      showExact(f.speed, 35 / kMpsToKn, fmt(units.fromMps(35 / kMpsToKn), 1));
+      showExact(f.gust, 15 / kMpsToKn, fmt(units.fromMps(15 / kMpsToKn), 1));
+      f.period.value = "6";
+      f.ramp.value = "150";
+      this.sendSquall(status);
+    };
+    buttons.push(squall);
     this.presetButtons = buttons;
     return el("div", { class: "presets", "data-testid": "presets" },
       el("span", { class: "field-label" }, "Weather"), ...buttons, status);
@@ -100,17 +141,17 @@ export class EnvironmentPanel {
   }
 
   private buildWind(): Section {
-    const speed = numberInput("wind-speed", "Speed", 0, { min: 0, max: 116, step: 1, unit: "kn", title: "Mean wind speed, 0..116 kn (60 m/s)" });
+    const speed = numberInput("wind-speed", "Speed", 0, { min: 0, step: 1, unit: units.speed, title: "Mean wind speed, 0..116 kn (60 m/s)" });
     const from = numberInput("wind-from", "From", 0, { min: 0, max: 360, step: 5, unit: "°", title: "Where the wind comes from, nautical degrees" });
-    const gust = numberInput("wind-gust", "Gusts ±", 0, { min: 0, max: 58, step: 1, unit: "kn", title: "Gust amplitude, 0..58 kn (30 m/s)" });
+    const gust = numberInput("wind-gust", "Gusts ±", 0, { min: 0, step: 1, unit: units.speed, title: "Gust amplitude, 0..58 kn (30 m/s)" });
     const period = numberInput("wind-gust-period", "Gust period", 10, { min: 0.1, step: 1, unit: "s" });
     const sec = new Section("Wind", "wind", [speed.row, from.row, gust.row, period.row], "Apply wind", () => {
       void this.send("wind", sec, {
         case: "wind",
         value: {
-          speedMps: readExact(speed.input, (kn) => kn / kMpsToKn),
+          speedMps: readExact(speed.input, (v) => units.toMps(v)),
           fromDeg: readExact(from.input, (d) => d),
-          gustMps: readExact(gust.input, (kn) => kn / kMpsToKn),
+          gustMps: readExact(gust.input, (v) => units.toMps(v)),
           gustPeriodS: readExact(period.input, (s) => s),
         },
       });
@@ -118,6 +159,47 @@ export class EnvironmentPanel {
     this.wind = { speed: speed.input, from: from.input, gust: gust.input, period: period.input, sec };
     this.sections.push(sec);
     return sec;
+  }
+
+  /// A squall line arriving (SetSquall): where the front comes from, how fast
+  /// it moves, when it reaches the boats, and the wind behind it.
+  private buildSquall(): Section {
+    const from = numberInput("squall-from", "Front from", 0, { min: 0, max: 360, step: 5, unit: "°", title: "Where the squall line comes from (it moves the other way)" });
+    const frontSpeed = numberInput("squall-front-speed", "Front speed", 15, { min: 0, step: 1, unit: units.speed, title: "The front's own speed over the ground" });
+    const arrive = numberInput("squall-arrive", "Reaches boats in", 60, { min: 0, max: 3600, step: 10, unit: "s" });
+    const speed = numberInput("squall-speed", "Wind behind", 35, { min: 0, step: 1, unit: units.speed });
+    const gust = numberInput("squall-gust", "Gusts ±", 15, { min: 0, step: 1, unit: units.speed });
+    const period = numberInput("squall-gust-period", "Gust period", 6, { min: 0.5, step: 1, unit: "s" });
+    const ramp = numberInput("squall-ramp", "Ramp", 150, { min: 1, max: 5000, step: 10, unit: "m", title: "How wide the change across the front is" });
+    const info = el("p", { class: "hint", "data-testid": "squall-info" }, "No squall line.");
+    const clear = el("button", { "data-testid": "squall-clear", title: "No squall: the wind everywhere again" }, "Clear squall") as HTMLButtonElement;
+    const sec = new Section("Squall line", "squall", [from.row, frontSpeed.row, arrive.row, speed.row, gust.row, period.row, ramp.row, info],
+      "Send squall line", () => this.sendSquall(sec.status), [clear]);
+    clear.onclick = (e) => {
+      e.preventDefault();
+      void this.send("squall cleared", sec, { case: "setSquall", value: { clear: true } });
+    };
+    this.squall = { from: from.input, frontSpeed: frontSpeed.input, arrive: arrive.input, speed: speed.input, gust: gust.input,
+                    period: period.input, ramp: ramp.input, sec, info };
+    // The preset's speeds, exact in m/s whatever unit shows them.
+    for (const [input, kn] of [[frontSpeed.input, 15], [speed.input, 35], [gust.input, 15]] as const) {
+      showExact(input, kn / kMpsToKn, fmt(units.fromMps(kn / kMpsToKn), 1));
+    }
+    this.sections.push(sec);
+    return sec;
+  }
+
+  private sendSquall(status: HTMLElement): void {
+    const c = this.conn();
+    if (!c) return;
+    const f = this.squall;
+    const [xM, yM] = this.squallTarget();
+    void this.fb.run(c, "squall line", status, (cc) => cc.command({ case: "setSquall", value: {
+      clear: false, fromDeg: readExact(f.from, (d) => d), speedMps: readExact(f.frontSpeed, (v) => units.toMps(v)),
+      xM, yM, arriveS: num(f.arrive), rampM: readExact(f.ramp, (m) => m),
+      wind: { speedMps: readExact(f.speed, (v) => units.toMps(v)), fromDeg: readExact(f.from, (d) => d),
+              gustMps: readExact(f.gust, (v) => units.toMps(v)), gustPeriodS: readExact(f.period, (s) => s), seed: 7n } } }))
+      .then((o) => f.sec.applied(o.ok));
   }
 
   private buildSea(): Section {
@@ -210,17 +292,44 @@ export class EnvironmentPanel {
   }
 
   /// Shows the server's environment in the fields (unless being edited).
+  /// The State's sim time (the squall's arrival is counted from it).
+  simTimeS: number | undefined;
+
   update(env: Environment): void {
     const w = env.wind;
     if (w) this.lastWindFrom = w.fromDeg;
     if (w) {
       this.wind.sec.fill(() => {
-        showExact(this.wind.speed, w.speedMps, fmt(w.speedMps * kMpsToKn, 1));
+        showExact(this.wind.speed, w.speedMps, fmt(units.fromMps(w.speedMps), 1));
         showExact(this.wind.from, w.fromDeg, fmt(w.fromDeg, 0));
-        showExact(this.wind.gust, w.gustMps, fmt(w.gustMps * kMpsToKn, 1));
+        showExact(this.wind.gust, w.gustMps, fmt(units.fromMps(w.gustMps), 1));
         showExact(this.wind.period, w.gustPeriodS, fmt(w.gustPeriodS, 1));
       });
     }
+    const sq = env.squall;
+    const dt = sq ? sq.passS - (this.simTimeS ?? 0) : 0;
+    const text = sq
+      ? `Squall line from ${fmt(sq.fromDeg, 0)}° at ${units.speedText(sq.speedMps)}, ${units.speedText(sq.wind?.speedMps)} behind it: ` +
+        (dt > 0 ? `reaches the boats in ${fmt(dt, 0)} s.` : `passed the boats ${fmt(-dt, 0)} s ago.`)
+      : "No squall line.";
+    if (this.squall.info.textContent !== text) this.squall.info.textContent = text;
+    // The form shows the squall on its way, or one from 60° right of the wind to send.
+    this.squall.sec.fill(() => {
+      const f = this.squall;
+      if (sq) {
+        showExact(f.from, sq.fromDeg, fmt(sq.fromDeg, 0));
+        showExact(f.frontSpeed, sq.speedMps, fmt(units.fromMps(sq.speedMps), 1));
+        showExact(f.ramp, sq.rampM, fmt(sq.rampM, 0));
+        if (sq.wind) {
+          showExact(f.speed, sq.wind.speedMps, fmt(units.fromMps(sq.wind.speedMps), 1));
+          showExact(f.gust, sq.wind.gustMps, fmt(units.fromMps(sq.wind.gustMps), 1));
+          showExact(f.period, sq.wind.gustPeriodS, fmt(sq.wind.gustPeriodS, 1));
+        }
+      } else if (w) {
+        const from = (w.fromDeg + 60) % 360;
+        showExact(f.from, from, fmt(from, 0));
+      }
+    });
     const sh = env.shadow;
     if (sh) {
       this.shadow.sec.fill(() => {
@@ -233,7 +342,7 @@ export class EnvironmentPanel {
       this.current.sec.fill(() => {
         const e = sea.currentEastMps, n = sea.currentNorthMps;
         this.current.exact = [e, n];
-        showExact(this.current.speed, Math.hypot(e, n), fmt(Math.hypot(e, n) * kMpsToKn, 2));
+        showExact(this.current.speed, Math.hypot(e, n), fmt(units.fromMps(Math.hypot(e, n)), 2));
         showExact(this.current.toward, ((Math.atan2(e, n) * 180) / Math.PI + 360) % 360,
                   fmt(((Math.atan2(e, n) * 180) / Math.PI + 360) % 360, 0));
       });
@@ -343,7 +452,7 @@ export class EnvironmentPanel {
   }
 
   private buildCurrent(): Section {
-    const speed = numberInput("current-speed", "Speed", 0, { min: 0, max: 10, step: 0.1, unit: "kn" });
+    const speed = numberInput("current-speed", "Speed", 0, { min: 0, step: 0.1, unit: units.speed });
     const toward = numberInput("current-toward", "Setting toward", 0, { min: 0, max: 360, step: 5, unit: "°", title: "Where the current flows TO" });
     const sec = new Section("Current", "current", [speed.row, toward.row], "Apply current", () => {
       // Untouched: the server's exact components go back unchanged.
@@ -352,7 +461,7 @@ export class EnvironmentPanel {
         void this.send("current", sec, { case: "current", value: { eastMps, northMps } });
         return;
       }
-      const v = readExact(speed.input, (kn) => kn / kMpsToKn);
+      const v = readExact(speed.input, (x) => units.toMps(x));
       const a = (readExact(toward.input, (d) => d) * Math.PI) / 180;
       void this.send("current", sec, { case: "current", value: { eastMps: v * Math.sin(a), northMps: v * Math.cos(a) } });
     });

@@ -10,8 +10,9 @@ import type { BoatState, State, TrafficState } from "../gen/coxswain_pb.ts";
 import { BuoySide } from "../gen/coxswain_pb.ts";
 import { stats, type Store } from "../model/store.ts";
 import { el } from "./dom.ts";
-import { bearing, boatColour, clock, fmt, kMpsToKn } from "./format.ts";
+import { bearing, boatColour, clock, fmt } from "./format.ts";
 import { drawGates } from "./gates.ts";
+import { kMetresPerNm, units } from "./units.ts";
 
 /// A screen rectangle [px].
 interface Box { x0: number; y0: number; x1: number; y1: number }
@@ -26,7 +27,11 @@ export type MapAction =
   | { kind: "move-boat"; boatId: number; xM: number; yM: number; headingDeg: number }
   | { kind: "spawn-boat"; xM: number; yM: number; headingDeg: number }
   | { kind: "traffic-here"; xM: number; yM: number }
-  | { kind: "person-here"; xM: number; yM: number };
+  | { kind: "person-here"; xM: number; yM: number }
+  | { kind: "buoy-add"; xM: number; yM: number; side: BuoySide }
+  | { kind: "buoy-move"; index: number; xM: number; yM: number }
+  | { kind: "buoy-remove"; index: number }
+  | { kind: "reset-pose"; boatId: number; xM: number; yM: number; headingDeg: number };
 
 export class MapView {
   readonly root: HTMLElement;
@@ -42,6 +47,10 @@ export class MapView {
   private touched = false;  // the instructor zoomed or panned: never refit by itself
   private fittedWithCourse = false;
   private drag: { x: number; y: number; cx: number; cy: number } | null = null;
+  /// A course buoy being dragged (instructors): where it is drawn until the server moves it.
+  private buoyDrag: { index: number; sx: number; sy: number; xM: number; yM: number } | null = null;
+  /// A dropped buoy, drawn where it was dropped until a new course arrives (or 3 s pass).
+  private pendingBuoy: { index: number; xM: number; yM: number; revision: number; t?: number } | null = null;
   private labelEls = new Map<string, HTMLElement>();
   /// Range and bearing: on while the ruler button is pressed; a drag measures.
   private measuring = false;
@@ -131,16 +140,70 @@ export class MapView {
     const items: HTMLElement[] = [el("div", { class: "map-menu-title" }, `${fmt(x, 0)} E, ${fmt(y, 0)} N`)];
     if (sel) items.push(item(`Put ${sel.name} here (at rest, same heading)`, "map-move-boat",
       { kind: "move-boat", boatId: sel.id, xM: x, yM: y, headingDeg: sel.headingDeg }));
+    if (sel) {
+      const b = el("button", { "data-testid": "map-reset-pose" }, `Set ${sel.name}'s reset pose here…`) as HTMLButtonElement;
+      b.onclick = (ev) => { ev.stopPropagation(); this.resetPoseForm(sel, x, y); };
+      items.push(b);
+    }
     items.push(item("Spawn a boat here", "map-spawn-boat", { kind: "spawn-boat", xM: x, yM: y, headingDeg: sel?.headingDeg ?? 0 }));
     items.push(item("Add a vessel heading here…", "map-traffic-here", { kind: "traffic-here", xM: x, yM: y }));
     items.push(item("Person in the water here", "map-person-here", { kind: "person-here", xM: x, yM: y }));
+    items.push(el("div", { class: "map-menu-row" },
+      item("Port buoy", "map-buoy-port", { kind: "buoy-add", xM: x, yM: y, side: BuoySide.BUOY_PORT }),
+      item("Starboard buoy", "map-buoy-starboard", { kind: "buoy-add", xM: x, yM: y, side: BuoySide.BUOY_STARBOARD }),
+      item("Mark", "map-buoy-mark", { kind: "buoy-add", xM: x, yM: y, side: BuoySide.BUOY_MARK })));
+    const near = this.buoyAt(sx, sy);
+    if (near >= 0) {
+      const name = this.store.course?.buoys[near]?.name ?? `buoy ${near}`;
+      items.push(item(`Remove buoy ${name}`, "map-buoy-remove", { kind: "buoy-remove", index: near }));
+    }
     const close = el("button", { class: "map-menu-close" }, "Cancel") as HTMLButtonElement;
     close.onclick = () => { this.menu.hidden = true; };
     items.push(close);
     this.menu.replaceChildren(...items);
     this.menu.style.left = `${Math.round(Math.min(sx, this.canvas.clientWidth - 260))}px`;
-    this.menu.style.top = `${Math.round(Math.min(sy, this.canvas.clientHeight - 150))}px`;
+    this.menu.style.top = `${Math.round(Math.max(0, Math.min(sy, this.canvas.clientHeight - 290)))}px`;
     this.menu.hidden = false;
+  }
+
+  /// The reset pose's heading, in the menu: the boat's own heading to start with.
+  private resetPoseForm(sel: BoatState, x: number, y: number): void {
+    const heading = el("input", { type: "number", min: "0", max: "360", step: "1", value: String(Math.round(sel.headingDeg) % 360),
+                                  "data-testid": "map-reset-heading", title: "Heading of the reset pose (°, nautical)" }) as HTMLInputElement;
+    const set = el("button", { "data-testid": "map-reset-set" }, "Set") as HTMLButtonElement;
+    const send = () => {
+      const h = Number(heading.value);
+      if (!Number.isFinite(h) || h < 0 || h > 360) { heading.setCustomValidity("0..360°"); heading.reportValidity(); return; }
+      this.menu.hidden = true;
+      this.onAction({ kind: "reset-pose", boatId: sel.id, xM: x, yM: y, headingDeg: h });
+    };
+    set.onclick = (ev) => { ev.stopPropagation(); send(); };
+    heading.onkeydown = (ev) => { if (ev.key === "Enter") { ev.preventDefault(); send(); } };
+    const close = el("button", { class: "map-menu-close" }, "Cancel") as HTMLButtonElement;
+    close.onclick = () => { this.menu.hidden = true; };
+    this.menu.replaceChildren(el("div", { class: "map-menu-title" }, `${sel.name}'s reset pose: ${fmt(x, 0)} E, ${fmt(y, 0)} N`),
+      el("label", { class: "map-menu-row" }, "heading ", heading, " °", set), close);
+    heading.focus();
+  }
+
+  /// The course buoy drawn within 10 px of a screen point (-1 = none).
+  private buoyAt(sx: number, sy: number): number {
+    const s = this.store.state;
+    const live = new Map((s?.buoys ?? []).map((p) => [p.index, p]));
+    let best = -1;
+    let bestD = 10;
+    (this.store.course?.buoys ?? []).forEach((buoy, i) => {
+      const p = live.get(i)?.positionM;
+      const [px, py] = this.toScreen(p ? p.x : buoy.xM, p ? p.y : buoy.yM);
+      const d = Math.hypot(px - sx, py - sy);
+      if (d < bestD) { bestD = d; best = i; }
+    });
+    return best;
+  }
+
+  /// Where a world point is on the map now (CSS px from the canvas's top left).
+  screenOf(xM: number, yM: number): [number, number] {
+    return this.toScreen(xM, yM);
   }
 
   /// Range (m, and nm beyond 1 nm) and true bearing from the ruler's start to its end.
@@ -150,8 +213,7 @@ export class MapView {
     const dx = r.x1 - r.x0, dy = r.y1 - r.y0;
     const range = Math.hypot(dx, dy);
     const brg = ((Math.atan2(dx, dy) * 180) / Math.PI + 360) % 360;
-    const nm = range / 1852;
-    this.readout.textContent = `range ${range < 1852 ? `${fmt(range, range < 10 ? 1 : 0)} m` : `${fmt(nm, 2)} nm (${fmt(range, 0)} m)`} · bearing ${bearing(brg)}`;
+    this.readout.textContent = `range ${units.distanceText(range)} · bearing ${bearing(brg)}`;
     this.root.dataset.ruler = `${range.toFixed(2)},${brg.toFixed(1)}`;
   }
 
@@ -175,6 +237,14 @@ export class MapView {
         c.setPointerCapture(e.pointerId);
         return;
       }
+      const r = c.getBoundingClientRect();
+      const buoy = this.actionsEnabled ? this.buoyAt(e.clientX - r.left, e.clientY - r.top) : -1;
+      if (buoy >= 0) {
+        const [x, y] = this.toWorld(e.clientX - r.left, e.clientY - r.top);
+        this.buoyDrag = { index: buoy, sx: e.clientX, sy: e.clientY, xM: x, yM: y };
+        c.setPointerCapture(e.pointerId);
+        return;
+      }
       this.drag = { x: e.clientX, y: e.clientY, cx: this.cx, cy: this.cy };
       this.touched = true;
       c.setPointerCapture(e.pointerId);
@@ -186,6 +256,11 @@ export class MapView {
         this.showRuler();
         return;
       }
+      if (this.buoyDrag) {
+        const r = c.getBoundingClientRect();
+        [this.buoyDrag.xM, this.buoyDrag.yM] = this.toWorld(e.clientX - r.left, e.clientY - r.top);
+        return;
+      }
       if (!this.drag) return;
       const dx = e.clientX - this.drag.x;
       const dy = e.clientY - this.drag.y;
@@ -194,6 +269,16 @@ export class MapView {
       this.cy = this.drag.cy + dy / this.scale;
     });
     c.addEventListener("pointerup", (e) => {
+      const bd = this.buoyDrag;
+      this.buoyDrag = null;
+      if (bd) {
+        // A click on a buoy (no drag) selects nothing and moves nothing.
+        if (Math.abs(e.clientX - bd.sx) + Math.abs(e.clientY - bd.sy) > 3) {
+          this.pendingBuoy = { index: bd.index, xM: bd.xM, yM: bd.yM, revision: this.store.courseRevision };
+          this.onAction({ kind: "buoy-move", index: bd.index, xM: bd.xM, yM: bd.yM });
+        }
+        return;
+      }
       const d = this.drag;
       this.drag = null;
       if (d && Math.abs(e.clientX - d.x) + Math.abs(e.clientY - d.y) <= 3) this.pick(e);
@@ -294,13 +379,24 @@ export class MapView {
       if (b) { this.cx = b.positionM?.x ?? 0; this.cy = b.positionM?.y ?? 0; }
     }
     this.drawGrid(g, w, h);
+    this.drawSquall(g, s, w, h);
     this.drawShadowReach(g, s);
     // Buoys where they float now (State.buoys, by course index), else where charted.
     const live = new Map((s.buoys ?? []).map((p) => [p.index, p]));
+    const pb = this.pendingBuoy;
+    if (pb) {
+      pb.t ??= performance.now();
+      if (this.store.courseRevision !== pb.revision || performance.now() - pb.t > 3000) this.pendingBuoy = null;
+    }
     (this.store.course?.buoys ?? []).forEach((buoy, i) => {
       const p = live.get(i)?.positionM;
-      this.drawBuoy(g, p ? p.x : buoy.xM, p ? p.y : buoy.yM, buoy.side);
+      const held = this.buoyDrag?.index === i ? this.buoyDrag : this.pendingBuoy?.index === i ? this.pendingBuoy : null;
+      if (held) this.drawBuoy(g, held.xM, held.yM, buoy.side, true);
+      else this.drawBuoy(g, p ? p.x : buoy.xM, p ? p.y : buoy.yM, buoy.side);
     });
+    // The selected boat's reset pose: where Reset to spawn puts it.
+    const selBoat = s.boats.find((b) => b.id === this.selected);
+    if (selBoat?.resetPose) this.drawResetPose(g, selBoat);
     // The selected boat's drill: gates green when passed, red when missed.
     const gates = drawGates(g, (x, y) => this.toScreen(x, y), this.store.course, s, this.selected);
     if (this.root.dataset.gates !== gates) this.root.dataset.gates = gates;
@@ -310,7 +406,7 @@ export class MapView {
       this.drawTrack(g, b);
       this.drawBoat(g, b);
       const [px, py] = this.toScreen(b.positionM?.x ?? 0, b.positionM?.y ?? 0);
-      labels.push({ key: `b${b.id}`, id: b.id, text: `${b.name} ${fmt(b.speedKn, 1)} kn`, x: px, y: py,
+      labels.push({ key: `b${b.id}`, id: b.id, text: `${b.name} ${fmt(units.fromKn(b.speedKn), 1)} ${units.speed}`, x: px, y: py,
                     cls: b.id === this.selected ? "map-label boat selected" : "map-label boat" });
     }
     for (const t of s.traffic) {
@@ -425,6 +521,61 @@ export class MapView {
       g.lineTo(w, Math.round(sy) + 0.5);
     }
     g.stroke();
+  }
+
+  /// A squall line arriving: the front where it is now (it moves toward
+  /// from + 180° at its own speed), the ramp across it shaded, the squall's
+  /// side darker, and its wind written along the line.
+  private drawSquall(g: CanvasRenderingContext2D, s: State, w: number, h: number): void {
+    const f = s.environment?.squall;
+    if (!f) {
+      if (this.root.dataset.squall) delete this.root.dataset.squall;
+      return;
+    }
+    const a = (f.fromDeg * Math.PI) / 180;
+    const nx = -Math.sin(a), ny = -Math.cos(a);  // the way it moves
+    const lx = ny, ly = -nx;                     // along the line
+    const moved = f.speedMps * (s.simTimeS - f.passS);
+    const cx = f.xM + nx * moved, cy = f.yM + ny * moved;
+    // Long enough to cross the view from wherever the line's reference point is.
+    const reach = Math.hypot(cx - this.cx, cy - this.cy) + Math.hypot(w, h) / this.scale;
+    const quad = (d0: number, d1: number) => {
+      const p = [[cx + nx * d0 - lx * reach, cy + ny * d0 - ly * reach], [cx + nx * d0 + lx * reach, cy + ny * d0 + ly * reach],
+                 [cx + nx * d1 + lx * reach, cy + ny * d1 + ly * reach], [cx + nx * d1 - lx * reach, cy + ny * d1 - ly * reach]]
+        .map(([x, y]) => this.toScreen(x, y));
+      g.beginPath();
+      g.moveTo(p[0][0], p[0][1]);
+      for (const q of p.slice(1)) g.lineTo(q[0], q[1]);
+      g.closePath();
+      g.fill();
+    };
+    const ramp = f.rampM || 150;
+    g.fillStyle = "rgba(20,30,60,0.35)";  // behind the front: the squall
+    quad(-ramp / 2, -reach);
+    g.fillStyle = "rgba(120,140,200,0.18)";  // the ramp
+    quad(ramp / 2, -ramp / 2);
+    const [ax, ay] = this.toScreen(cx - lx * reach, cy - ly * reach);
+    const [bx, by] = this.toScreen(cx + lx * reach, cy + ly * reach);
+    g.strokeStyle = "#c77dff";
+    g.lineWidth = 2.5;
+    g.setLineDash([10, 6]);
+    g.beginPath();
+    g.moveTo(ax, ay);
+    g.lineTo(bx, by);
+    g.stroke();
+    g.setLineDash([]);
+    g.lineWidth = 1;
+    // The label where the line crosses the view, nearest the centre.
+    const t = (this.cx - cx) * lx + (this.cy - cy) * ly;
+    const [tx, ty] = this.toScreen(cx + lx * t, cy + ly * t);
+    const wind = f.wind;
+    g.fillStyle = "#e0c3fc";
+    g.font = "12px system-ui, sans-serif";
+    g.textAlign = "left";
+    g.fillText(`squall line ${wind ? `${fmt(units.fromMps(wind.speedMps), 0)} ${units.speed} from ${fmt(wind.fromDeg, 0)}°` : ""} →`,
+               tx + 6, ty - 6);
+    const key = `${cx.toFixed(1)},${cy.toFixed(1)},${Math.round(tx)},${Math.round(ty)}`;
+    if (this.root.dataset.squall !== key) this.root.dataset.squall = key;
   }
 
   private drawShadowReach(g: CanvasRenderingContext2D, s: State): void {
@@ -554,14 +705,38 @@ export class MapView {
     return [px, py];
   }
 
-  private drawBuoy(g: CanvasRenderingContext2D, x: number, y: number, side: BuoySide): void {
+  private drawBuoy(g: CanvasRenderingContext2D, x: number, y: number, side: BuoySide, dragged = false): void {
     const [px, py] = this.toScreen(x, y);
     g.beginPath();
     g.arc(px, py, Math.max(3, 0.6 * this.scale), 0, Math.PI * 2);
     g.fillStyle = side === BuoySide.BUOY_PORT ? "#e5383b" : side === BuoySide.BUOY_STARBOARD ? "#2bb673" : "#f5c518";
     g.fill();
-    g.strokeStyle = "rgba(0,0,0,0.5)";
+    g.strokeStyle = dragged ? "#ffffff" : "rgba(0,0,0,0.5)";
+    g.lineWidth = dragged ? 2 : 1;
     g.stroke();
+    g.lineWidth = 1;
+  }
+
+  /// A dashed ring with a heading tick where the boat's reset puts it (its centre of mass).
+  private drawResetPose(g: CanvasRenderingContext2D, b: BoatState): void {
+    const p = b.resetPose!;
+    const [px, py] = this.toScreen(p.xM, p.yM);
+    const r = Math.max(7, 1.5 * this.scale);
+    const h = (p.headingDeg * Math.PI) / 180;
+    g.strokeStyle = boatColour(b.name, 0.9);
+    g.lineWidth = 1.5;
+    g.setLineDash([3, 3]);
+    g.beginPath();
+    g.arc(px, py, r, 0, Math.PI * 2);
+    g.stroke();
+    g.setLineDash([]);
+    g.beginPath();
+    g.moveTo(px, py);
+    g.lineTo(px + Math.sin(h) * r * 1.8, py - Math.cos(h) * r * 1.8);
+    g.stroke();
+    g.lineWidth = 1;
+    const key = `${p.xM.toFixed(1)},${p.yM.toFixed(1)},${p.headingDeg.toFixed(0)}`;
+    if (this.root.dataset.resetPose !== key) this.root.dataset.resetPose = key;
   }
 
   private drawWind(g: CanvasRenderingContext2D, s: State, w: number): void {
@@ -601,11 +776,13 @@ export class MapView {
     g.closePath();
     g.fill();
     g.fillStyle = "#ffffff";
-    g.fillText(`${fmt(wind.speedMps * kMpsToKn, 0)} kn from ${fmt(wind.fromDeg, 0)}°`, cx - 20, cy + r + 20);
+    g.fillText(`${fmt(units.fromMps(wind.speedMps), units.speed === "kn" ? 0 : 1)} ${units.speed} from ${fmt(wind.fromDeg, 0)}°`, cx - 20, cy + r + 20);
   }
 
   private drawScaleBar(g: CanvasRenderingContext2D, h: number): void {
-    const m = niceStep(120 / this.scale);
+    // A round length in the chosen unit, about 120 px long.
+    const nm = units.distance === "nm";
+    const m = nm ? niceStep(120 / this.scale / kMetresPerNm) * kMetresPerNm : niceStep(120 / this.scale);
     const px = m * this.scale;
     g.strokeStyle = "#ffffff";
     g.lineWidth = 2;
@@ -618,7 +795,9 @@ export class MapView {
     g.fillStyle = "#ffffff";
     g.font = "12px system-ui, sans-serif";
     g.textAlign = "left";
-    g.fillText(m >= 1000 ? `${m / 1000} km` : `${m} m`, 20 + px, h - 40);
+    const text = nm ? `${+(m / kMetresPerNm).toPrecision(3)} nm` : m >= 1000 ? `${m / 1000} km` : `${m} m`;
+    g.fillText(text, 20 + px, h - 40);
+    if (this.root.dataset.scale !== text) this.root.dataset.scale = text;
   }
 }
 

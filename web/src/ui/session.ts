@@ -106,6 +106,27 @@ export class SessionPanel {
     });
     this.sections.push(scenario);
 
+    // Save the live world as a scenario file on the server (SaveScenario).
+    const saveName = el("input", { type: "text", placeholder: "e.g. mob drill 2", "data-testid": "save-scenario-name",
+                                   title: "letters, digits, space, _ - . (no /); saved as NAME.json in the server's scenarios folder" }) as HTMLInputElement;
+    const overwrite = el("input", { type: "checkbox", "data-testid": "save-scenario-overwrite" }) as HTMLInputElement;
+    const save: Section = new Section("Save as scenario", "save-scenario", [
+      el("label", { class: "field" }, el("span", { class: "field-label" }, "Name"), saveName),
+      el("label", { class: "check" }, overwrite, " replace a saved scenario of that name"),
+      el("p", { class: "hint" }, "Boats with their type, pose and reset pose, traffic, course, environment, drills and casualties to come; load it again by its name."),
+    ], "Save scenario", () => {
+      void this.run(`save scenario ${saveName.value.trim()}`, save.status, (c) => c.command({
+        case: "saveScenario", value: { name: saveName.value.trim(), overwrite: overwrite.checked },
+      })).then((o) => {
+        save.applied(o.ok);
+        if (o.ok && o.result?.savedPath) {
+          save.status.textContent = `✓ saved ${o.result.savedPath}`;
+          path.value = saveName.value.trim();
+        }
+      });
+    });
+    this.sections.push(save);
+
     body.append(...this.sections.map((s) => s.root));
   }
 
