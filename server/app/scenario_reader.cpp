@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "app/scenario.h"
+#include "app/scenario_writer.h"
 #include "boat/boat_config.h"
 
 namespace cox::app {
@@ -58,7 +59,7 @@ void ScenarioReader::Run() {
       in = std::move(waiting_.front());
       waiting_.pop_front();
     }
-    const std::string& path = in.command.load_scenario().path();
+    const std::string path = ResolveScenarioPath(in.command.load_scenario().path(), scenarios_dir_);
     try {
       in.scenario = std::make_shared<const Scenario>(LoadScenarioFile(path));
     } catch (const ScenarioError& e) {

@@ -22,6 +22,8 @@ class ScenarioReader : public net::CommandSink {
   static constexpr size_t kMaxWaiting = 16;
 
   explicit ScenarioReader(CommandQueue& queue);
+  /// Where saved scenarios are (a bare name loads NAME.json from there); set before sessions start.
+  void SetScenariosDir(const std::string& dir) { scenarios_dir_ = dir; }
   ~ScenarioReader() override;
   ScenarioReader(const ScenarioReader&) = delete;
   ScenarioReader& operator=(const ScenarioReader&) = delete;
@@ -34,6 +36,7 @@ class ScenarioReader : public net::CommandSink {
  private:
   void Run();
   CommandQueue& queue_;
+  std::string scenarios_dir_{"scenarios"};
   std::mutex mu_;
   std::condition_variable cv_;
   std::deque<Inbound> waiting_;

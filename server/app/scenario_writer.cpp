@@ -162,4 +162,11 @@ std::string ScenarioFileName(const std::string& name) {
   return name + ext;
 }
 
+std::string ResolveScenarioPath(const std::string& path, const std::string& scenarios_dir) {
+  if (path.find('/') != std::string::npos || !CheckScenarioName(path).empty()) return path;
+  const std::filesystem::path saved = std::filesystem::path(scenarios_dir) / ScenarioFileName(path);
+  std::error_code ec;
+  return std::filesystem::is_regular_file(saved, ec) ? saved.string() : path;
+}
+
 }  // namespace cox::app

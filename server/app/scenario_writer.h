@@ -40,4 +40,8 @@ std::string CheckScenarioName(const std::string& name);
 /// `name` with ".json" appended unless it ends so.
 std::string ScenarioFileName(const std::string& name);
 
+/// The file LoadScenario{path} reads: a bare name (no '/') of a scenario
+/// saved in `scenarios_dir` (SaveScenario) when that file exists, else `path`.
+std::string ResolveScenarioPath(const std::string& path, const std::string& scenarios_dir);
+
 }  // namespace cox::app

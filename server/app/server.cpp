@@ -67,6 +67,7 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
   lo.record_on_start = config_.record_on_start;
   lo.recordings_dir = config_.recordings_dir;
   lo.scenarios_dir = config_.scenarios_dir;
+  reader_.SetScenariosDir(config_.scenarios_dir);
   if (!ResultsLocation(config_).empty()) {
     results_ = std::make_unique<ResultsControl>(ResultsLocation(config_));
     hub_->SetResultsLister(results_.get());
