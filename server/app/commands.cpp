@@ -508,9 +508,13 @@ std::vector<wire::Event> CommandProcessor::WorldEvents() {
   for (const auto& w : world_.TakeEvents()) {
     wire::Event e;
     e.set_seq(++seq_);
-    e.set_who("physics");
     using K = physics::WorldEvent::Kind;
-    e.set_what(w.kind == K::kBoatReset          ? "boat reset (bad numbers)"
+    // A fault is the server's barrier at work (realtime_loop.cpp): who "server".
+    const bool fault = w.kind == K::kBoatFault || w.kind == K::kSubsystemFault;
+    e.set_who(fault ? "server" : "physics");
+    e.set_what(w.kind == K::kBoatReset          ? "boat reset (runaway)"
+               : w.kind == K::kBoatFault        ? "boat fault"
+               : w.kind == K::kSubsystemFault   ? "contacts fault"
                : w.kind == K::kBoatAdded        ? "boat added"
                : w.kind == K::kPersonRecovered  ? "person recovered"
                : w.kind == K::kPersonStruck     ? "person struck"

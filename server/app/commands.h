@@ -54,7 +54,7 @@ class CommandProcessor {
   /// Applies a scenario (server start or LoadScenario). Throws ScenarioError
   /// before changing anything if a value is out of range.
   Outcome ApplyScenario(const std::string& who, const Scenario& scenario);
-  /// Turns the World's own events (resets for bad numbers, ...) into wire events.
+  /// Turns the World's own events (boat faults and runaways, ...) into wire events.
   std::vector<wire::Event> WorldEvents();
   /// Samples the exercise after physics steps.
   void UpdateExercise() { control_.exercise.Update(world_, claims_); }

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "app/fault_injection.h"
 #include "results/pg_store.h"
 
 namespace cox::app {
@@ -189,6 +190,13 @@ void ValidateServerConfig(const ServerConfig& c, const std::string& src) {
   for (const char* l : kLevels) ok = ok || c.log_level == l;
   if (!ok) Fail(src, "log_level", "'" + c.log_level + "' is not one of trace, debug, info, warn, error, critical, off");
   if (c.listen_address.empty()) Fail(src, "listen_address", "must not be empty");
+  for (const std::string& f : c.inject_faults) {
+    try {
+      ParseFaultSpec(f);
+    } catch (const std::invalid_argument& e) {
+      Fail(src, "inject_fault", e.what());
+    }
+  }
 }
 
 json ServerConfigToJson(const ServerConfig& c) {

@@ -73,6 +73,9 @@ struct ServerConfig {
   std::string debrief_program;
   double debrief_timeout_s{3600.0};
   bool debrief_sched_idle{false};  ///< run jobs SCHED_IDLE too (besides nice 19)
+  /// --inject-fault SPEC (flag only, repeatable; tests only): faults the loop's
+  /// barriers must contain (app/fault_injection.h, docs/server.md "Fault barriers").
+  std::vector<std::string> inject_faults;
 };
 
 /// Where trainee results go: results_url if set, else results_file ("" = keep none).

@@ -87,6 +87,10 @@ int main(int argc, char** argv) {
   auto* o_results_url = cli.add_option("--results-url", flags.results_url,
                                        "trainee results in PostgreSQL instead: postgresql://user@host:port/db "
                                        "(results_url; docs/exercise.md \"Results\")");
+  auto* o_faults = cli.add_option(
+      "--inject-fault", flags.inject_faults,
+      "TESTS ONLY, repeatable: break the server on purpose at sim time T to exercise its fault "
+      "barriers: boat-nan:NAME@T, motion@T, scoring@T, recording@T (docs/server.md)");
   bool print_config = false;
   cli.add_flag("--print-config", print_config, "print the effective config and exit");
   CLI11_PARSE(cli, argc, argv);
@@ -116,6 +120,7 @@ int main(int argc, char** argv) {
     if (o_debrief->count()) cfg.debrief_program = flags.debrief_program;
     if (o_results->count()) cfg.results_file = flags.results_file;
     if (o_results_url->count()) cfg.results_url = flags.results_url;
+    if (o_faults->count()) cfg.inject_faults = flags.inject_faults;
     cox::app::ValidateServerConfig(cfg, config_path.empty() ? "flags" : config_path);
   } catch (const std::exception& e) {
     std::cerr << "coxswain-server: " << e.what() << "\n";

@@ -90,7 +90,7 @@ void MotionOutput::Step(const physics::World& world) {
     motion::WashoutInput in;
     if (p.boat != physics::kNoBoat && world.HasBoat(p.boat)) {
       const physics::BoatState b = world.Boat(p.boat);
-      // The physics reset the boat for bad numbers: forget, glide back.
+      // The physics reset the boat (a fault or a runaway): forget, glide back.
       if (b.resets != p.boat_resets) {
         p.boat_resets = b.resets;
         p.cueing->ResetWashout(p.state);

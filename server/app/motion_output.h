@@ -49,7 +49,7 @@ class MotionOutput {
   /// added or removed (spawn, remove, scenario). A platform whose boat went
   /// away (or changed id) forgets its washout and glides to neutral.
   void SyncBoats(const physics::World& world);
-  /// The boat was reset (ResetBoat command or bad numbers): its platform's washout forgets.
+  /// The boat was reset (ResetBoat command, a fault or a runaway): its platform's washout forgets.
   void BoatReset(physics::BoatId id);
   /// One step after World::Step: feeds every platform, keeps the command,
   /// offers it to the UDP sender at the world's sim time. Never throws.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 #include <spdlog/spdlog.h>
 
 #include "app/state_builder.h"
@@ -43,6 +45,11 @@ RealtimeLoop::RealtimeLoop(physics::World& world, CommandQueue& queue, net::Hub&
   catchup_cap_ = options.max_catchup_steps > 0 ? options.max_catchup_steps
                                                : std::max(1, static_cast<int>(rate_hz / 4));
   lateness_us_.reserve(kWindow);
+  faults_ = FaultInjector(options.faults);
+  if (!faults_.empty()) {
+    spdlog::warn("fault injection is on ({} faults, --inject-fault): for tests only",
+                 options.faults.size());
+  }
 }
 
 RealtimeLoop::~RealtimeLoop() { Stop(); }
@@ -111,7 +118,8 @@ void RealtimeLoop::Run() {
     const bool was_paused = control_.paused;
     const double was_scale = control_.time_scale;
     const uint64_t was_epoch = replay_.epoch();
-    ApplyInbound();
+    Guarded("commands", "this tick's commands and controls were dropped",
+            [this] { ApplyInbound(); });
     const Clock::time_point after_commands = Clock::now();
     // Pause, a new time scale, a replay starting or ending (the live world
     // was held; a take-over moved its clock) or a slow command (a scenario
@@ -127,17 +135,29 @@ void RealtimeLoop::Run() {
     const bool live = !replay_.active();
     if (live && !control_.paused) {
       const double target = sim0 + Seconds(after_commands - wall0) * control_.time_scale;
+      if (!faults_.empty()) Guarded("fault injection", "nothing injected", [this] { InjectBoatFaults(); });
       int steps = 0;
       while (world_.time_s() + 0.5 * dt <= target && steps < catchup_cap_) {
         const Clock::time_point t0 = Clock::now();
-        world_.Step();
+        // A boat's own fault is contained inside World::Step (that boat is
+        // reset); what else throws from the world is retried on the next tick.
+        if (!Guarded("physics", "the step is retried on the next tick", [this] { world_.Step(); })) {
+          break;
+        }
         const Clock::time_point t1 = Clock::now();
         step_cost_sum_us_ += std::chrono::duration<double, std::micro>(t1 - t0).count();
         // Motion cueing right after the step, from that step's accelerations.
-        if (motion_ && !motion_->empty()) {
-          motion_->Step(world_);
-          motion_cost_sum_us_ +=
-              std::chrono::duration<double, std::micro>(Clock::now() - t1).count();
+        if (motion_ && !motion_off_) {
+          const bool ok = Guarded("motion", "motion cueing is switched off for this server run", [&] {
+            if (faults_.Fire(FaultKind::kMotion, world_.time_s())) {
+              throw std::runtime_error("injected fault (--inject-fault motion@T)");
+            }
+            if (motion_->empty()) return;
+            motion_->Step(world_);
+            motion_cost_sum_us_ +=
+                std::chrono::duration<double, std::micro>(Clock::now() - t1).count();
+          });
+          motion_off_ = !ok;
         }
         ++step_cost_n_;
         ++steps;
@@ -161,39 +181,56 @@ void RealtimeLoop::Run() {
       for (const auto& e : processor_.WorldEvents()) {
         if (e.person_id() != 0) {
           spdlog::info("physics: {} (boat {})", e.new_value(), e.boat_id());
+        } else if (e.who() == "server") {
+          spdlog::error("{}: {} (boat {})", e.what(), e.new_value(), e.boat_id());
         } else {
           spdlog::warn("physics: {} (boat {})", e.new_value(), e.boat_id());
         }
+        // A boat the physics reset: its platform forgets its washout too.
+        if (motion_ && !motion_off_ && e.what() == "boat fault") motion_->BoatReset(e.boat_id());
         BroadcastEvent(e);
       }
       // The scenario's failures and casualties whose sim time has come.
-      for (const auto& e : processor_.DueCasualties()) {
-        spdlog::info("{}: {}", e.what(), e.new_value());
-        BroadcastEvent(e);
-      }
+      Guarded("casualties", "the due casualties are tried again on the next tick", [this] {
+        for (const auto& e : processor_.DueCasualties()) {
+          spdlog::info("{}: {}", e.what(), e.new_value());
+          BroadcastEvent(e);
+        }
+      });
       // The drills sample the boats once per batch of steps (the gates are
       // crossed by the track's segments, so the batch size does not matter).
-      if (steps > 0) processor_.UpdateExercise();
-    }
-    for (const auto& e : processor_.ExerciseEvents()) {
-      spdlog::info("exercise: {}", e.new_value());
-      BroadcastEvent(e);
-      // A drill that ended is a trainee result (written on the results thread).
-      if (results_ && e.has_drill_score()) {
-        results_->Offer(MakeResult(e, processor_.scenario(), recording_ ? recording_->active() : ""));
+      if (steps > 0) {
+        Guarded("scoring", "the drills are updated again after the next steps", [this] {
+          if (faults_.Fire(FaultKind::kScoring, world_.time_s())) {
+            throw std::runtime_error("injected fault (--inject-fault scoring@T)");
+          }
+          processor_.UpdateExercise();
+        });
       }
     }
+    Guarded("scoring", "the drills' events are taken again on the next tick", [this] {
+      for (const auto& e : processor_.ExerciseEvents()) {
+        spdlog::info("exercise: {}", e.new_value());
+        BroadcastEvent(e);
+        // A drill that ended is a trainee result (written on the results thread).
+        if (results_ && e.has_drill_score()) {
+          results_->Offer(MakeResult(e, processor_.scenario(), recording_ ? recording_->active() : ""));
+        }
+      }
+    });
 
     // 3. State at the state rate; missed frames are skipped, not bunched.
     const Clock::time_point now = Clock::now();
     if (now >= next_state) {
       if (live) {
-        Publish();
+        Guarded("state", "the State is built again for the next frame", [this] { Publish(); });
       } else {
-        for (const auto& e : replay_.Publish(now, &tick_)) {
-          spdlog::info("{}: {}", e.what(), e.new_value());
-          BroadcastEvent(e);
-        }
+        Guarded("replay", "the replay's State is built again for the next frame", [&] {
+          for (const auto& e : replay_.Publish(now, &tick_)) {
+            spdlog::info("{}: {}", e.what(), e.new_value());
+            BroadcastEvent(e);
+          }
+        });
       }
       next_state += state_period;
       if (next_state <= now) next_state = now + state_period;
@@ -210,11 +247,13 @@ void RealtimeLoop::Run() {
   }
   // A recording still running ends with the loop (its end marker follows on
   // the writer thread).
-  const Outcome last = processor_.StopRecordingAtShutdown();
-  for (const auto& e : last.events) {
-    spdlog::info("{}: {}: {}", e.who(), e.what(), e.new_value());
-    BroadcastEvent(e);
-  }
+  Guarded("recording", "the recording may lack its end marker", [this] {
+    const Outcome last = processor_.StopRecordingAtShutdown();
+    for (const auto& e : last.events) {
+      spdlog::info("{}: {}: {}", e.who(), e.what(), e.new_value());
+      BroadcastEvent(e);
+    }
+  });
   spdlog::info("real-time loop stopped at sim time {:.3f} s after {} steps", world_.time_s(), steps_);
 }
 
@@ -246,7 +285,10 @@ void RealtimeLoop::ApplyInbound() {
     world_.SetControls(boat, pc);
   }
   for (const auto& in : overflow_) {
-    Send(Refusal(wire::ERROR_OVERLOADED, "too many commands pending; slow down"), in.session);
+    // With its request id, so the client knows which command was refused.
+    Outcome o = Refusal(wire::ERROR_OVERLOADED, "too many commands pending; slow down");
+    o.result.set_request_id(in.command.request_id());
+    Send(o, in.session);
   }
   // Commands in arrival order; boats changing means a fresh snapshot before
   // the replies, so a client told "spawned" can claim the boat at once.
@@ -260,6 +302,11 @@ void RealtimeLoop::ApplyInbound() {
     } else if (const std::string why = replay_.Refuses(in.command); !why.empty()) {
       o = Refusal(wire::ERROR_INVALID, why);
       o.result.set_request_id(in.command.request_id());
+    } else if (recording_off_ && in.command.has_start_recording()) {
+      o = Refusal(wire::ERROR_INTERNAL,
+                  "the recorder was switched off after a fault (see the events); restart the "
+                  "server to record again");
+      o.result.set_request_id(in.command.request_id());
     } else {
       o = processor_.Apply(in.who, in.command, in.session);
     }
@@ -271,7 +318,7 @@ void RealtimeLoop::ApplyInbound() {
       spdlog::info("{}: command refused: {}", in.who, o.result.reason());
     }
     // A reset boat's platform forgets its washout and glides back to neutral.
-    if (motion_ && o.result.ok() && in.command.has_reset_boat()) {
+    if (motion_ && !motion_off_ && o.result.ok() && in.command.has_reset_boat()) {
       motion_->BoatReset(in.command.reset_boat().boat_id());
     }
     boats_changed = boats_changed || o.boats_changed;
@@ -290,7 +337,7 @@ void RealtimeLoop::ApplyInbound() {
     }
     done.emplace_back(std::move(o), session);
   }
-  if (boats_changed && motion_) motion_->SyncBoats(world_);
+  if (boats_changed && motion_ && !motion_off_) motion_->SyncBoats(world_);
   if (boats_changed && !replay_.active()) Publish();
   for (const auto& [o, session] : done) Send(o, session);
 }
@@ -312,7 +359,13 @@ void RealtimeLoop::BroadcastEvent(const wire::Event& e) {
   wire::ServerMessage m;
   *m.mutable_event() = e;
   auto frame = std::make_shared<const std::string>(wire::EncodeMessage(m));
-  if (recording_) recording_->OfferEvent(frame, e.sim_time_s());
+  if (recording_ && !recording_off_) {
+    try {
+      recording_->OfferEvent(frame, e.sim_time_s());
+    } catch (const std::exception& ex) {
+      RecorderFailed(ex.what());
+    }
+  }
   event_log_.push_back(frame);
   if (event_log_.size() > kEventLog) event_log_.pop_front();
   hub_.Broadcast(std::move(frame));
@@ -352,7 +405,8 @@ void RealtimeLoop::Publish() {
   const bool with_course = control_.course_revision != course_sent_revision_ ||
                            tick_ - course_sent_tick_ >= course_every_ticks_;
   const bool with_hulls = with_course || control_.hulls.revision() != hulls_sent_revision_;
-  BuildState(world_, control_, hub_.claims(), st, motion_, with_course, with_hulls);
+  BuildState(world_, control_, hub_.claims(), st, motion_off_ ? nullptr : motion_, with_course,
+             with_hulls);
   st->set_tick(++tick_);
   if (with_hulls) hulls_sent_revision_ = control_.hulls.revision();
   if (with_course) {
@@ -377,13 +431,87 @@ void RealtimeLoop::Publish() {
   st->set_server_stamp_ns(snap->server_stamp_ns);
   snap->frame = std::make_shared<const std::string>(wire::EncodeMessage(state_msg_));
   // The recording shares the very frame the sessions get.
-  if (recording_) recording_->OfferState(snap->frame, snap->sim_time_s);
+  if (recording_ && !recording_off_) {
+    try {
+      if (!recording_->active().empty() && faults_.Fire(FaultKind::kRecording, snap->sim_time_s)) {
+        throw std::runtime_error("injected fault (--inject-fault recording@T)");
+      }
+      recording_->OfferState(snap->frame, snap->sim_time_s);
+    } catch (const std::exception& ex) {
+      RecorderFailed(ex.what());
+    }
+  }
   hub_.PublishSnapshot(std::move(snap));
   // Step-cost window restarts every ~2 s so the mean stays current.
   if (step_cost_n_ > 2000) {
     step_cost_sum_us_ = 0;
     motion_cost_sum_us_ = 0;
     step_cost_n_ = 0;
+  }
+}
+
+}  // namespace cox::app
+
+namespace cox::app {
+
+void RealtimeLoop::RecorderFailed(const std::string& what) {
+  // Off first: the fault's own Event must not go back into the recorder.
+  recording_off_ = true;
+  Fault("recording", "the recorder is switched off for this server run", what);
+  // The file in progress is ended (its end marker on the writer thread).
+  Guarded("recording", "the recording may lack its end marker", [this] {
+    const Outcome last = processor_.StopRecordingAtShutdown();
+    for (const auto& e : last.events) BroadcastEvent(e);
+  });
+}
+
+void RealtimeLoop::Fault(const std::string& subsystem, const std::string& consequence,
+                         const std::string& what) {
+  // A subsystem retried on every tick would flood the clients: announce its
+  // first fault, then at most one report every 5 s with the count between.
+  FaultCount& c = fault_counts_[subsystem];
+  ++c.since_announced;
+  const Clock::time_point now = Clock::now();
+  if (c.ever && now - c.announced < std::chrono::seconds(5)) return;
+  std::string text = what;
+  text.append("; ").append(consequence);
+  if (c.since_announced > 1) {
+    text.append(" (").append(std::to_string(c.since_announced)).append(" faults since the last report)");
+  }
+  c.ever = true;
+  c.announced = now;
+  c.since_announced = 0;
+  spdlog::error("{} fault: {}", subsystem, text);
+  try {
+    const Outcome o = processor_.Announce("server", subsystem + " fault", "", text);
+    for (const auto& e : o.events) BroadcastEvent(e);
+  } catch (const std::exception& e) {
+    spdlog::error("the {} fault could not be announced: {}", subsystem, e.what());
+  }
+}
+
+void RealtimeLoop::InjectBoatFaults() {
+  for (const std::string& name : faults_.BoatsDue(world_.time_s())) {
+    bool found = false;
+    for (const physics::BoatState& b : world_.Boats()) {
+      if (b.name != name) continue;
+      // The boat as it is, but with a NaN velocity: its next step's entry
+      // contract (BoatBody::DemandValidState) fires inside World::Step.
+      physics::BoatRestart r;
+      r.position_m = b.position_m;
+      r.orientation = b.orientation;
+      r.velocity_mps = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+      r.angular_velocity_radps = b.angular_velocity_radps;
+      r.engine_omega_revps = b.engine_omega_revps;
+      r.controls = b.controls;
+      r.drive_deg = b.drive_deg;
+      r.failures = b.failures;
+      r.engine_running = b.engine_running;
+      world_.RestoreBoat(b.id, r);
+      spdlog::warn("fault injection: boat '{}' now has a NaN velocity", name);
+      found = true;
+    }
+    if (!found) spdlog::warn("fault injection: no boat '{}' at sim time {:.2f} s", name, world_.time_s());
   }
 }
 

@@ -7,15 +7,20 @@
 /// socket: everything outbound is posted to the hub.
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <exception>
+#include <map>
+#include <string>
 #include <memory>
 #include <mutex>
 #include <thread>
 
 #include "app/command_queue.h"
 #include "app/commands.h"
+#include "app/fault_injection.h"
 #include "app/motion_output.h"
 #include "app/recording_control.h"
 #include "app/replay_control.h"
@@ -35,6 +40,8 @@ struct LoopOptions {
   bool record_on_start{false};  ///< start a recording (automatic name) with the loop
   std::string replay_file;      ///< replay this recording from the start ("" = live)
   std::string recordings_dir{"recordings"};  ///< where ReplayStart names are looked up
+  /// Test-only faults to inject (fault_injection.h, --inject-fault); empty = none.
+  std::vector<FaultSpec> faults;
 };
 
 /// Loop health, for logs and the State's LoopStats.
@@ -78,6 +85,31 @@ class RealtimeLoop {
   /// An event to every client, and into the recording.
   void BroadcastEvent(const wire::Event& e);
   void RecordLateness(double late_us);
+
+  // ---- Exception barriers: a throw from one subsystem never reaches
+  // std::terminate. The subsystem is switched off (motion cueing, the
+  // recorder) or retried on the next tick (physics, scoring, commands, the
+  // State), and an Event (who "server", what "<subsystem> fault") says why.
+  /// Runs fn; true if it returned, false if it threw (then Fault() was called).
+  template <class F>
+  bool Guarded(const char* subsystem, const char* consequence, F&& fn) {
+    try {
+      fn();
+      return true;
+    } catch (const std::exception& e) {
+      Fault(subsystem, consequence, e.what());
+    } catch (...) {
+      Fault(subsystem, consequence, "an exception that is not a std::exception");
+    }
+    return false;
+  }
+  /// Logs and announces a fault. A subsystem retried on every tick is
+  /// announced when it first throws and then at most every 5 s (with a count).
+  void Fault(const std::string& subsystem, const std::string& consequence, const std::string& what);
+  /// The injected boat-nan faults whose time has come (fault_injection.h).
+  void InjectBoatFaults();
+  /// The recorder threw: it is switched off, the recording ended, an Event says why.
+  void RecorderFailed(const std::string& what);
 
   physics::World& world_;
   CommandQueue& queue_;
@@ -123,6 +155,18 @@ class RealtimeLoop {
   mutable std::mutex health_mu_;
   LoopHealth health_;
   uint64_t steps_{0}, behind_events_{0};
+
+  // Barriers (above): subsystems switched off after a throw, and the faults
+  // of the retried ones since they were last announced.
+  FaultInjector faults_;
+  bool motion_off_{false};
+  bool recording_off_{false};
+  struct FaultCount {
+    uint64_t since_announced{0};
+    std::chrono::steady_clock::time_point announced{};
+    bool ever{false};
+  };
+  std::map<std::string, FaultCount> fault_counts_;
 };
 
 }  // namespace cox::app

@@ -27,6 +27,7 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
   lo.max_catchup_steps = config_.max_catchup_steps;
   lo.time_scale = config_.time_scale;
   lo.start_paused = config_.start_paused;
+  for (const std::string& f : config_.inject_faults) lo.faults.push_back(ParseFaultSpec(f));
   // Motion platforms (a config that named only the file loads it here).
   if (config_.motion.empty() && !config_.motion_file.empty()) {
     LoadMotionInto(config_, config_.motion_file);

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "math/contract.h"
 #include "math/units.h"
 
 namespace cox::physics {
@@ -216,12 +218,30 @@ void BoatBody::EvaluateForces(const SimTK::State& s, Eigen::Vector3d* force,
   }
 }
 
+void BoatBody::DemandValid(const HullKinematics& k, const char* when) const {
+  // Contracts: a finite state and a proper rotation (a restore or a force that
+  // broke them would poison the sea sample, the contacts and the forces).
+  if (!(k.com_m.allFinite() && k.velocity_mps.allFinite() && k.angular_velocity_radps.allFinite() &&
+        std::isfinite(engine_.omega_revps))) {
+    detail::ContractFailed((std::string("boat state finite ") + when).c_str(),
+                           "position, velocity, angular velocity and engine speed all finite",
+                           __FILE__, __LINE__);
+  }
+  // Simbody keeps the quaternion normalised: a rotation with determinant off 1
+  // means the orientation itself is broken (|q| != 1 before normalisation is NaN).
+  COX_DEMAND(std::fabs(k.rotation.determinant() - 1.0) < 1e-6,
+             "boat orientation is a unit quaternion (rotation determinant 1)");
+}
+
+void BoatBody::DemandValidState() const { DemandValid(Now(), "at the start of a step"); }
+
 bool BoatBody::Step(const StepEnvironment& env) {
   env_ = env;
   const SimTK::State& s0 = sb_->integ->getState();
   const double t0 = s0.getTime();
   system_->realize(s0, SimTK::Stage::Velocity);
   const HullKinematics k = Kinematics(s0);
+  DemandValid(k, "at the start of a step");
 
   // Sea around the boat at the start of the step (the force is evaluated there).
   patch_ = &sampler_.At(*env.sea, env.sea_version, t0, k.com_m.x(), k.com_m.y(), k.velocity_mps.x(),
@@ -267,10 +287,11 @@ bool BoatBody::Step(const StepEnvironment& env) {
   accel_ = (k1.velocity_mps - v_before) / dt_;
   ang_accel_b_ = (k1.rotation.transpose() * k1.angular_velocity_radps - w_before_b) / dt_;
 
-  // Numerical trouble: NaN or a boat launched to orbit.
-  const bool finite = k1.com_m.allFinite() && k1.velocity_mps.allFinite() &&
-                      k1.angular_velocity_radps.allFinite() && std::isfinite(engine_.omega_revps);
-  return finite && k1.velocity_mps.norm() < kMaxSpeed_mps &&
+  // Numerical trouble: NaN is a broken contract (the World resets the boat
+  // with a "boat fault"); a boat launched to orbit is a runaway (reset too).
+  DemandValid(k1, "after a step");
+  COX_DEMAND(accel_.allFinite(), "boat acceleration finite after a step");
+  return k1.velocity_mps.norm() < kMaxSpeed_mps &&
          std::fabs(k1.velocity_mps.z()) < kMaxClimb_mps &&
          k1.angular_velocity_radps.norm() < kMaxRate_radps && std::fabs(k1.com_m.z()) < kMaxHeight_m;
 }

@@ -46,8 +46,13 @@ class BoatBody {
   BoatBody& operator=(const BoatBody&) = delete;
 
   /// Advances from the current time by one step dt under `env`.
-  /// Returns false if the state went bad (NaN, runaway); the caller resets.
+  /// Returns false for a runaway (launched to orbit); throws
+  /// cox::ContractViolation (math/contract.h) when the state is or went
+  /// non-finite. The caller resets the boat either way.
   bool Step(const StepEnvironment& env);
+  /// The step's entry contract alone: throws cox::ContractViolation if the
+  /// state now is non-finite or the orientation is not a rotation.
+  void DemandValidState() const;
 
   /// Floats level at `pose` at rest, engine idling, at time t.
   void Reset(const Pose2& pose, double t, const sea::Sea& sea);
@@ -85,6 +90,8 @@ class BoatBody {
  private:
   void BuildSystem();
   HullKinematics Kinematics(const SimTK::State& s) const;
+  /// Throws cox::ContractViolation unless `k` is finite and its rotation proper.
+  void DemandValid(const HullKinematics& k, const char* when) const;
 
   BoatId id_;
   BoatDef def_;

@@ -6,6 +6,8 @@
 #include <limits>
 #include <unordered_set>
 
+#include "math/contract.h"
+
 namespace cox::physics {
 namespace {
 
@@ -169,6 +171,14 @@ BoatModel BuildBoatModel(const boat::BoatConfig& config, const HydroParams& hydr
   m.propeller_m = prop - com;
   m.helm_m = config.helm_point_m - com;
   m.foils = BuildFoils(config.foils, com);
+  // Contract: the force loop indexes every per-cube array by one cube count.
+  const size_t n = static_cast<size_t>(m.cube_count);
+  COX_DEMAND(m.px.size() == n && m.py.size() == n && m.pz.size() == n && m.exposed.size() == n &&
+                 m.nx.size() == n && m.ny.size() == n && m.nz.size() == n &&
+                 m.facet_area.size() == n && m.facet_offset_m.size() == n && m.hot.size() == n,
+             "every per-cube array of the boat model has cube_count entries");
+  COX_DEMAND(std::isfinite(m.mass_kg) && m.mass_kg > 0.0 && m.com_hull_m.allFinite(),
+             "the boat model's mass and centre of mass are finite");
   return m;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "math/contract.h"
+
 namespace cox::physics {
 namespace {
 
@@ -39,6 +41,9 @@ const sea::SeaPatch& SeaSampler::At(const sea::Sea& sea, uint64_t sea_version, d
     samples_ += 2;
   }
   now_.Blend(a_, b_, std::clamp((t - ta_) / kInterval_s, 0.0, 1.0));
+  // Contract: every cube reads the sea inside the patch (a lookup outside it
+  // clamps to the edge: a flat sea where there are waves).
+  COX_DEMAND(now_.Covers(x, y, radius_m), "the sea sample patch covers the boat");
   return now_;
 }
 

@@ -254,10 +254,40 @@ void World::ComputeShadows() {
   }
 }
 
+void World::FaultBoat(BoatId id, BoatBody& b, double t, const char* why) {
+  // One boat's broken contract is contained: it alone goes back to its spawn.
+  b.CountReset();
+  b.Reset(b.def().spawn, t, *sea_);
+  events_.push_back({WorldEvent::Kind::kBoatFault, t, id,
+                     "boat '" + b.def().name + "' reset to its spawn: " + why});
+}
+
 void World::Step() {
+  // Barrier per boat, before anything reads the boats: a state that is
+  // already broken (a bad restore) is reset here, so the contacts and shadows
+  // never see NaN.
+  for (auto& [id, b] : boats_) {
+    try {
+      b->DemandValidState();
+    } catch (const std::exception& e) {
+      FaultBoat(id, *b, time_s_, e.what());
+    }
+  }
   const bool shadowing = params_.shadow.enabled && boats_.size() + (traffic_->empty() ? 0 : 1) > 1;
   if (shadowing && steps_ % shadow_interval_ == 0) ComputeShadows();
-  StepContacts();  // wrenches_: boats first, then buoys, then vessels (the order of bodies_)
+  // wrenches_: boats first, then buoys, then vessels (the order of bodies_).
+  // Barrier: contacts that throw are switched off (boats step on without
+  // contact forces) and an event says why.
+  try {
+    StepContacts();
+  } catch (const std::exception& e) {
+    params_.contacts.enabled = false;
+    contacts_->SetParams(params_.contacts);
+    wrenches_.assign(bodies_.size(), Wrench{});
+    events_.push_back({WorldEvent::Kind::kSubsystemFault, time_s_, kNoBoat,
+                       std::string("contacts switched off: ") + e.what()});
+  }
+  if (wrenches_.size() != bodies_.size()) wrenches_.assign(bodies_.size(), Wrench{});
   size_t body = 0;
   for (auto& [id, b] : boats_) {
     StepEnvironment env;
@@ -268,12 +298,21 @@ void World::Step() {
     env.sea_version = sea_version_;
     env.wind_mps = wind_->At(b->ComWorld(), time_s_);
     env.shadow = shadowing ? shadows_[id].data() : nullptr;
-    if (!b->Step(env)) {
-      // Numerical trouble is contained: this boat goes back to its spawn.
+    bool ok = false;
+    try {
+      ok = b->Step(env);
+    } catch (const std::exception& e) {
+      // Barrier per boat: a throw from its step (a broken contract, Simbody)
+      // resets this boat alone; the others step on.
+      FaultBoat(id, *b, time_s_ + dt_, e.what());
+      continue;
+    }
+    if (!ok) {
+      // A runaway is contained too: this boat goes back to its spawn.
       b->CountReset();
       b->Reset(b->def().spawn, time_s_ + dt_, *sea_);
       events_.push_back({WorldEvent::Kind::kBoatReset, time_s_ + dt_, id,
-                         "boat '" + b->def().name + "' reset: state went non-finite or ran away"});
+                         "boat '" + b->def().name + "' reset: it ran away"});
     }
   }
   const bool sample = steps_ % static_cast<uint64_t>(buoy_sample_interval_) == 0;

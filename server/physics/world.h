@@ -101,7 +101,10 @@ class World {
   /// Throws std::invalid_argument for a bad def (nothing changed then).
   void RestoreTraffic(const std::vector<TrafficRestart>& traffic);
 
-  /// Advances one fixed step of 1/rate_hz.
+  /// Advances one fixed step of 1/rate_hz. A boat whose step throws (a
+  /// broken contract, math/contract.h) or runs away is reset to its spawn
+  /// and reported (TakeEvents); contacts that throw are switched off and
+  /// reported. The other boats step on unchanged.
   void Step();
   /// Steps until at least `seconds` more sim time has passed.
   void StepFor(double seconds);
@@ -119,13 +122,15 @@ class World {
   /// Wind (world, m/s) at a point and time, before shadowing.
   Eigen::Vector3d WindAt(const Eigen::Vector3d& p) const;
 
-  /// Events since the last call (boat resets for bad numbers, adds, removes).
+  /// Events since the last call (boat faults and runaways, contacts switched off, adds, removes).
   std::vector<WorldEvent> TakeEvents();
 
  private:
   void ComputeShadows();
   void StepContacts();
   void StepPersons();  ///< world_casualties.cpp
+  /// A boat whose state broke a contract (`why`): reset to its spawn at t, counted, reported.
+  void FaultBoat(BoatId id, BoatBody& b, double t, const char* why);
 
   WorldParams params_;
   double dt_{1.0 / 240.0};

@@ -98,7 +98,7 @@ struct BoatState {
   Eigen::Vector3d air_force_n{0, 0, 0};    ///< world, total air/wind drag last step
   Eigen::Vector3d water_force_n{0, 0, 0};  ///< world, total water drag last step
   int shadowed_faces{0};       ///< exposed faces whose wind was zeroed last step
-  int resets{0};               ///< how many times this boat was reset for bad numbers
+  int resets{0};               ///< how many times the physics reset this boat (a fault or a runaway)
   Failures failures{};         ///< the instructor's failures in force (failures.h)
   bool engine_running{true};   ///< false while stopped (a failure, or cleared but not restarted in neutral)
 };
@@ -126,7 +126,17 @@ struct TrafficRestart {
 };
 
 struct WorldEvent {
-  enum class Kind { kBoatReset, kBoatAdded, kBoatRemoved, kPersonRecovered, kPersonStruck };
+  /// kBoatReset: a runaway; kBoatFault: a boat's step threw (its state broke
+  /// a contract); kSubsystemFault: a part of the world (contacts) switched off.
+  enum class Kind {
+    kBoatReset,
+    kBoatAdded,
+    kBoatRemoved,
+    kPersonRecovered,
+    kPersonStruck,
+    kBoatFault,
+    kSubsystemFault
+  };
   Kind kind{Kind::kBoatReset};
   double time_s{0};
   BoatId boat{kNoBoat};

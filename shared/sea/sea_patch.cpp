@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "math/contract.h"
+
 // Bit-identical seas on every machine: never fuse a*b+c into an FMA (GCC
 // contracts by default when the target has FMA, e.g. -march=native).
 #if defined(__clang__)
@@ -28,6 +30,9 @@ constexpr int kMaxSide = 1024;
 
 void SeaPatch::Sample(const Sea& sea, double t, double cx, double cy, double half_extent_m,
                       double max_spacing_m) {
+  // Contract: a NaN centre would index the grid with NaN (undefined behaviour).
+  COX_DEMAND(std::isfinite(t) && std::isfinite(cx) && std::isfinite(cy),
+             "the sea sample patch's centre and time are finite");
   current_ = sea.Current();
   // The hull sees the orbital motion without the trochoid's return flow.
   mean_flow_ = sea.SurfaceEulerianMean();

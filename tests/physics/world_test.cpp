@@ -118,13 +118,65 @@ TEST(BadBoat, RunawayBoatIsResetAndReportedWhileTheOtherIsUntouched) {
   reference.StepFor(3.0);
   const auto events = w.TakeEvents();
   int resets = 0;
-  for (const auto& e : events) resets += e.kind == WorldEvent::Kind::kBoatReset && e.boat == bad;
+  for (const auto& e : events) {
+    resets += (e.kind == WorldEvent::Kind::kBoatReset || e.kind == WorldEvent::Kind::kBoatFault) &&
+              e.boat == bad;
+  }
   EXPECT_GT(resets, 0);
   EXPECT_GT(w.Boat(bad).resets, 0);
   EXPECT_TRUE(w.Boat(bad).position_m.allFinite());
   const BoatState g = w.Boat(good), r = reference.Boat(ref);
   EXPECT_EQ(g.position_m, r.position_m);
   EXPECT_EQ(g.velocity_mps, r.velocity_mps);
+  EXPECT_EQ(g.resets, 0);
+}
+
+// The per-boat barrier (issue 18 item 9): a boat whose state is NaN breaks
+// the step's entry contract; it alone is reset to its spawn with a fault event
+// naming the contract, and the other boat steps on bit for bit as in a world
+// without the broken one. Catches: the barrier removed (the throw escapes
+// Step), the contract check removed (NaN spreads into the sea patch and the
+// boat stays NaN), the reset done to every boat.
+TEST(BadBoat, ABoatWithANonFiniteStateIsResetWithAFaultWhileTheOtherIsUntouched) {
+  World w, reference;
+  const BoatId good = AddAt(w, boat::DefaultBoatConfig(), 0.0, 0.0);
+  const BoatId bad = AddAt(w, boat::DefaultBoatConfig(), 50.0, 0.0);
+  const BoatId ref = AddAt(reference, boat::DefaultBoatConfig(), 0.0, 0.0);
+  w.SetControls(good, {0.8, Gear::kForward, 10.0});
+  reference.SetControls(ref, {0.8, Gear::kForward, 10.0});
+  w.SetControls(bad, {1.0, Gear::kForward, 0.0});
+  w.StepFor(2.0);
+  reference.StepFor(2.0);
+  w.TakeEvents();
+  // A restore with a NaN angular velocity (as a corrupt recording would give).
+  const BoatState b = w.Boat(bad);
+  BoatRestart r;
+  r.position_m = b.position_m;
+  r.orientation = b.orientation;
+  r.velocity_mps = b.velocity_mps;
+  r.angular_velocity_radps = Eigen::Vector3d(0.0, std::nan(""), 0.0);
+  r.engine_omega_revps = b.engine_omega_revps;
+  r.controls = b.controls;
+  ASSERT_TRUE(w.RestoreBoat(bad, r));
+  ASSERT_NO_THROW(w.StepFor(1.0));
+  reference.StepFor(1.0);
+  const auto events = w.TakeEvents();
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, WorldEvent::Kind::kBoatFault);
+  EXPECT_EQ(events[0].boat, bad);
+  EXPECT_NE(events[0].message.find("reset to its spawn: contract violated: boat state finite at the "
+                                   "start of a step"),
+            std::string::npos)
+      << events[0].message;
+  const BoatState after = w.Boat(bad);
+  EXPECT_EQ(after.resets, 1);
+  EXPECT_TRUE(after.position_m.allFinite() && after.velocity_mps.allFinite() &&
+              after.angular_velocity_radps.allFinite());
+  EXPECT_LT(std::hypot(after.position_m.x() - 50.0, after.position_m.y()), 20.0)
+      << "back at its spawn and driving on from there";
+  const BoatState g = w.Boat(good), rf = reference.Boat(ref);
+  EXPECT_EQ(g.position_m, rf.position_m);
+  EXPECT_EQ(g.velocity_mps, rf.velocity_mps);
   EXPECT_EQ(g.resets, 0);
 }
 
