@@ -182,6 +182,73 @@ INSTANTIATE_TEST_SUITE_P(RatesAndCubeSizes, Handling,
                                            Config{240, 0.08}, Config{240, 0.12}),
                          Name);
 
+// The documented figures (README "Latest figures", docs/physics.md "Documented
+// figures") at the default point, 240 Hz and 0.1 m cubes, held tight: SPEC's
+// bands above are wide enough to pass a broken boat. Each mutant of issue 18
+// fails at least one of these (tests/mutation/mutants.txt, docs/testing.md):
+//   thrust x0.75   top 35.8 kn, cruise throttle 0.49, astern 5.4 kn
+//   thrust x1.4    top 46.2 kn, cruise throttle 0.30, astern 6.6 kn
+//   water drag x0.6  top 40.5 kn, astern 6.8 kn, downwind drift 1.17 m/s
+//   +300 kg        top 39.3 kn, draft 0.46 m, cruise throttle 0.43
+//   air drag x0.25 top 43.6 kn, downwind drift 0.52 m/s
+class DocumentedFigures : public ::testing::Test {
+ protected:
+  static ManoeuvreResult Run(const std::string& name, ManoeuvreOptions opt = {}) {
+    opt.rate_hz = 240.0;
+    opt.cube_size_m = 0.1;
+    ManoeuvreResult r = RunManoeuvre(name, opt);
+    for (const auto& [k, v] : r.figures) std::printf("  %s: %s = %.4f\n", name.c_str(), k.c_str(), v);
+    return r;
+  }
+};
+
+TEST_F(DocumentedFigures, TopSpeed41Point3KnotsAt5860RpmPlaning2Point95s25KnotsIn5Point3s) {
+  const auto r = Run("accel");
+  EXPECT_NEAR(r.figures.at("top_speed_kn"), 41.33, 0.5);
+  EXPECT_NEAR(r.figures.at("rpm_at_top"), 5858.0, 60.0);
+  EXPECT_NEAR(r.figures.at("time_to_plane_s"), 2.95, 0.15);
+  EXPECT_NEAR(r.figures.at("time_to_25kn_s"), 5.3, 0.3);
+}
+
+// The governor holds 20 kn whatever the boat, so the speed alone cannot fail:
+// the throttle it needs can (a weaker engine or a heavier boat needs more).
+TEST_F(DocumentedFigures, Cruise20KnotsNeedsThrottle0Point385) {
+  const auto r = Run("cruise");
+  EXPECT_NEAR(r.figures.at("throttle"), 0.385, 0.02);
+  EXPECT_NEAR(r.figures.at("mean_speed_kn"), 20.0, 0.05);
+}
+
+TEST_F(DocumentedFigures, FloatsAtADraftOf0Point354m) {
+  const auto r = Run("float");
+  EXPECT_NEAR(r.figures.at("draft_m"), 0.354, 0.01);
+}
+
+TEST_F(DocumentedFigures, Astern5Point9KnotsOnABollardRatioOf0Point45) {
+  const auto r = Run("reverse");
+  EXPECT_NEAR(r.figures.at("astern_speed_kn"), 5.92, 0.3);
+  EXPECT_NEAR(r.figures.at("bollard_ratio"), 0.454, 0.02);
+}
+
+TEST_F(DocumentedFigures, FullLockAt15KnotsCircles24Metres3Point9BoatLengths) {
+  const auto r = Run("turn");
+  EXPECT_NEAR(r.figures.at("diameter_m"), 24.4, 1.5);
+  EXPECT_NEAR(r.figures.at("time_360_s"), 16.65, 0.8);
+}
+
+TEST_F(DocumentedFigures, A10MetrePerSecondWindDriftsTheBoat1Point03MetresPerSecond) {
+  ManoeuvreOptions wind;
+  wind.swell_height_m = 0.0;
+  wind.wind_mps = 10.0;
+  wind.wind_from_deg = 90.0;
+  const auto r = Run("drift", wind);
+  EXPECT_NEAR(r.figures.at("downwind_mps"), 1.028, 0.08);
+}
+
+TEST_F(DocumentedFigures, Brake25To3KnotsIn13Point1s) {
+  const auto r = Run("brake");
+  EXPECT_NEAR(r.figures.at("time_to_3kn_s"), 13.14, 1.0);
+}
+
 // The top speed may not hinge on the cube size (SPEC §1: within 15 % for +-20 %).
 TEST(CubeSize, TopSpeedStaysWithin15PercentWhenTheCubeSizeChanges20Percent) {
   auto top = [](double cube) {
