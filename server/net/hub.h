@@ -70,6 +70,13 @@ struct HubOptions {
   std::string instructor_token;          ///< "" = instructors refused
   size_t max_frame_bytes{1u << 20};      ///< largest accepted client frame [bytes]
   size_t max_queue_bytes{4u << 20};      ///< reliable send queue cap per session [bytes]
+  /// Each session socket's kernel send buffer (SO_SNDBUF; Linux doubles it).
+  /// Why bounded: left to autotuning it grows to 4 MiB, which holds over a
+  /// minute of old States for a client that reads slowly, and the session's
+  /// replace-the-State slot never gets to replace anything. 32 KiB (64 KiB
+  /// effective) is ~70 States of two boats, ~1 s: at 1 ms LAN round trips it
+  /// still carries 64 MB/s of video.
+  int socket_send_buffer_bytes{32 * 1024};
   size_t max_clients{256};
   double physics_rate_hz{240.0};         ///< told to clients in Welcome
   double state_rate_hz{60.0};

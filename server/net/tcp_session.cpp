@@ -21,6 +21,8 @@ TcpSession::TcpSession(asio::ip::tcp::socket socket, Hub& hub)
       decoder_(hub.options().max_frame_bytes) {
   error_code ec;
   socket_.set_option(asio::ip::tcp::no_delay(true), ec);
+  // Bounded, so a slow reader's backlog of old States stays small (hub.h).
+  socket_.set_option(asio::socket_base::send_buffer_size(hub.options().socket_send_buffer_bytes), ec);
 }
 
 void TcpSession::StartRead() {

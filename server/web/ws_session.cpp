@@ -29,6 +29,9 @@ WsSession::WsSession(asio::ip::tcp::socket socket, net::Hub& hub)
     : Session(socket.get_executor(), hub, net::RemoteOf(socket)), ws_(std::move(socket)) {
   error_code ec;
   beast::get_lowest_layer(ws_).socket().set_option(asio::ip::tcp::no_delay(true), ec);
+  // Bounded, so a slow tab's backlog of old States stays small (net/hub.h).
+  beast::get_lowest_layer(ws_).socket().set_option(
+      asio::socket_base::send_buffer_size(hub.options().socket_send_buffer_bytes), ec);
 }
 
 void WsSession::Accept(http::request<http::string_body> req) {

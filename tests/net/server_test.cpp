@@ -5,6 +5,8 @@
 #include <boost/asio/write.hpp>
 
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <cstdio>
 
 #include "test_server.h"
@@ -425,6 +427,76 @@ TEST_F(Server, AStalledClientNeverStallsTheOthers) {
   EXPECT_GT(last->tick() - first->tick(), 60u);
   EXPECT_NEAR(last->sim_time_s() - first->sim_time_s(), 2.0, 0.5);
   EXPECT_EQ(last->loop().clients(), 3u);  // instructor, observer, the stalled one
+}
+
+// Newest State, not a backlog (issue 18 item 2): a client that stops reading
+// for 4 s and then reads again reaches the State that was newest when it
+// resumed after at most what the socket buffers held, and the ticks it sees
+// jump. Catches the mutant "server queues every State" (Session::DeliverState
+// queuing instead of replacing, tests/mutation/mutants.txt): the reader then
+// gets every tick in order, 240 of them, or is closed for overflow.
+TEST_F(Server, ASlowReaderGetsTheNewestStateNotABacklog) {
+  StartServer(1.0);
+  Load(ScenarioJson({{"red", 0, 0, 0}, {"blue", 40, 0, 0}}));
+  asio::io_context ioc;
+  asio::ip::tcp::socket slow(ioc);
+  slow.open(asio::ip::tcp::v4());
+  slow.set_option(asio::socket_base::receive_buffer_size(4096));
+  slow.connect({asio::ip::make_address("127.0.0.1"), server_->port()});
+  wire::ClientMessage h;
+  h.mutable_hello()->set_protocol_version(wire::kProtocolVersion);
+  h.mutable_hello()->set_role(wire::ROLE_OBSERVER);
+  h.mutable_hello()->set_identity("slow");
+  asio::write(slow, asio::buffer(wire::EncodeMessage(h)));
+  wire::FrameDecoder decoder(4u << 20);
+  std::array<char, 16 * 1024> buf{};
+  std::string payload;
+  size_t state_bytes = 0;
+  // The next State on the slow socket (nullopt when it closed).
+  auto next_state = [&]() -> std::optional<wire::State> {
+    for (;;) {
+      while (decoder.Next(&payload) == wire::FrameDecoder::Status::kFrame) {
+        wire::ServerMessage m;
+        if (!m.ParseFromString(payload)) return std::nullopt;
+        if (m.has_error()) {
+          ADD_FAILURE() << "slow reader refused: " << m.error().reason();
+          return std::nullopt;
+        }
+        if (m.has_state()) {
+          state_bytes = payload.size();
+          return m.state();
+        }
+      }
+      boost::system::error_code ec;
+      const size_t got = slow.read_some(asio::buffer(buf), ec);
+      if (ec) return std::nullopt;
+      decoder.Feed(buf.data(), got);
+    }
+  };
+  const auto first = next_state();
+  ASSERT_TRUE(first);
+  // It stops reading for 4 s (about 240 States published meanwhile).
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  const uint64_t newest = instructor_->LatestState()->tick();
+  std::vector<uint64_t> ticks;
+  for (;;) {
+    const auto st = next_state();
+    ASSERT_TRUE(st) << "the slow reader was closed after " << ticks.size() << " States";
+    ticks.push_back(st->tick());
+    if (st->tick() >= newest) break;
+    ASSERT_LT(ticks.size(), 2000u);
+  }
+  uint64_t max_gap = 0;
+  for (size_t i = 1; i < ticks.size(); ++i) max_gap = std::max(max_gap, ticks[i] - ticks[i - 1]);
+  const uint64_t published = newest - first->tick();
+  std::printf("slow reader: %zu States (of %llu published, %zu bytes each) to reach the newest; "
+              "largest tick jump %llu\n",
+              ticks.size(), static_cast<unsigned long long>(published), state_bytes,
+              static_cast<unsigned long long>(max_gap));
+  ASSERT_GT(published, 60u) << "the loop published too few States to tell";
+  // What the socket buffers held plus the one waiting: far fewer than published.
+  EXPECT_LT(ticks.size(), published / 2) << "States were queued for the slow reader";
+  EXPECT_GT(max_gap, published / 4) << "no jump: the slow reader got a backlog";
 }
 
 TEST_F(Server, AnOverloadedLoopDropsTheLagAndSaysSo) {
