@@ -4,10 +4,16 @@ namespace cox::app {
 
 void CommandQueue::PushCommand(uint64_t session, const std::string& who, wire::Command cmd) {
   std::lock_guard lock(mu_);
-  auto& dest = commands_.size() < kMaxPending ? commands_ : overflow_;
-  // Overflowed commands keep only what is needed to refuse them.
-  if (&dest == &overflow_ && overflow_.size() >= kMaxPending) return;
-  dest.push_back(Inbound{session, who, std::move(cmd)});
+  if (commands_.size() < kMaxPending) {
+    commands_.push_back(Inbound{session, who, std::move(cmd)});
+    return;
+  }
+  // Overflowed commands keep only what is needed to refuse them: the session
+  // and the request id (the payload is dropped here).
+  if (overflow_.size() >= kMaxOverflow) return;
+  wire::Command id_only;
+  id_only.set_request_id(cmd.request_id());
+  overflow_.push_back(Inbound{session, {}, std::move(id_only)});
 }
 
 void CommandQueue::PushControls(uint32_t boat, const wire::Controls& controls) {

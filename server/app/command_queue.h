@@ -33,14 +33,18 @@ class CommandQueue : public net::CommandSink {
  public:
   /// Commands beyond this many pending are refused (a runaway script).
   static constexpr size_t kMaxPending = 1024;
+  /// Refusals owed beyond that: each overflowed command is kept as its
+  /// session and request id alone (no payload) so it is answered; past this
+  /// many in one tick a flood is dropped unanswered (64 Ki x ~48 bytes).
+  static constexpr size_t kMaxOverflow = 64 * 1024;
 
   void PushCommand(uint64_t session, const std::string& who, wire::Command cmd) override;
   void PushControls(uint32_t boat, const wire::Controls& controls) override;
   void PushPresence(uint64_t session, const std::string& who, wire::Role role, uint32_t boat,
                     bool joined) override;
 
-  /// Loop thread: takes everything pending. `overflowed` receives commands
-  /// dropped because the queue was full (to be refused).
+  /// Loop thread: takes everything pending. `overflowed` receives the
+  /// commands that found the queue full, each with only its request id (to be refused).
   void Drain(std::vector<Inbound>* commands, std::map<uint32_t, wire::Controls>* controls,
              std::vector<Inbound>* overflowed);
   /// Loop thread: the joins and leaves since the last call, in order.
