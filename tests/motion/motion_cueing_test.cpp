@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <limits>
 #include <random>
 
@@ -237,10 +238,14 @@ TEST(MotionCueing, SameInputGivesBitIdenticalCommands) {
   EXPECT_EQ(run(), run());
 }
 
+// Against the hand-computed 0.9116 m (stewart_test.cpp derives it), not
+// against neutral_length_m(), which is the same IK call.
 TEST(MotionCueing, NeutralCommandHasNeutralLengths) {
   const MotionCueing mc = DefaultCueing();
   const PlatformCommand c = mc.Neutral();
-  for (double l : c.lengths_m) EXPECT_DOUBLE_EQ(l, mc.platform().neutral_length_m());
+  const double hand = std::sqrt(0.75 * 0.75 + 0.8 * 0.8 + 0.55 * 0.55 -
+                                2.0 * 0.8 * 0.55 * std::cos(40.0 * std::numbers::pi / 180.0));
+  for (double l : c.lengths_m) EXPECT_NEAR(l, hand, 1e-9);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "motion/platform_limits.h"
@@ -23,12 +24,27 @@ PlatformPose RandomPose(std::mt19937& rng, double scale) {
   return FromVector(v);
 }
 
+// The neutral leg length by hand: a base joint at c + 12 deg (radius 0.8 m)
+// meets the platform joint at c + 60 - 8 deg (radius 0.55 m), 0.75 m above:
+// L^2 = h^2 + rb^2 + rp^2 - 2 rb rp cos(40 deg), L = 0.9116 m (the header's
+// "neutral is 0.912 m"). neutral_length_m() is IK's own leg 0, so comparing
+// the legs with it alone would be a tautology.
+double HandNeutralLength(const StewartGeometry& g) {
+  const double delta = 60.0 * std::numbers::pi / 180.0 - g.base_half_angle_rad - g.platform_half_angle_rad;
+  return std::sqrt(g.neutral_height_m * g.neutral_height_m + g.base_radius_m * g.base_radius_m +
+                   g.platform_radius_m * g.platform_radius_m -
+                   2.0 * g.base_radius_m * g.platform_radius_m * std::cos(delta));
+}
+
 TEST(Stewart, NeutralPoseHasSixEqualLengthsMidStroke) {
   const StewartPlatform p{StewartGeometry{}};
   const ActuatorLengths l = p.InverseKinematics({});
-  for (double v : l) EXPECT_NEAR(v, p.neutral_length_m(), 1e-15);
+  const double hand = HandNeutralLength(p.geometry());
+  EXPECT_NEAR(hand, 0.9116, 1e-4);
+  for (double v : l) EXPECT_NEAR(v, hand, 1e-12);
+  EXPECT_NEAR(p.neutral_length_m(), hand, 1e-12);
   const StewartGeometry& g = p.geometry();
-  EXPECT_NEAR(p.neutral_length_m(), 0.5 * (g.min_length_m + g.max_length_m), 0.02);
+  EXPECT_NEAR(hand, 0.5 * (g.min_length_m + g.max_length_m), 0.02);
 }
 
 TEST(Stewart, InverseThenForwardKinematicsRoundTripsBelow1e9m) {

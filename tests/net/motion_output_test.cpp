@@ -151,7 +151,8 @@ TEST_F(Platform, FullThrottleStreamsPlatformCommandsWithinLimitsAndDatagramsAt10
   EXPECT_GT(max_pitch_deg, 2.0);
   const auto final_state = instructor_->LatestState();
   ASSERT_TRUE(final_state);
-  EXPECT_GE(final_state->loop().motion_cost_us(), 0.0);
+  // Measured, not left at its default: a platform ran for every step.
+  EXPECT_GT(final_state->loop().motion_cost_us(), 0.0);
   std::printf("motion cueing in the loop: %.2f us per step (1 platform); physics step %.0f us\n",
               final_state->loop().motion_cost_us(), final_state->loop().step_cost_us());
 
