@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -263,31 +265,65 @@ TEST_F(ServerRecording, AFullDiskEndsTheRecordingReadablyAndTheServerGoesOn) {
   EXPECT_LE(std::filesystem::file_size(dir_.File("full.coxrec")), 40u * 1024);
 }
 
-TEST(RecordingCrash, KillNineOfARealServerLosesAtMostTheLastSecond) {
+// kill -9 loses at most the writer's 0.2 s interval (docs/recording.md), plus
+// one recorded State's period (30 Hz: a State due just after a write waits
+// for the next) and one published State (the observer's newest may be a frame
+// behind the server's): 0.2 + 1/30 + 1/60 = 0.25 s. Measured against the
+// newest State an observer had from the server just before the kill, not
+// against the wall clock (a loaded machine's loop drops lag, so sim time
+// falls behind wall time and a wall-clock bound says nothing).
+TEST(RecordingCrash, KillNineOfARealServerLosesAtMostTheWriteInterval) {
   TempDir dir;
   const std::string server = COXSWAIN_BINARY_DIR "/server/coxswain-server";
   const std::string scenario = COXSWAIN_SOURCE_DIR "/deploy/scenarios/two_boats.json";
+  const std::string ready = (dir.path() / "ready.json").string();
+  const std::string recordings = (dir.path() / "rec").string();
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    execl(server.c_str(), server.c_str(), "--listen", "127.0.0.1", "--port", "0", "--record",
-          "--recordings-dir", dir.path().c_str(), "--scenario", scenario.c_str(), "--physics-rate",
-          "120", "--log-level", "warn", static_cast<char*>(nullptr));
+    execl(server.c_str(), server.c_str(), "--listen", "127.0.0.1", "--port", "0", "--no-web",
+          "--record", "--recordings-dir", recordings.c_str(), "--scenario", scenario.c_str(),
+          "--physics-rate", "120", "--ready-file", ready.c_str(), "--log-level", "warn",
+          static_cast<char*>(nullptr));
     _exit(127);
   }
+  // The port from the ready file, then an observer on the state stream.
+  int port = 0;
+  for (int i = 0; i < 400 && port == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::ifstream in(ready);
+    if (!in) continue;
+    try {
+      port = nlohmann::json::parse(in).at("port").get<int>();
+    } catch (const std::exception&) {
+    }
+  }
+  if (port == 0) kill(pid, SIGKILL);
+  ASSERT_NE(port, 0) << "no ready file";
+  client::ConnectOptions o;
+  o.port = static_cast<uint16_t>(port);
+  o.role = wire::ROLE_OBSERVER;
+  o.identity = "watch";
+  auto watch = std::make_unique<client::Connection>(o);
   // The file appears once the server runs; then ~3 s of exercise.
   std::string path;
   for (int i = 0; i < 200 && path.empty(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    for (const auto& e : std::filesystem::directory_iterator(dir.path())) path = e.path().string();
+    if (!std::filesystem::exists(recordings)) continue;
+    for (const auto& e : std::filesystem::directory_iterator(recordings)) path = e.path().string();
   }
   ASSERT_FALSE(path.empty()) << "no recording appeared";
-  std::this_thread::sleep_for(std::chrono::seconds(3));
-  const int64_t killed_ms = recording::UnixNowMs();
+  const auto first = watch->WaitState(0);
+  ASSERT_TRUE(first);
+  ASSERT_TRUE(watch->WaitFor([&](const wire::State& s) { return s.sim_time_s() >= first->sim_time_s() + 3.0; },
+                             60.0));
+  // The newest State the server had published, then at once the kill.
+  const double newest_s = watch->LatestState()->sim_time_s();
   kill(pid, SIGKILL);
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status));
+  watch.reset();
 
   RecordingReader r(path);
   Record rec;
@@ -301,21 +337,18 @@ TEST(RecordingCrash, KillNineOfARealServerLosesAtMostTheLastSecond) {
   }
   EXPECT_FALSE(r.complete());
   EXPECT_NE(r.problem().find("the rest is readable"), std::string::npos);
-  // Sim time runs with the wall clock at time scale 1: where it was at the kill.
-  const auto& h = r.header();
-  const double at_kill_s =
-      h.sim_time_s + static_cast<double>(killed_ms - recording::ParseIsoTime(h.started)) / 1000.0;
-  EXPECT_GT(last_state_s, at_kill_s - 1.0) << "lost " << at_kill_s - last_state_s << " s";
-  EXPECT_LT(last_state_s, at_kill_s + 0.2);
+  const double lost_s = newest_s - last_state_s;
+  EXPECT_LT(lost_s, 0.2 + 1.0 / 30.0 + 1.0 / 60.0) << "lost " << lost_s << " s of States";
+  EXPECT_GT(lost_s, -0.1) << "a State on disk newer than any the server published";
   EXPECT_GT(states, 60u);
   const auto s = recording::Summarise(path);
   EXPECT_EQ(s.boats, (std::vector<std::string>{"red", "blue"}));
   // 60 Hz live, 30 States per sim second recorded (the default).
   EXPECT_NEAR(static_cast<double>(s.states) / s.duration_s(), 30.0, 2.0);
   std::printf(
-      "kill -9 after %.2f s of sim time: last State %.3f s before the kill; %llu States, "
-      "%.0f bytes per sim second (2 boats + 1 traffic, 30 Hz)\n",
-      at_kill_s - h.sim_time_s, at_kill_s - last_state_s, static_cast<unsigned long long>(states),
+      "kill -9 after %.2f s of sim time: last State on disk %.3f s before the newest published; "
+      "%llu States, %.0f bytes per sim second (2 boats + 1 traffic, 30 Hz)\n",
+      newest_s - r.header().sim_time_s, lost_s, static_cast<unsigned long long>(states),
       static_cast<double>(s.size_bytes) / std::max(1e-9, s.duration_s()));
 }
 
