@@ -50,6 +50,101 @@ TEST(Renderer, ReferenceSceneMatchesCommittedImage) {
   }
 }
 
+// The reference frame seen region by region (issue 18 item 3): a whole-image
+// mean passes with all 40 buoys gone (0.11 levels). For each thing in the
+// scene, the pixels where it is drawn (where the frame without it differs)
+// must be many, must match the committed reference there, and the reference
+// must show it there (differ from the frame without it). Catches the mutants
+// "reference frame without buoys", "... without the ship", "... without a
+// boat" and "... with the swell flattened" (tests/mutation/mutants.txt).
+struct Removal {
+  const char* what;
+  Scene (*make)();
+  bool top;        ///< seen by the top camera (90 m over boat 1), else the helm's
+  int min_pixels;
+};
+
+const std::string kTopReference =
+    std::string(COXSWAIN_SOURCE_DIR) + "/tests/data/channel/reference_top_320x256.png";
+
+Scene WithoutBuoys() {
+  Scene s = testing::ReferenceScene();
+  s.buoys.clear();
+  return s;
+}
+Scene WithoutShip() {
+  Scene s = testing::ReferenceScene();
+  s.traffic.clear();
+  return s;
+}
+Scene WithoutBoat(uint32_t id) {
+  Scene s = testing::ReferenceScene();
+  std::erase_if(s.boats, [id](const BoatPose& b) { return b.id == id; });
+  return s;
+}
+// Boat 1 carries the cameras (the top camera stays where it was: boat 1 is at
+// the origin); boat 4 is 34 m to starboard, out of the helm's view. Boat 2
+// (36 m ahead) lies level at a fixed keel depth and a crest of the swell
+// covers it: neither camera shows it, so it tells nothing.
+Scene WithoutBoat1() { return WithoutBoat(1); }
+Scene WithoutBoat4() { return WithoutBoat(4); }
+Scene WithFlatSwell() {
+  Scene s = testing::ReferenceScene();
+  sea::SeaParams p = s.sea->params();
+  p.swell.clear();
+  s.sea = std::make_shared<sea::Sea>(p);
+  return s;
+}
+
+TEST(Renderer, ReferenceSceneMatchesTheCommittedImagesWhereEachThingIsDrawn) {
+  const CameraDef helm = SmallCamera();
+  CameraDef top = SmallCamera();
+  top.mode = CameraMode::kTop;
+  Renderer r(helm.width_px, helm.height_px, testing::DefaultHull());
+  cv::Mat img_helm, img_top;
+  r.Render(testing::ReferenceScene(), helm, &img_helm);
+  r.Render(testing::ReferenceScene(), top, &img_top);
+  if (std::getenv("COXSWAIN_UPDATE_REFERENCE")) {
+    ASSERT_TRUE(cv::imwrite(kTopReference, img_top));
+    GTEST_SKIP() << "wrote " << kTopReference;
+  }
+  const cv::Mat ref_helm = cv::imread(kReference, cv::IMREAD_COLOR);
+  const cv::Mat ref_top = cv::imread(kTopReference, cv::IMREAD_COLOR);
+  ASSERT_FALSE(ref_helm.empty()) << kReference;
+  ASSERT_FALSE(ref_top.empty()) << kTopReference << " missing (COXSWAIN_UPDATE_REFERENCE=1 writes it)";
+  const Removal removals[] = {{"the buoys", WithoutBuoys, false, 40},
+                              {"the ship", WithoutShip, false, 12},
+                              {"boat 1", WithoutBoat1, true, 20},
+                              {"boat 4", WithoutBoat4, true, 20},
+                              {"the swell", WithFlatSwell, false, 2000}};
+  for (const Removal& rm : removals) {
+    const CameraDef& cam = rm.top ? top : helm;
+    const cv::Mat& img = rm.top ? img_top : img_helm;
+    const cv::Mat& ref = rm.top ? ref_top : ref_helm;
+    cv::Mat without;
+    r.Render(rm.make(), cam, &without);
+    // Where it is drawn: the frame without it differs by more than 8 levels.
+    const cv::Mat where = DiffMask(img, without, 8);
+    const int pixels = cv::countNonZero(where);
+    cv::Mat d_img, d_ref;
+    cv::absdiff(img, ref, d_img);
+    const cv::Scalar match = cv::mean(d_img, where);
+    cv::absdiff(ref, without, d_ref);
+    const cv::Scalar shown = cv::mean(d_ref, where);
+    std::printf("  %s (%s camera): %d pixels, |frame - reference| %.2f %.2f %.2f, "
+                "|reference - without| %.1f %.1f %.1f\n",
+                rm.what, rm.top ? "top" : "helm", pixels, match[0], match[1], match[2], shown[0],
+                shown[1], shown[2]);
+    EXPECT_GE(pixels, rm.min_pixels) << rm.what << " is not drawn";
+    if (pixels == 0) continue;
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_LT(match[c], 2.0) << rm.what << ": channel " << c << " differs from the reference";
+    }
+    EXPECT_GT(shown[0] + shown[1] + shown[2], 3 * 12.0)
+        << "the committed reference does not show " << rm.what;
+  }
+}
+
 // Same scene, same time: the same pixels (no clock, no state kept).
 TEST(Renderer, RenderingTwiceGivesTheSameImage) {
   const CameraDef cam = SmallCamera();

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
+
 #include "wire/sea_convert.h"
 
 namespace cox::channel {
@@ -73,9 +76,15 @@ TEST(SceneWire, RegeneratesTheServersSeaAndRebuildsOnlyOnChange) {
   const Scene b = SceneFromState(st, &cache, {});
   EXPECT_EQ(cache.rebuilds(), 1);
   EXPECT_EQ(a.sea.get(), b.sea.get());
-  // The same surface the server computes from the same parameters.
-  const sea::Sea server(wire::FromWire(st.environment().sea()));
-  EXPECT_EQ(a.sea->Height(3, 4, 12.25), server.Height(3, 4, 12.25));
+  // The same surface the server computes from the parameters it put on the
+  // wire (not from FromWire again, which would compare the decoder with itself).
+  sea::SeaParams sent;
+  sent.swell.push_back({1.2, 7.0, 90.0, 0.4, 0.2});
+  const sea::Sea server(sent);
+  for (const auto& [x, y] : {std::pair{3.0, 4.0}, std::pair{-20.0, 7.5}, std::pair{55.0, -31.0}}) {
+    EXPECT_EQ(a.sea->Height(x, y, 12.25), server.Height(x, y, 12.25)) << x << ", " << y;
+  }
+  EXPECT_GT(std::fabs(server.Height(3, 4, 12.25)), 1e-3) << "a flat sea would match any decoder";
   // New parameters: a new sea.
   const Scene c = SceneFromState(StateWithSwell(2.0), &cache, {});
   EXPECT_EQ(cache.rebuilds(), 2);
