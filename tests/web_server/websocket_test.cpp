@@ -3,6 +3,7 @@
 // binary WebSocket message per protobuf message.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -224,6 +225,36 @@ TEST_F(WebSocketTest, ChannelFramesReachAWebSocketSubscriber) {
   ASSERT_TRUE(f);
   EXPECT_EQ(f->channel_frame().sequence(), 1u);
   EXPECT_EQ(f->channel_frame().jpeg().size(), 20u * 1000);
+}
+
+// Newest State, not a backlog, over WebSocket (issue 18 item 2): a tab that
+// stops reading for 4 s reaches the newest State after at most what the
+// socket buffers held, with a jump in ticks. Catches "server queues every
+// State" (tests/mutation/mutants.txt).
+TEST_F(WebSocketTest, ASlowTabGetsTheNewestStateNotABacklog) {
+  WsClient slow(web_port(), 4096);
+  ASSERT_TRUE(slow.Hello(wire::ROLE_OBSERVER, "slow-tab"));
+  const auto first = slow.ReadUntil(IsState);
+  ASSERT_TRUE(first);
+  std::this_thread::sleep_for(4s);
+  const uint64_t newest = instructor_->LatestState()->tick();
+  std::vector<uint64_t> ticks;
+  for (;;) {
+    const auto m = slow.ReadUntil(IsState);
+    ASSERT_TRUE(m) << "the slow tab was closed after " << ticks.size() << " States";
+    ticks.push_back(m->state().tick());
+    if (m->state().tick() >= newest) break;
+    ASSERT_LT(ticks.size(), 2000u);
+  }
+  uint64_t max_gap = 0;
+  for (size_t i = 1; i < ticks.size(); ++i) max_gap = std::max(max_gap, ticks[i] - ticks[i - 1]);
+  const uint64_t published = newest - first->state().tick();
+  std::printf("slow tab: %zu States of %llu published to reach the newest; largest jump %llu\n",
+              ticks.size(), static_cast<unsigned long long>(published),
+              static_cast<unsigned long long>(max_gap));
+  ASSERT_GT(published, 60u) << "the loop published too few States to tell";
+  EXPECT_LT(ticks.size(), published / 2) << "States were queued for the slow tab";
+  EXPECT_GT(max_gap, published / 4) << "no jump: the slow tab got a backlog";
 }
 
 TEST_F(WebSocketTest, ClientThatNeverReadsDoesNotSlowTheOthersOrGrowMemory) {
