@@ -163,6 +163,7 @@ function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
       loginForm.hidden = false;
       app.hidden = true;
       sessionStorage.removeItem("cox.role");
+      sessionStorage.removeItem("cox.token");  // a refused token is not kept either
     },
     state: (s) => store.onState(s),
     event: (e) => store.onEvent(e),
@@ -186,7 +187,10 @@ asObserver.onclick = () => login(Role.OBSERVER);
 logout.onclick = () => {
   conn?.stop();
   conn = null;
+  // Logged out means the token is gone from this tab too (not only the role).
   sessionStorage.removeItem("cox.role");
+  sessionStorage.removeItem("cox.token");
+  tokenIn.value = "";
   app.hidden = true;
   loginForm.hidden = false;
   loginMsg.textContent = "Logged out.";
