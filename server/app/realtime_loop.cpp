@@ -442,7 +442,7 @@ void RealtimeLoop::Publish() {
     }
   }
   hub_.PublishSnapshot(std::move(snap));
-  // Step-cost window restarts every ~2 s so the mean stays current.
+  // The step-cost window restarts every 2,000 steps (8.3 s at 240 Hz) so the mean stays current.
   if (step_cost_n_ > 2000) {
     step_cost_sum_us_ = 0;
     motion_cost_sum_us_ = 0;

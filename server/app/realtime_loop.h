@@ -49,7 +49,7 @@ struct LoopHealth {
   double tick_jitter_p99_us{0};
   double tick_jitter_max_us{0};
   double step_cost_us{0};
-  double motion_cost_us{0};  ///< mean wall time of MotionOutput::Step (all platforms), last ~2 s
+  double motion_cost_us{0};  ///< mean wall time of MotionOutput::Step (all platforms) over the last up to 2,000 steps (8.3 s at 240 Hz)
   uint64_t steps{0};
   uint64_t behind_events{0};
 };
