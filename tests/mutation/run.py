@@ -70,9 +70,12 @@ def copy_tree(scratch):
             continue
         b = os.path.join(src, rel)
         os.makedirs(os.path.dirname(b), exist_ok=True)
-        # Copy only what changed, so the scratch build stays incremental.
+        # Copy only what changed, so the scratch build stays incremental; with
+        # a fresh mtime (not copy2's), or ninja may keep an object built later
+        # from a mutant or an older copy.
         if not os.path.exists(b) or open(a, "rb").read() != open(b, "rb").read():
-            shutil.copy2(a, b)
+            shutil.copyfile(a, b)
+            shutil.copymode(a, b)
     return src
 
 
