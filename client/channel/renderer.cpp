@@ -15,6 +15,7 @@
 #include "channel/hull_mesh.h"
 #include "channel/sea_terms.h"
 #include "channel/shaders.h"
+#include "math/units.h"
 
 namespace cox::channel {
 namespace {
@@ -421,7 +422,7 @@ void Renderer::Render(const Scene& scene, const CameraDef& cam, cv::Mat* bgr) {
   glUniform3f(u_paint, 0.22f, 0.24f, 0.30f);
   for (const TrafficBox& tb : scene.traffic) {
     // Box from 3 m below the waterline to height_m above it.
-    const double yaw = (90.0 - tb.heading_deg) * kDegToRad;
+    const double yaw = HeadingToYawRad(tb.heading_deg);
     const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     draw(g.box, ModelMatrix(r, Eigen::Vector3d(tb.x_m, tb.y_m, -3.0) - eye,
                             Eigen::Vector3d(tb.length_m, tb.beam_m, tb.height_m + 3.0)));

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "math/units.h"
+
 namespace cox::channel {
 namespace {
 
@@ -38,8 +40,8 @@ const BoatPose* Scene::FindBoat(uint32_t id) const {
 }
 
 Eigen::Quaterniond HullOrientation(double heading_deg, double roll_deg, double pitch_deg) {
-  // Hull x forward: heading 0 (north) is world +y, so yaw about +z is 90 deg - heading.
-  const double yaw = (90.0 - heading_deg) * kDegToRad;
+  // Hull x forward: heading 0 (north) is world +y (math/units.h).
+  const double yaw = HeadingToYawRad(heading_deg);
   // Pitch > 0 bow up is a negative rotation about hull +y (port);
   // roll > 0 starboard down is a positive rotation about hull +x.
   return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *

@@ -26,7 +26,7 @@ Eigen::Matrix3d ToEigen(const SimTK::Rotation& r) {
 
 // Nautical heading (clockwise from north) -> rotation about world z.
 SimTK::Rotation HeadingRotation(double heading_deg) {
-  return SimTK::Rotation(DegToRad(90.0 - heading_deg), SimTK::ZAxis);
+  return SimTK::Rotation(HeadingToYawRad(heading_deg), SimTK::ZAxis);
 }
 
 // Sum of the per-cube forces and the thrust, applied to the one free body.

@@ -119,7 +119,7 @@ void TrafficSet::AppendOccluders(std::vector<Occluder>* out) const {
     const Pose2 p = PoseOf(v);
     Occluder o;
     o.center_m = Eigen::Vector3d(p.x_m, p.y_m, 0.5 * v.def.height_m);
-    o.rotation = Eigen::AngleAxisd(DegToRad(90.0 - p.heading_deg), Eigen::Vector3d::UnitZ())
+    o.rotation = Eigen::AngleAxisd(HeadingToYawRad(p.heading_deg), Eigen::Vector3d::UnitZ())
                      .toRotationMatrix();
     o.half_m = Eigen::Vector3d(0.5 * v.def.length_m, 0.5 * v.def.beam_m, 0.5 * v.def.height_m);
     o.radius_m = o.half_m.norm();
@@ -137,7 +137,7 @@ void TrafficSet::AppendBoxes(std::vector<TrafficBox>* out) const {
     b.id = id;
     b.name = &v.def.name;
     b.centre_m = Eigen::Vector3d(p.x_m, p.y_m, 0.5 * (v.def.height_m - draft));
-    b.rotation = Eigen::AngleAxisd(DegToRad(90.0 - p.heading_deg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    b.rotation = Eigen::AngleAxisd(HeadingToYawRad(p.heading_deg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
     b.half_m = Eigen::Vector3d(0.5 * v.def.length_m, 0.5 * v.def.beam_m, 0.5 * (v.def.height_m + draft));
     const bool moving = !v.stopped && v.def.waypoints.size() >= 2;
     b.velocity_mps = moving ? Eigen::Vector3d(b.rotation.col(0) * v.def.speed_mps) : Eigen::Vector3d::Zero();

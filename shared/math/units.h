@@ -24,4 +24,10 @@ constexpr double RadToDeg(double rad) { return rad * 180.0 / kPi; }
 constexpr double RpmToRadps(double rpm) { return rpm * 2.0 * kPi / 60.0; }
 constexpr double RadpsToRpm(double radps) { return radps * 60.0 / (2.0 * kPi); }
 
+/// Yaw about the world's +z [rad, counter-clockwise from east] of a nautical
+/// heading [deg, clockwise from north]: hull x forward points north at
+/// heading 0. The one home of this convention (docs/conventions.md): the
+/// physics, the traffic, the channel's scene and renderer all use it.
+constexpr double HeadingToYawRad(double heading_deg) { return DegToRad(90.0 - heading_deg); }
+
 }  // namespace cox
