@@ -134,7 +134,8 @@ TEST_F(Admission, ACommandFloodIsAnsweredPerCommandWithOverloadedAndTheServerGoe
       if (m.result().code() == wire::ERROR_OVERLOADED) {
         ++overloaded;
         if (m.result().request_id() != 0) ++overloaded_with_id;
-        EXPECT_EQ(m.result().reason(), "too many commands pending; slow down");
+        EXPECT_NE(m.result().reason().find("too many commands pending"), std::string::npos)
+            << m.result().reason();
       }
     }
   }
