@@ -51,8 +51,8 @@ class CommandQueue : public net::CommandSink {
   void PushPresence(uint64_t session, const std::string& who, wire::Role role, uint32_t boat,
                     bool joined) override;
 
-  /// Loop thread: takes everything pending. `overflowed` receives commands
-  /// dropped because the queue was full (to be refused).
+  /// Loop thread: takes everything pending. `overflowed` receives the
+  /// commands that found the queue full, each with only its request id (to be refused).
   void Drain(std::vector<Inbound>* commands, std::map<uint32_t, wire::Controls>* controls,
              std::vector<Inbound>* overflowed);
   /// Loop thread: the joins and leaves since the last call, in order.

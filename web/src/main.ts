@@ -239,6 +239,7 @@ function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
       loginForm.hidden = false;
       app.hidden = true;
       sessionStorage.removeItem("cox.role");
+      sessionStorage.removeItem("cox.token");  // a refused token is not kept either
     },
     state: (s) => store.onState(s),
     event: (e) => store.onEvent(e),
@@ -262,6 +263,7 @@ asObserver.onclick = () => login(Role.OBSERVER);
 logout.onclick = () => {
   conn?.stop();
   conn = null;
+  // Logged out means the token is gone from this tab too (not only the role).
   sessionStorage.removeItem("cox.role");
   sessionStorage.removeItem("cox.token");
   setTokenCookie(null);
