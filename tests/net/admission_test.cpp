@@ -162,15 +162,7 @@ TEST_F(Admission, AClientThatStopsReadingIsClosedForItsQueueAndTheOthersStreamOn
   StartServer(c, 4.0);
   Load(ScenarioJson({{"red", 0, 0, 0}}));
   asio::io_context ioc;
-  asio::ip::tcp::socket stalled(ioc);
-  stalled.open(asio::ip::tcp::v4());
-  stalled.set_option(asio::socket_base::receive_buffer_size(4096));
-  stalled.connect({asio::ip::make_address("127.0.0.1"), server_->port()});
-  wire::ClientMessage h;
-  h.mutable_hello()->set_protocol_version(wire::kProtocolVersion);
-  h.mutable_hello()->set_role(wire::ROLE_OBSERVER);
-  h.mutable_hello()->set_identity("stalled");
-  asio::write(stalled, asio::buffer(wire::EncodeMessage(h)));
+  asio::ip::tcp::socket stalled = RawObserver(ioc, server_->port(), "stalled");
   auto olga = Connect(wire::ROLE_OBSERVER, "olga");
   ASSERT_TRUE(olga->WaitState(0));
   // 1,000 wind changes in batches of 40 (each batch's Events, ~4 KB, drain

@@ -415,14 +415,7 @@ TEST_F(Server, AStalledClientNeverStallsTheOthers) {
   Load(ScenarioJson({{"red", 0, 0, 0}, {"blue", 40, 0, 0}}));
   // A client that says Hello and then never reads.
   asio::io_context ioc;
-  asio::ip::tcp::socket stalled(ioc);
-  stalled.open(asio::ip::tcp::v4());
-  stalled.set_option(asio::socket_base::receive_buffer_size(4096));
-  stalled.connect({asio::ip::make_address("127.0.0.1"), server_->port()});
-  wire::ClientMessage h;
-  h.mutable_hello()->set_protocol_version(wire::kProtocolVersion);
-  h.mutable_hello()->set_role(wire::ROLE_OBSERVER);
-  asio::write(stalled, asio::buffer(wire::EncodeMessage(h)));
+  asio::ip::tcp::socket stalled = RawObserver(ioc, server_->port(), "stalled");
   auto observer = Connect(wire::ROLE_OBSERVER, "olga");
   const auto first = observer->WaitState(0);
   ASSERT_TRUE(first);
@@ -444,15 +437,7 @@ TEST_F(Server, ASlowReaderGetsTheNewestStateNotABacklog) {
   StartServer(1.0);
   Load(ScenarioJson({{"red", 0, 0, 0}, {"blue", 40, 0, 0}}));
   asio::io_context ioc;
-  asio::ip::tcp::socket slow(ioc);
-  slow.open(asio::ip::tcp::v4());
-  slow.set_option(asio::socket_base::receive_buffer_size(4096));
-  slow.connect({asio::ip::make_address("127.0.0.1"), server_->port()});
-  wire::ClientMessage h;
-  h.mutable_hello()->set_protocol_version(wire::kProtocolVersion);
-  h.mutable_hello()->set_role(wire::ROLE_OBSERVER);
-  h.mutable_hello()->set_identity("slow");
-  asio::write(slow, asio::buffer(wire::EncodeMessage(h)));
+  asio::ip::tcp::socket slow = RawObserver(ioc, server_->port(), "slow");
   wire::FrameDecoder decoder(4u << 20);
   std::array<char, 16 * 1024> buf{};
   std::string payload;

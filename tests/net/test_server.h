@@ -18,8 +18,12 @@
 #include <thread>
 #include <vector>
 
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/write.hpp>
+
 #include "app/server.h"
 #include "common/connection.h"
+#include "wire/framing.h"
 
 namespace cox::testing {
 
@@ -80,6 +84,24 @@ inline std::string InstructorCommand(uint16_t port, const std::string& args,
   cmd.append(token).append(" ").append(COXSWAIN_BINARY_DIR "/client/coxswain-instructor -p ");
   cmd.append(std::to_string(port)).append(" ").append(args).append(" 2>/dev/null");
   return cmd;
+}
+
+/// A raw observer socket on loopback `port` with a 4 KiB receive buffer that
+/// has said Hello as `identity` and reads only when the test does: a client
+/// that stalls or reads slowly.
+inline boost::asio::ip::tcp::socket RawObserver(boost::asio::io_context& ioc, uint16_t port,
+                                                const std::string& identity) {
+  namespace asio = boost::asio;
+  asio::ip::tcp::socket s(ioc);
+  s.open(asio::ip::tcp::v4());
+  s.set_option(asio::socket_base::receive_buffer_size(4096));
+  s.connect({asio::ip::make_address("127.0.0.1"), port});
+  wire::ClientMessage h;
+  h.mutable_hello()->set_protocol_version(wire::kProtocolVersion);
+  h.mutable_hello()->set_role(wire::ROLE_OBSERVER);
+  h.mutable_hello()->set_identity(identity);
+  asio::write(s, asio::buffer(wire::EncodeMessage(h)));
+  return s;
 }
 
 /// Scenario JSON with boats given as {name, x, y, heading}.
