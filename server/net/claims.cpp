@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "net/same_secret.h"
 #include "net/snapshot.h"
 
 namespace cox::net {
@@ -24,15 +25,6 @@ std::string NewClaimKey() {
   std::string out;
   for (int i = 0; i < 4; ++i) out += fmt::format("{:08x}", rd());
   return out;
-}
-
-/// Compares keys in time independent of where they differ.
-bool SameKey(const std::string& a, const std::string& b) {
-  unsigned char diff = a.size() == b.size() ? 0 : 1;
-  for (size_t i = 0; i < a.size() && i < b.size(); ++i) {
-    diff |= static_cast<unsigned char>(a[i] ^ b[i]);
-  }
-  return diff == 0 && !a.empty();
 }
 
 }  // namespace
@@ -54,7 +46,7 @@ ClaimRegistry::Result ClaimRegistry::Claim(uint32_t boat, const std::string& ide
       *holder = it->second.identity;
       return Result::kTakenByOther;
     }
-    if (!SameKey(key, it->second.key)) {
+    if (key.empty() || !SameSecret(key, it->second.key)) {
       *holder = it->second.identity;
       return Result::kKeyRequired;
     }

@@ -6,21 +6,13 @@
 #include <cmath>
 #include <vector>
 
+#include "net/same_secret.h"
 #include "net/session.h"
 #include "wire/framing.h"
 
 namespace cox::net {
 
 namespace {
-
-/// Compares secrets in time independent of where they differ.
-bool SameSecret(const std::string& a, const std::string& b) {
-  unsigned char diff = a.size() == b.size() ? 0 : 1;
-  for (size_t i = 0; i < a.size() && i < b.size(); ++i) {
-    diff |= static_cast<unsigned char>(a[i] ^ b[i]);
-  }
-  return diff == 0;
-}
 
 std::string BoatList(const SnapshotPtr& s) {
   if (!s || s->boats.empty()) return "there are no boats yet";
@@ -31,27 +23,17 @@ std::string BoatList(const SnapshotPtr& s) {
   return out;
 }
 
-/// Why an identity cannot be used ("" = it can): at most `max` bytes of
-/// UTF-8 without control characters (it is shown in logs, events and every
-/// State's boat owner).
+/// Why an identity cannot be used ("" = it can): at most `max` bytes without
+/// control characters (it is shown in logs, events and every State's boat
+/// owner). Invalid UTF-8 never gets here: protobuf refuses the frame.
 std::string BadIdentity(const std::string& id, size_t max) {
   if (id.size() > max) {
     return "identity of " + std::to_string(id.size()) + " bytes; at most " + std::to_string(max) +
            " bytes (your name or station)";
   }
-  for (size_t i = 0; i < id.size();) {
+  for (size_t i = 0; i < id.size(); ++i) {
     const auto c = static_cast<unsigned char>(id[i]);
-    const size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
-    if (n == 0 || i + n > id.size()) return "identity is not valid UTF-8 (at byte " + std::to_string(i) + ")";
-    for (size_t k = 1; k < n; ++k) {
-      if ((static_cast<unsigned char>(id[i + k]) & 0xc0) != 0x80) {
-        return "identity is not valid UTF-8 (at byte " + std::to_string(i) + ")";
-      }
-    }
-    if (n == 1 && (c < 0x20 || c == 0x7f)) {
-      return "identity has a control character (at byte " + std::to_string(i) + ")";
-    }
-    i += n;
+    if (c < 0x20 || c == 0x7f) return "identity has a control character (at byte " + std::to_string(i) + ")";
   }
   return "";
 }

@@ -2,19 +2,13 @@
 
 #include <boost/beast/http/field.hpp>
 
+#include "net/same_secret.h"
+
 namespace cox::web {
 
 namespace http = boost::beast::http;
 
 namespace {
-
-bool SameSecret(std::string_view a, std::string_view b) {
-  unsigned char diff = a.size() == b.size() ? 0 : 1;
-  for (size_t i = 0; i < a.size() && i < b.size(); ++i) {
-    diff |= static_cast<unsigned char>(a[i] ^ b[i]);
-  }
-  return diff == 0;
-}
 
 /// %XX decoding of a cookie value (the console stores encodeURIComponent(token)).
 std::string Unescape(std::string_view v) {
@@ -64,7 +58,7 @@ bool CarriesToken(const http::request<http::string_body>& req, const std::string
   if (auto it = req.find(http::field::authorization); it != req.end()) {
     const std::string_view v(it->value().data(), it->value().size());
     constexpr std::string_view kBearer = "Bearer ";
-    if (v.substr(0, kBearer.size()) == kBearer) ok |= SameSecret(Trim(v.substr(kBearer.size())), token);
+    if (v.substr(0, kBearer.size()) == kBearer) ok |= net::SameSecret(Trim(v.substr(kBearer.size())), token);
   }
   for (auto it = req.find(http::field::cookie); it != req.end() && it->name() == http::field::cookie; ++it) {
     std::string_view v(it->value().data(), it->value().size());
@@ -73,7 +67,7 @@ bool CarriesToken(const http::request<http::string_body>& req, const std::string
       const std::string_view pair = Trim(v.substr(0, semi));
       v = semi == std::string_view::npos ? std::string_view() : v.substr(semi + 1);
       constexpr std::string_view kName = "cox_token=";
-      if (pair.substr(0, kName.size()) == kName) ok |= SameSecret(Unescape(pair.substr(kName.size())), token);
+      if (pair.substr(0, kName.size()) == kName) ok |= net::SameSecret(Unescape(pair.substr(kName.size())), token);
     }
   }
   return ok;
