@@ -170,6 +170,11 @@ int Run(client::Connection& c, instructor::Parsed p, bool quiet) {
         std::cerr << "coxswain-instructor: no state from the server\n";
         return 1;
       }
+      // The course rides in a State once a second (and after a change): wait
+      // for one that has it, so `state` always shows the buoys and drills.
+      if (!s->has_course()) {
+        if (auto with = c.WaitFor([](const wire::State& x) { return x.has_course(); }, 2.0)) s = with;
+      }
       PrintState(*s, p.json);
       return 0;
     }
