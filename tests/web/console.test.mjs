@@ -137,9 +137,11 @@ test("session controls: pause and resume, spawn and remove a boat, add and remov
   await page.getByTestId("spawn-status").filter({ hasText: "applied" }).waitFor({ timeout: 10000 });
   await page.locator(".map-label.boat", { hasText: "green" }).waitFor({ timeout: 10000 });
   const green = boatIn(await server.fresh(), "green");
-  // Where it was put (the 30 kn easterly of the earlier test already pushes it west).
-  assert.ok(Math.abs(green.position_m.x + 40) < 6 && Math.abs(green.position_m.y - 10) < 3 &&
-            Math.abs(green.heading_deg - 90) < 20, `green at ${JSON.stringify(green.position_m)} heading ${green.heading_deg}`);
+  // Put exactly where the form said (its reset pose), and still near it: the
+  // 30 kn easterly of the earlier test pushes it while a loaded machine answers.
+  assert.deepEqual([green.reset_pose?.x_m, green.reset_pose?.y_m, green.reset_pose?.heading_deg], [-40, 10, 90]);
+  assert.ok(Math.abs(green.position_m.x + 40) < 10 && Math.abs(green.position_m.y - 10) < 8 &&
+            Math.abs(green.heading_deg - 90) < 25, `green at ${JSON.stringify(green.position_m)} heading ${green.heading_deg}`);
 
   await page.getByTestId("traffic-name").fill("tanker");
   await page.getByTestId("traffic-waypoints").fill("-200,-100; 200,-100");
