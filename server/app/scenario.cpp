@@ -324,6 +324,9 @@ Scenario LoadScenarioFile(const std::string& path) {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw ScenarioError(path + ": not valid JSON (" + WhereParseFailed(e) + ")");
+  } catch (const json::exception&) {
+    // e.g. out_of_range.406, a number too large for a double (found by fuzz_scenario).
+    throw ScenarioError(path + ": not valid JSON (a number out of range)");
   }
   return ParseScenario(j, path, std::filesystem::path(path).parent_path().string());
 }
@@ -333,6 +336,9 @@ Scenario ParseScenarioText(const std::string& text, const std::string& source) {
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
+    throw ScenarioError(source + ": not valid JSON: " + e.what());
+  } catch (const json::exception& e) {
+    // e.g. out_of_range.406, a number too large for a double (found by fuzz_scenario).
     throw ScenarioError(source + ": not valid JSON: " + e.what());
   }
   return ParseScenario(j, source, "");
