@@ -1,13 +1,13 @@
 #include "channel/camera.h"
 
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
+#include "math/units.h"
 
 namespace cox::channel {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kDegToRad = cox::kPi / 180.0;
 
 // Right-handed camera axes from a forward direction and a rough up.
 CameraPose LookAlong(const Eigen::Vector3d& eye, const Eigen::Vector3d& forward,

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <unordered_map>
+#include "math/units.h"
 
 namespace cox::channel {
 namespace {
@@ -111,7 +111,7 @@ Mesh BuildHullMesh(const hull::VoxelHull& hull) {
 Mesh BuildCylinder(float radius_m, float height_m, int sides) {
   Mesh m;
   const float paint = static_cast<float>(MeshMaterial::kPaint);
-  const auto step = static_cast<float>(2.0 * std::numbers::pi / sides);
+  const auto step = static_cast<float>(2.0 * cox::kPi / sides);
   for (int i = 0; i < sides; ++i) {
     const float a0 = step * static_cast<float>(i), a1 = a0 + step, am = a0 + 0.5f * step;
     const Eigen::Vector3f p0(radius_m * std::cos(a0), radius_m * std::sin(a0), 0.0f);

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <map>
 #include <cmath>
-#include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
@@ -20,7 +19,7 @@
 namespace cox::channel {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kDegToRad = cox::kPi / 180.0;
 using Clock = std::chrono::steady_clock;
 
 double MsSince(Clock::time_point t0) {
@@ -122,7 +121,7 @@ constexpr int kSeaSectors = 32;
 RingGrid BuildRings(int segments, double inner_m, double outer_m, double eye_height_m) {
   RingGrid g;
   segments = std::max(kSeaSectors, segments / kSeaSectors * kSeaSectors);
-  const double dtheta = 2.0 * std::numbers::pi / segments;
+  const double dtheta = 2.0 * cox::kPi / segments;
   const double growth = 1.0 + 2.0 * dtheta;
   constexpr double kRowRad = 0.003;
   std::vector<double> radii;
@@ -181,10 +180,10 @@ RingGrid BuildRings(int segments, double inner_m, double outer_m, double eye_hei
 // roll and pitch, and steep or strongly rolled views draw everything.
 bool SectorVisible(int s, const CameraPose& pose, double half_fov_h_rad) {
   if (std::abs(pose.forward.z()) > 0.35 || pose.up.z() < 0.9) return true;
-  const double width = 2.0 * std::numbers::pi / kSeaSectors;
+  const double width = 2.0 * cox::kPi / kSeaSectors;
   const double centre = (s + 0.5) * width;
   const double heading = std::atan2(pose.forward.y(), pose.forward.x());
-  const double d = std::abs(std::remainder(centre - heading, 2.0 * std::numbers::pi));
+  const double d = std::abs(std::remainder(centre - heading, 2.0 * cox::kPi));
   return d < half_fov_h_rad + 25.0 * kDegToRad + 0.5 * width;
 }
 

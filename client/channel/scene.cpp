@@ -3,7 +3,6 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <stdexcept>
 
 #include "math/units.h"
@@ -11,7 +10,7 @@
 namespace cox::channel {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kDegToRad = cox::kPi / 180.0;
 
 double Get(const nlohmann::json& j, const char* key, double fallback, const std::string& where) {
   if (!j.contains(key)) return fallback;

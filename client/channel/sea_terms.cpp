@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <numeric>
+#include "math/units.h"
 
 namespace cox::channel {
 
@@ -20,7 +20,7 @@ PackedWaves PackWaves(const sea::Sea& sea, double t_s, const Eigen::Vector2d& or
     order.resize(kMaxShaderWaves);
     std::sort(order.begin(), order.end());
   }
-  const double two_pi = 2.0 * std::numbers::pi;
+  const double two_pi = 2.0 * cox::kPi;
   for (size_t i : order) {
     const sea::WaveComponent& w = c[i];
     const double kx = w.wavenumber * w.dir_x, ky = w.wavenumber * w.dir_y;

@@ -11,7 +11,8 @@ namespace {
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 constexpr double kMpsToKn = 3600.0 / 1852.0;
 
-std::string Format(const char* fmt, auto... args) {
+template <class... Args>
+std::string Format(const char* fmt, Args... args) {
   char buf[256];
   std::snprintf(buf, sizeof buf, fmt, args...);
   return buf;

@@ -1,7 +1,7 @@
 #include "motion_udp/platform_datagram.h"
 
-#include <bit>
 #include <cstring>
+#include "math/bit_cast.h"
 
 namespace cox::motion {
 
@@ -55,10 +55,10 @@ std::array<uint8_t, kPlatformDatagramSize> EncodePlatformDatagram(const Platform
   Put16(p + 6, static_cast<uint16_t>(kPlatformDatagramSize));
   Put32(p + 8, d.platform_id);
   Put32(p + 12, d.sequence);
-  Put64(p + 16, std::bit_cast<uint64_t>(d.sim_time_s));
+  Put64(p + 16, cox::BitCast<uint64_t>(d.sim_time_s));
   for (int i = 0; i < 6; ++i) {
-    Put32(p + 24 + 4 * i, std::bit_cast<uint32_t>(d.pose[i]));
-    Put32(p + 48 + 4 * i, std::bit_cast<uint32_t>(d.lengths_m[i]));
+    Put32(p + 24 + 4 * i, cox::BitCast<uint32_t>(d.pose[i]));
+    Put32(p + 48 + 4 * i, cox::BitCast<uint32_t>(d.lengths_m[i]));
   }
   Put32(p + 72, d.flags);
   Put32(p + 76, 0);  // reserved
@@ -89,10 +89,10 @@ DecodeStatus DecodePlatformDatagram(const uint8_t* data, size_t size, PlatformDa
   PlatformDatagram d;
   d.platform_id = Get32(data + 8);
   d.sequence = Get32(data + 12);
-  d.sim_time_s = std::bit_cast<double>(Get64(data + 16));
+  d.sim_time_s = cox::BitCast<double>(Get64(data + 16));
   for (int i = 0; i < 6; ++i) {
-    d.pose[i] = std::bit_cast<float>(Get32(data + 24 + 4 * i));
-    d.lengths_m[i] = std::bit_cast<float>(Get32(data + 48 + 4 * i));
+    d.pose[i] = cox::BitCast<float>(Get32(data + 24 + 4 * i));
+    d.lengths_m[i] = cox::BitCast<float>(Get32(data + 48 + 4 * i));
   }
   d.flags = Get32(data + 72);
   out = d;

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cmath>
 #include <limits>
 #include <unordered_set>
@@ -119,7 +118,7 @@ int VoxelHull::CubeAt(const Eigen::Vector3d& p) const {
 
 int VoxelHull::ExposedFaceCount() const {
   int n = 0;
-  for (const Cube& c : cubes) n += std::popcount(static_cast<unsigned>(c.exposed & kAllFaces));
+  for (const Cube& c : cubes) n += __builtin_popcount(static_cast<unsigned>(c.exposed & kAllFaces));
   return n;
 }
 
@@ -132,7 +131,7 @@ void ComputeExposedFaces(VoxelHull& hull) {
   for (Cube& c : hull.cubes) {
     uint8_t mask = 0;
     for (const FaceNeighbour& f : kNeighbours) {
-      if (!occupied.contains(key(int64_t{c.ix} + f.dx, int64_t{c.iy} + f.dy, int64_t{c.iz} + f.dz))) {
+      if (occupied.count(key(int64_t{c.ix} + f.dx, int64_t{c.iy} + f.dy, int64_t{c.iz} + f.dz)) == 0) {
         mask |= f.bit;
       }
     }

@@ -7,8 +7,8 @@
 /// machine and libm version - the sea must be identical on server and clients.
 /// Accuracy: |error| < 2e-16 for |x| < 1e6 rad (fdlibm kernels on [-pi/4, pi/4]).
 
-#include <bit>
 #include <cstdint>
+#include "math/bit_cast.h"
 
 // No FMA contraction here either (bit-identical results), scoped to this header.
 #if defined(__GNUC__) && !defined(__clang__)
@@ -27,7 +27,7 @@ inline void SinCos(double x, double* s, double* c) {
   // Round-to-nearest integer via the 1.5 * 2^52 shift; its low bits are the quadrant.
   constexpr double kShift = 0x1.8p52;
   const double qd = x * kTwoOverPi + kShift;
-  const uint64_t n = std::bit_cast<uint64_t>(qd);
+  const uint64_t n = cox::BitCast<uint64_t>(qd);
   const double q = qd - kShift;
   const double r = (x - q * kPio2Hi) - q * kPio2Lo;
   // fdlibm __kernel_sin / __kernel_cos minimax polynomials on |r| <= pi/4.

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
+#include "math/units.h"
 
 namespace cox::channel {
 namespace {
@@ -55,7 +55,7 @@ TEST(Camera, DefaultScreenChannelsTile270Degrees) {
 
 TEST(Camera, SquarePixelsByDefault) {
   CameraDef c;  // 90 deg over 1280 x 1024
-  EXPECT_NEAR(FovVDeg(c), 2.0 * std::atan(0.8) * 180.0 / std::numbers::pi, 1e-9);
+  EXPECT_NEAR(FovVDeg(c), 2.0 * std::atan(0.8) * 180.0 / cox::kPi, 1e-9);
   c.fov_v_deg = 60.0;
   EXPECT_DOUBLE_EQ(FovVDeg(c), 60.0);
 }

@@ -3,10 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 
 #include "channel_test_util.h"
+#include "math/units.h"
 
 namespace cox::channel {
 namespace {
@@ -79,7 +82,8 @@ Scene WithoutShip() {
 }
 Scene WithoutBoat(uint32_t id) {
   Scene s = testing::ReferenceScene();
-  std::erase_if(s.boats, [id](const BoatPose& b) { return b.id == id; });
+  s.boats.erase(std::remove_if(s.boats.begin(), s.boats.end(), [id](const BoatPose& b) { return b.id == id; }),
+                s.boats.end());
   return s;
 }
 // Boat 1 carries the cameras (the top camera stays where it was: boat 1 is at
@@ -202,8 +206,8 @@ TEST(Renderer, BowUpPitchLowersTheHorizon) {
   r.Render(s, cam, &sea);
   r.set_draw_sea(false);
   r.Render(s, cam, &sky);
-  const double tv = std::tan(0.5 * FovVDeg(cam) * std::numbers::pi / 180.0);
-  const double expected = 0.5 * cam.height_px * (1.0 + std::tan(5.0 * std::numbers::pi / 180) / tv);
+  const double tv = std::tan(0.5 * FovVDeg(cam) * cox::kPi / 180.0);
+  const double expected = 0.5 * cam.height_px * (1.0 + std::tan(5.0 * cox::kPi / 180) / tv);
   // Column near the edge: the own hull stays below the horizon there.
   const int row = FirstSeaRow(sea, sky, 8);
   EXPECT_NEAR(row, expected, 2.5);
@@ -225,7 +229,7 @@ TEST(Renderer, StarboardRollRaisesTheHorizonOnTheRight) {
   r.set_draw_sea(false);
   r.Render(s, cam, &sky);
   const int left = FirstSeaRow(sea, sky, 40), right = FirstSeaRow(sea, sky, 280);
-  EXPECT_NEAR(left - right, 240.0 * std::tan(5.0 * std::numbers::pi / 180.0), 3.0);
+  EXPECT_NEAR(left - right, 240.0 * std::tan(5.0 * cox::kPi / 180.0), 3.0);
 }
 
 // A boat 40 m ahead, broadside, covers the pixels its hull projects to.

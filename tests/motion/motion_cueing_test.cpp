@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <limits>
 #include <random>
+#include "math/units.h"
 
 namespace cox::motion {
 namespace {
@@ -244,7 +244,7 @@ TEST(MotionCueing, NeutralCommandHasNeutralLengths) {
   const MotionCueing mc = DefaultCueing();
   const PlatformCommand c = mc.Neutral();
   const double hand = std::sqrt(0.75 * 0.75 + 0.8 * 0.8 + 0.55 * 0.55 -
-                                2.0 * 0.8 * 0.55 * std::cos(40.0 * std::numbers::pi / 180.0));
+                                2.0 * 0.8 * 0.55 * std::cos(40.0 * cox::kPi / 180.0));
   for (double l : c.lengths_m) EXPECT_NEAR(l, hand, 1e-9);
 }
 

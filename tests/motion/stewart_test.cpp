@@ -6,10 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <random>
 
 #include "motion/platform_limits.h"
+#include "math/units.h"
 
 namespace cox::motion {
 namespace {
@@ -30,7 +30,7 @@ PlatformPose RandomPose(std::mt19937& rng, double scale) {
 // "neutral is 0.912 m"). neutral_length_m() is IK's own leg 0, so comparing
 // the legs with it alone would be a tautology.
 double HandNeutralLength(const StewartGeometry& g) {
-  const double delta = 60.0 * std::numbers::pi / 180.0 - g.base_half_angle_rad - g.platform_half_angle_rad;
+  const double delta = 60.0 * cox::kPi / 180.0 - g.base_half_angle_rad - g.platform_half_angle_rad;
   return std::sqrt(g.neutral_height_m * g.neutral_height_m + g.base_radius_m * g.base_radius_m +
                    g.platform_radius_m * g.platform_radius_m -
                    2.0 * g.base_radius_m * g.platform_radius_m * std::cos(delta));

@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "physics/engine.h"
+#include "math/units.h"
 
 namespace cox::physics {
 namespace {
@@ -66,7 +66,7 @@ TEST(Propeller, OpenWaterEfficiencyPeaksAt070NearJ135) {
     const double va = j * n * kD;
     const Point p = At(n * kGear, va / (1.0 - kWake), Gear::kForward);
     // eta_0 = T V_a / (2 pi n Q), Q the propeller's torque (load x gear).
-    const double eta = p.thrust_n * va / (2.0 * std::numbers::pi * n * p.load_nm * kGear);
+    const double eta = p.thrust_n * va / (2.0 * cox::kPi * n * p.load_nm * kGear);
     if (eta > best) {
       best = eta;
       best_j = j;

@@ -5,13 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
 
 #include "math/units.h"
+#include "math/bit_cast.h"
 
 namespace cox::sea {
 namespace {
@@ -45,7 +45,7 @@ uint64_t HashHeights(const Sea& sea) {
       for (int i = 0; i < 32; ++i) {
         // Binary-exact coordinates: an FMA-contracted test build must ask the same points.
         const uint64_t b =
-            std::bit_cast<uint64_t>(sea.Height(-80.0 + 5.125 * i, -60.0 + 4.75 * j, t));
+            cox::BitCast<uint64_t>(sea.Height(-80.0 + 5.125 * i, -60.0 + 4.75 * j, t));
         for (int k = 0; k < 8; ++k) {
           h ^= (b >> (8 * k)) & 0xff;
           h *= 1099511628211ull;
@@ -62,8 +62,8 @@ TEST(Gerstner, SameParamsSeedAndTimeGiveBitIdenticalHeights) {
   const Sea a(p), b(p);
   for (int i = 0; i < 2000; ++i) {
     const double x = -300.0 + 0.37 * i, y = 150.0 - 0.21 * i, t = 0.011 * i;
-    ASSERT_EQ(std::bit_cast<uint64_t>(a.Height(x, y, t)),
-              std::bit_cast<uint64_t>(b.Height(x, y, t)));
+    ASSERT_EQ(cox::BitCast<uint64_t>(a.Height(x, y, t)),
+              cox::BitCast<uint64_t>(b.Height(x, y, t)));
   }
   EXPECT_EQ(HashHeights(a), HashHeights(b));
 }

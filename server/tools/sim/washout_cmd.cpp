@@ -7,7 +7,6 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <numbers>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -22,6 +21,7 @@
 // The manoeuvre path needs the physics; built without it, --manoeuvre says so.
 #if __has_include("physics/manoeuvre.h")
 #include "physics/manoeuvre.h"
+#include "math/units.h"
 #define COX_WASHOUT_HAVE_MANOEUVRES 1
 #else
 #define COX_WASHOUT_HAVE_MANOEUVRES 0
@@ -32,7 +32,7 @@ namespace {
 
 using motion::kNumAxes;
 constexpr double kG = 9.80665;
-constexpr double kPi = std::numbers::pi;
+constexpr double kPi = cox::kPi;
 constexpr double kRadToDeg = 180.0 / kPi;
 
 struct Args {
