@@ -62,10 +62,9 @@ foreach(src ${bench_srcs})
   target_compile_options(bench_${stem} PRIVATE ${COXSWAIN_WARNINGS})
   target_link_libraries(bench_${stem} PRIVATE coxswain_physics coxswain_motion benchmark::benchmark)
 endforeach()
-# The physics benchmark includes Simbody directly (its baseline), so C++17 like coxswain_physics.
+# The physics benchmark includes Simbody directly (its baseline) and steps on the server's pool.
 if(TARGET bench_physics)
-  target_link_libraries(bench_physics PRIVATE SimTKsimbody)
-  set_target_properties(bench_physics PROPERTIES CXX_STANDARD 17)
+  target_link_libraries(bench_physics PRIVATE SimTKsimbody coxswain_server)
 endif()
 coxswain_tests(protocol coxswain_protocol)
 # Drills and scoring: pure runs on synthetic tracks, scenario files, and the
@@ -88,7 +87,7 @@ endif()
 # bench_net (tests/bench/net_bench.cpp) is a harness with its own main: it
 # runs the real coxswain-server as a child and drives it over loopback.
 if(TARGET bench_net)
-  target_link_libraries(bench_net PRIVATE coxswain_client_common)
+  target_link_libraries(bench_net PRIVATE coxswain_client_common coxswain_plot)
   target_compile_definitions(bench_net PRIVATE
     COXSWAIN_BENCH_SERVER="$<TARGET_FILE:coxswain-server>")
   add_dependencies(bench_net coxswain-server)

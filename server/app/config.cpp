@@ -61,7 +61,7 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
                                  "physics_rate_hz", "state_rate_hz",
                                  "max_catchup_steps", "time_scale", "start_paused",
                                  "instructor_token", "max_frame_bytes", "max_queue_bytes",
-                                 "max_clients", "io_threads", "scenario", "log_level",
+                                 "max_clients", "io_threads", "physics_threads", "scenario", "log_level",
                                  "motion", "recordings_dir", "scenarios_dir", "results_file", "results_url",
                                  "record_on_start", "record_state_rate_hz", "debrief_program",
                                  "debrief_timeout_s", "debrief_sched_idle",
@@ -87,6 +87,7 @@ ServerConfig ParseServerConfig(const json& j, const std::string& src) {
   Get(j, src, "max_queue_bytes", &c.max_queue_bytes);
   Get(j, src, "max_clients", &c.max_clients);
   Get(j, src, "io_threads", &c.io_threads);
+  Get(j, src, "physics_threads", &c.physics_threads);
   Get(j, src, "max_waiting_connections", &c.max_waiting_connections);
   Get(j, src, "hello_timeout_s", &c.hello_timeout_s);
   Get(j, src, "claim_hold_s", &c.claim_hold_s);
@@ -193,6 +194,7 @@ void ValidateServerConfig(const ServerConfig& c, const std::string& src) {
         1024.0 * 1024 * 1024);
   Range(src, "max_clients", static_cast<double>(c.max_clients), 1, 10000);
   Range(src, "io_threads", c.io_threads, 1, 16);
+  Range(src, "physics_threads", c.physics_threads, 0, 64);
   Range(src, "max_waiting_connections", static_cast<double>(c.max_waiting_connections), 1, 100000);
   Range(src, "hello_timeout_s", c.hello_timeout_s, 0.5, 600);
   Range(src, "claim_hold_s", c.claim_hold_s, 0, 86400);
@@ -243,6 +245,7 @@ json ServerConfigToJson(const ServerConfig& c) {
               {"max_queue_bytes", c.max_queue_bytes},
               {"max_clients", c.max_clients},
               {"io_threads", c.io_threads},
+              {"physics_threads", c.physics_threads},
               {"max_waiting_connections", c.max_waiting_connections},
               {"hello_timeout_s", c.hello_timeout_s},
               {"claim_hold_s", c.claim_hold_s},

@@ -50,6 +50,7 @@ struct ServerConfig {
   /// "https://console.centre.example"); "*" allows any (not recommended).
   std::vector<std::string> allowed_origins;
   int io_threads{1};                      ///< threads running the sessions, 1..16
+  int physics_threads{0};                 ///< threads stepping the boats, 0 = the cores (≤ 8), 1..64
   std::string scenario;                   ///< scenario file loaded at start ("" = none);
                                           ///< in a config file, relative to that file
   std::string log_level{"info"};          ///< trace, debug, info, warn, error, critical, off

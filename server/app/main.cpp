@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
   auto* o_log = cli.add_option("--log-level", flags.log_level,
                                "trace, debug, info, warn, error, critical, off (info)");
   auto* o_io = cli.add_option("--io-threads", flags.io_threads, "session threads (1)");
+  auto* o_pthreads = cli.add_option("--physics-threads", flags.physics_threads,
+                                    "threads stepping the boats in parallel, 0 = one per core up to 8 (0)");
   std::string motion_path;
   auto* o_motion = cli.add_option("--motion", motion_path,
                                   "motion-platform config (docs/motion.md); replaces the config's");
@@ -114,6 +116,7 @@ int main(int argc, char** argv) {
     if (o_scen->count()) cfg.scenario = flags.scenario;
     if (o_log->count()) cfg.log_level = flags.log_level;
     if (o_io->count()) cfg.io_threads = flags.io_threads;
+    if (o_pthreads->count()) cfg.physics_threads = flags.physics_threads;
     if (o_motion->count()) cox::app::LoadMotionInto(cfg, motion_path);
     if (o_recdir->count()) cfg.recordings_dir = flags.recordings_dir;
     if (o_scendir->count()) cfg.scenarios_dir = flags.scenarios_dir;

@@ -14,6 +14,10 @@ Server::Server(const ServerConfig& config) : config_(config), work_(ioc_.get_exe
   physics::WorldParams wp;
   wp.rate_hz = config_.physics_rate_hz;
   world_ = std::make_unique<physics::World>(wp);
+  // The boats of a step run in parallel on a fixed pool (bit-identical to
+  // the serial step); the pool outlives the world's use of it (~Server).
+  step_pool_ = std::make_unique<StepPool>(StepPool::Resolve(config_.physics_threads));
+  world_->SetExecutor(step_pool_.get());
   net::HubOptions ho;
   ho.instructor_token = config_.instructor_token;
   ho.max_frame_bytes = config_.max_frame_bytes;

@@ -11,6 +11,7 @@
 
 #include "app/command_queue.h"
 #include "app/scenario_reader.h"
+#include "app/step_pool.h"
 #include "app/config.h"
 #include "app/debrief_jobs.h"
 #include "app/motion_output.h"
@@ -50,6 +51,7 @@ class Server {
   boost::asio::executor_work_guard<boost::asio::io_context::executor_type> work_;
   CommandQueue queue_;
   ScenarioReader reader_{queue_};  ///< the hub's sink: scenario files read beside the loop
+  std::unique_ptr<StepPool> step_pool_;   ///< declared before world_: destroyed after it
   std::unique_ptr<physics::World> world_;
   std::unique_ptr<MotionOutput> motion_;  ///< used by the loop thread only once started
   std::unique_ptr<net::Hub> hub_;

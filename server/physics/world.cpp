@@ -55,6 +55,16 @@ void CheckContacts(const ContactParams& c) {
 
 }  // namespace
 
+/// One boat's step as a job: its inputs, and what happened.
+struct World::BoatSlot {
+  BoatId id{0};
+  BoatBody* boat{nullptr};
+  StepEnvironment env;
+  bool ok{false};
+  bool threw{false};
+  std::string why;
+};
+
 World::World(const WorldParams& params) : params_(params) {
   CheckRate(params.rate_hz);
   CheckShadow(params.shadow);
@@ -302,31 +312,52 @@ void World::Step() {
                        std::string("contacts switched off: ") + e.what()});
   }
   if (wrenches_.size() != bodies_.size()) wrenches_.assign(bodies_.size(), Wrench{});
+  // Each boat is its own Simbody system and reads only the shared, constant
+  // sea: the boats step as independent jobs (in parallel when an executor is
+  // set), each into its own slot; faults and runaways are handled afterwards
+  // in id order, so the result is the same bit for bit however they ran.
+  slots_.clear();
   size_t body = 0;
   for (auto& [id, b] : boats_) {
-    StepEnvironment env;
-    env.contact_force_n = wrenches_[body].force_n;
-    env.contact_torque_nm = wrenches_[body].torque_nm;
+    BoatSlot& s = slots_.emplace_back();
+    s.id = id;
+    s.boat = b.get();
+    s.env.contact_force_n = wrenches_[body].force_n;
+    s.env.contact_torque_nm = wrenches_[body].torque_nm;
     ++body;
-    env.sea = sea_.get();
-    env.sea_version = sea_version_;
-    env.wind_mps = wind_->At(b->ComWorld(), time_s_);
-    env.shadow = shadowing ? shadows_[id].data() : nullptr;
-    bool ok = false;
+    s.env.sea = sea_.get();
+    s.env.sea_version = sea_version_;
+    s.env.wind_mps = wind_->At(b->ComWorld(), time_s_);
+    s.env.shadow = shadowing ? shadows_[id].data() : nullptr;
+  }
+  const auto step_one = [](void* ctx, size_t i) {
+    BoatSlot& s = (*static_cast<std::vector<BoatSlot>*>(ctx))[i];
     try {
-      ok = b->Step(env);
+      s.ok = s.boat->Step(s.env);
     } catch (const std::exception& e) {
+      s.threw = true;
+      s.why = e.what();
+    } catch (...) {
+      s.threw = true;
+      s.why = "unknown exception";
+    }
+  };
+  if (executor_ != nullptr && slots_.size() > 1) {
+    executor_->Run(slots_.size(), step_one, &slots_);
+  } else {
+    for (size_t i = 0; i < slots_.size(); ++i) step_one(&slots_, i);
+  }
+  for (BoatSlot& s : slots_) {
+    if (s.threw) {
       // Barrier per boat: a throw from its step (a broken contract, Simbody)
       // resets this boat alone; the others step on.
-      FaultBoat(id, *b, time_s_ + dt_, e.what());
-      continue;
-    }
-    if (!ok) {
+      FaultBoat(s.id, *s.boat, time_s_ + dt_, s.why.c_str());
+    } else if (!s.ok) {
       // A runaway is contained too: this boat goes back to its spawn.
-      b->CountReset();
-      b->Reset(b->def().spawn, time_s_ + dt_, *sea_);
-      events_.push_back({WorldEvent::Kind::kBoatReset, time_s_ + dt_, id,
-                         "boat '" + b->def().name + "' reset: it ran away"});
+      s.boat->CountReset();
+      s.boat->Reset(s.boat->def().spawn, time_s_ + dt_, *sea_);
+      events_.push_back({WorldEvent::Kind::kBoatReset, time_s_ + dt_, s.id,
+                         "boat '" + s.boat->def().name + "' reset: it ran away"});
     }
   }
   const bool sample = steps_ % static_cast<uint64_t>(buoy_sample_interval_) == 0;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "physics/persons_in_water.h"
+#include "physics/step_executor.h"
 #include "physics/wind_shadow.h"
 #include "physics/world_types.h"
 #include "sea/gerstner.h"
@@ -128,6 +129,11 @@ class World {
   /// Wind (world, m/s) at a point and time, before shadowing.
   Eigen::Vector3d WindAt(const Eigen::Vector3d& p) const;
 
+  /// Runs the boats' steps through `executor` (not owned; it must outlive
+  /// its use here), or one after the other on the caller's thread (nullptr,
+  /// the default). Either way the result is the same bit for bit.
+  void SetExecutor(StepExecutor* executor) { executor_ = executor; }
+
   /// Events since the last call (boat faults and runaways, contacts switched off, adds, removes).
   std::vector<WorldEvent> TakeEvents();
 
@@ -163,6 +169,10 @@ class World {
   std::vector<ContactBody> bodies_;                   ///< reused each step
   std::vector<Wrench> wrenches_;
   std::vector<TrafficBox> boxes_;
+
+  struct BoatSlot;                ///< one boat's step as a job (world.cpp)
+  std::vector<BoatSlot> slots_;  ///< reused each step
+  StepExecutor* executor_{nullptr};
 };
 
 }  // namespace cox::physics

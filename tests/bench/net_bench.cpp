@@ -6,9 +6,13 @@
 // window) and server RSS over the run while the stalled client stays stalled.
 //
 //   bench_net [--clients 32] [--boats 8] [--stall-seconds 60] [--physics-rate 240]
+//             [--physics-threads 0]
+//   bench_net --knee PREFIX [--window 8] [--physics-threads 0]
 //
 // The server runs as a child process (the real coxswain-server binary), so
-// its CPU and memory are its own.
+// its CPU and memory are its own. --knee sweeps boats x clients at 240 Hz
+// physics / 60 Hz state and writes PREFIX.csv and PREFIX.png: how many boats
+// and clients one server holds before ticks are missed (docs/server.md).
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -30,6 +34,7 @@
 #include <vector>
 
 #include "common/connection.h"
+#include "plot/plot.h"
 #include "wire/framing.h"
 
 namespace {
@@ -44,7 +49,19 @@ struct Options {
   double warmup_s{3};
   double physics_hz{240};
   double state_hz{60};
+  int physics_threads{0};
+  bool quiet{false};
   std::string server{COXSWAIN_BENCH_SERVER};
+};
+
+struct Result {
+  bool ok{false};               ///< the server came up and every client stayed connected
+  double wall_s{0};
+  double states_per_client_s{0};
+  double latency_p50_us{0}, latency_p99_us{0};
+  double step_us{0};            ///< mean World::Step, from the loop's own stats
+  uint64_t behind{0};           ///< times the loop fell behind (catch-up cap) in the window
+  double cpu_percent{0};
 };
 
 double Percentile(std::vector<double> v, double p) {
@@ -109,30 +126,9 @@ std::string Scenario(int boats) {
   return s.append("]}");
 }
 
-}  // namespace
 
-int main(int argc, char** argv) {
-  Options o;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i];
-    const double v = std::atof(argv[i + 1]);
-    if (k == "--clients") o.clients = static_cast<int>(v);
-    else if (k == "--boats") o.boats = static_cast<int>(v);
-    else if (k == "--stall-seconds") o.stall_s = v;
-    else if (k == "--physics-rate") o.physics_hz = v;
-    else if (k == "--state-rate") o.state_hz = v;
-    else if (k == "--server") o.server = argv[i + 1];
-    else {
-      std::fprintf(stderr,
-                   "usage: bench_net [--clients N] [--boats B] [--stall-seconds S] "
-                   "[--physics-rate HZ] [--state-rate HZ] [--server PATH]\n");
-      return 2;
-    }
-  }
-  if (o.clients < o.boats + 2) {
-    std::fprintf(stderr, "bench_net: need clients >= boats + 2 (trainees, one stalled, observers)\n");
-    return 2;
-  }
+Result Measure(const Options& o) {
+  Result result;
   // Scenario and server child.
   const std::string scen = "/tmp/coxswain_bench_" + std::to_string(getpid()) + ".json";
   std::ofstream(scen) << Scenario(o.boats);
@@ -141,10 +137,10 @@ int main(int argc, char** argv) {
   if (child == 0) {
     setenv("COXSWAIN_TOKEN", "bench", 1);
     const std::string p = std::to_string(port), pr = std::to_string(o.physics_hz),
-                      sr = std::to_string(o.state_hz);
+                      sr = std::to_string(o.state_hz), pt = std::to_string(o.physics_threads);
     execl(o.server.c_str(), "coxswain-server", "--listen", "127.0.0.1", "--port", p.c_str(),
           "--web-port", "0", "--physics-rate", pr.c_str(), "--state-rate", sr.c_str(), "--scenario", scen.c_str(),
-          "--log-level", "warn", static_cast<char*>(nullptr));
+          "--physics-threads", pt.c_str(), "--log-level", "warn", static_cast<char*>(nullptr));
     std::perror("exec coxswain-server");
     _exit(127);
   }
@@ -162,7 +158,8 @@ int main(int argc, char** argv) {
     if (i > 100) {
       std::fprintf(stderr, "bench_net: server did not come up\n");
       kill(child, SIGTERM);
-      return 1;
+      waitpid(child, nullptr, 0);
+      return result;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
@@ -263,6 +260,15 @@ int main(int argc, char** argv) {
     std::lock_guard lock(lat_mu);
     lat = latency_us;
   }
+  result.ok = others_alive;
+  result.wall_s = wall;
+  result.states_per_client_s = static_cast<double>(states_received.load()) / (o.clients - 1) / wall;
+  result.latency_p50_us = Percentile(lat, 0.5);
+  result.latency_p99_us = Percentile(lat, 0.99);
+  result.step_us = step_us;
+  result.behind = behind1 - behind0;
+  result.cpu_percent = 100.0 * (cpu1 - cpu0) / wall;
+  if (o.quiet) return result;
   const long rss_first = rss.empty() ? 0 : rss.front();
   const long rss_last = rss.empty() ? 0 : rss.back();
   const long rss_max = rss.empty() ? 0 : *std::max_element(rss.begin(), rss.end());
@@ -290,5 +296,100 @@ int main(int argc, char** argv) {
   std::printf("  server rss          first %ld KiB, last %ld KiB, max %ld KiB (%+ld KiB over the stall)\n",
               rss_first, rss_last, rss_max, rss_last - rss_first);
   std::printf("  other clients       %s\n", others_alive ? "all still connected" : "SOME DISCONNECTED");
-  return others_alive ? 0 : 1;
+  return result;
+}
+
+/// The knee: boats x clients at 240 Hz / 60 Hz, a table, PREFIX.csv and a plot PREFIX.png.
+int Knee(Options o, const std::string& prefix, double window_s) {
+  const std::vector<int> boats = {1, 8, 16, 24, 32, 40, 48, 64};
+  const std::vector<int> clients = {0, 64, 200};  // 0: one trainee per boat + 1 stalled + 1 observer
+  o.stall_s = window_s;
+  o.quiet = true;
+  std::FILE* csv = std::fopen((prefix + ".csv").c_str(), "w");
+  if (csv == nullptr) {
+    std::fprintf(stderr, "bench_net: %s.csv: cannot write\n", prefix.c_str());
+    return 1;
+  }
+  std::fprintf(csv, "boats,clients,physics_threads,step_us,behind,states_per_client_s,latency_p99_us,cpu_percent,holds\n");
+  std::printf("knee: 240 Hz physics, 60 Hz state, %g s windows, physics_threads %d, %s\n", window_s,
+              o.physics_threads, CpuModel().c_str());
+  std::printf("%6s %8s %10s %8s %12s %12s %6s\n", "boats", "clients", "step_us", "behind", "states/c/s", "lat_p99_us", "holds");
+  std::vector<std::vector<double>> xs(clients.size()), ys(clients.size()), rate(clients.size());
+  for (size_t c = 0; c < clients.size(); ++c) {
+    for (int b : boats) {
+      o.boats = b;
+      o.clients = std::max(clients[c], b + 2);
+      if (clients[c] != 0 && clients[c] < b + 2) continue;
+      const Result r = Measure(o);
+      const bool holds = r.ok && r.behind == 0 && r.states_per_client_s >= 0.97 * o.state_hz;
+      std::printf("%6d %8d %10.0f %8llu %12.1f %12.0f %6s\n", b, o.clients, r.step_us,
+                  static_cast<unsigned long long>(r.behind), r.states_per_client_s, r.latency_p99_us,
+                  holds ? "yes" : "NO");
+      std::fflush(stdout);
+      std::fprintf(csv, "%d,%d,%d,%.1f,%llu,%.2f,%.0f,%.1f,%d\n", b, o.clients, o.physics_threads, r.step_us,
+                   static_cast<unsigned long long>(r.behind), r.states_per_client_s, r.latency_p99_us,
+                   r.cpu_percent, holds ? 1 : 0);
+      xs[c].push_back(b);
+      ys[c].push_back(100.0 * r.step_us / (1e6 / o.physics_hz));
+      rate[c].push_back(r.states_per_client_s);
+    }
+  }
+  std::fclose(csv);
+  // Two panels: the step's share of the tick, and the States each client got.
+  cv::Mat img(760, 900, CV_8UC3, plot::kWhite);
+  plot::Panel top{cv::Rect(80, 50, 780, 280), 0, 66, 0, 150};
+  plot::Panel bottom{cv::Rect(80, 420, 780, 280), 0, 66, 0, 70};
+  for (const auto& y : ys) for (double v : y) top.y1 = std::max(top.y1, v * 1.1);
+  plot::DrawAxes(img, top, "boats", "world step, % of the 4.17 ms tick",
+                 "coxswain-server at 240 Hz physics: where ticks start to be missed (100 %)");
+  plot::DrawAxes(img, bottom, "boats", "States per client per second", "60 Hz State stream as received");
+  plot::DrawSeries(img, top, {0, 66}, {100, 100}, cv::Scalar(0, 0, 200), 1);
+  plot::DrawSeries(img, bottom, {0, 66}, {o.state_hz, o.state_hz}, cv::Scalar(0, 0, 200), 1);
+  std::vector<std::string> labels;
+  std::vector<cv::Scalar> colours;
+  for (size_t c = 0; c < clients.size(); ++c) {
+    const cv::Scalar colour = plot::BoatColour(static_cast<uint32_t>(c + 1));
+    plot::DrawSeries(img, top, xs[c], ys[c], colour, 2);
+    plot::DrawSeries(img, bottom, xs[c], rate[c], colour, 2);
+    labels.push_back(clients[c] == 0 ? "one trainee per boat + 2" : std::to_string(clients[c]) + " clients");
+    colours.push_back(colour);
+  }
+  plot::DrawLegend(img, cv::Point(100, 70), labels, colours);
+  plot::WritePng(img, prefix + ".png");
+  std::printf("wrote %s.csv and %s.png\n", prefix.c_str(), prefix.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  std::string knee;
+  double window_s = 8;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i];
+    const double v = std::atof(argv[i + 1]);
+    if (k == "--clients") o.clients = static_cast<int>(v);
+    else if (k == "--boats") o.boats = static_cast<int>(v);
+    else if (k == "--stall-seconds") o.stall_s = v;
+    else if (k == "--physics-rate") o.physics_hz = v;
+    else if (k == "--state-rate") o.state_hz = v;
+    else if (k == "--physics-threads") o.physics_threads = static_cast<int>(v);
+    else if (k == "--server") o.server = argv[i + 1];
+    else if (k == "--knee") knee = argv[i + 1];
+    else if (k == "--window") window_s = v;
+    else {
+      std::fprintf(stderr,
+                   "usage: bench_net [--clients N] [--boats B] [--stall-seconds S] [--physics-rate HZ]\n"
+                   "                 [--state-rate HZ] [--physics-threads T] [--server PATH]\n"
+                   "       bench_net --knee PREFIX [--window S] [--physics-threads T]\n");
+      return 2;
+    }
+  }
+  if (!knee.empty()) return Knee(o, knee, window_s);
+  if (o.clients < o.boats + 2) {
+    std::fprintf(stderr, "bench_net: need clients >= boats + 2 (trainees, one stalled, observers)\n");
+    return 2;
+  }
+  return Measure(o).ok ? 0 : 1;
 }

@@ -1,6 +1,6 @@
 // Physics benchmarks (issue 2): voxel-force throughput against the
 // straightforward per-cube Simbody implementation, world steps for 1/8/32
-// boats x 2,000 cubes with shadowing on, and how many cubes fit at 60/240/1000 Hz.
+// boats x 2,000 cubes with shadowing on (serial and on the step pool), and how many cubes fit at 60/240/1000 Hz.
 // Run: build/release/tests/bench_physics   (numbers in docs/physics.md)
 
 #include <Simbody.h>
@@ -10,6 +10,7 @@
 #include <chrono>
 #include <vector>
 
+#include "app/step_pool.h"
 #include "physics/boat_model.h"
 #include "physics/hull_forces.h"
 #include "physics/sea_sampler.h"
@@ -143,14 +144,18 @@ void BM_VoxelForces_SimbodyPerCube(benchmark::State& st) {
 BENCHMARK(BM_VoxelForces_SimbodyPerCube)->Unit(benchmark::kMicrosecond);
 
 // World step, N boats x ~2,000 cubes (0.122 m cubes), 16-wave sea, wind,
-// shadowing on; p50/p99 of the step time in microseconds.
+// shadowing on; p50/p99 of the step time in microseconds; the boats stepped
+// on T threads (the server's StepPool; T = 1 is the serial step, the
+// baseline in the same run). Wall-clock time (UseRealTime).
 void BM_WorldStep(benchmark::State& st) {
+  app::StepPool pool(static_cast<int>(st.range(1)));
   WorldParams p;
   p.sea = SixteenWaveSea();
   p.wind.speed_mps = 10.0;
   p.wind.from_deg = 0.0;
   p.shadow.enabled = true;
   World w(p);
+  w.SetExecutor(&pool);
   const int n = static_cast<int>(st.range(0));
   int cubes = 0;
   for (int i = 0; i < n; ++i) {
@@ -172,12 +177,16 @@ void BM_WorldStep(benchmark::State& st) {
   }
   std::sort(us.begin(), us.end());
   st.counters["cubes_total"] = cubes;
+  st.counters["threads"] = pool.threads();
   st.counters["p50_us"] = us[us.size() / 2];
   st.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
   st.counters["realtime_240Hz"] = us[us.size() * 99 / 100] < 1e6 / 240.0 ? 1 : 0;
   st.SetItemsProcessed(st.iterations() * cubes);
 }
-BENCHMARK(BM_WorldStep)->Arg(1)->Arg(8)->Arg(32)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldStep)
+    ->ArgNames({"boats", "threads"})
+    ->Args({1, 1})->Args({8, 1})->Args({8, 2})->Args({32, 1})->Args({32, 2})
+    ->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 // How many cubes fit in one core's budget at 60, 240 and 1000 Hz: one boat's
 // whole world step (Simbody, engine, sea patch, cube loop) per cube count.
