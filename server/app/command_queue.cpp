@@ -3,7 +3,7 @@
 namespace cox::app {
 
 bool CommandQueue::PushCommand(uint64_t session, const std::string& who, wire::Command cmd) {
-  return PushPrepared(Inbound{session, who, std::move(cmd), nullptr, ""});
+  return PushPrepared(Inbound{session, who, std::move(cmd), nullptr, nullptr, ""});
 }
 
 bool CommandQueue::PushPrepared(Inbound in) {
@@ -16,7 +16,7 @@ bool CommandQueue::PushPrepared(Inbound in) {
   if (overflow_.size() >= kMaxRefusals) return false;
   wire::Command refused;
   refused.set_request_id(in.command.request_id());
-  overflow_.push_back(Inbound{in.session, std::string(), std::move(refused), nullptr, ""});
+  overflow_.push_back(Inbound{in.session, std::string(), std::move(refused), nullptr, nullptr, ""});
   return true;
 }
 

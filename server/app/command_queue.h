@@ -12,6 +12,10 @@
 #include "coxswain.pb.h"
 #include "net/hub.h"
 
+namespace cox::boat {
+struct BoatConfig;
+}
+
 namespace cox::app {
 
 struct Scenario;
@@ -21,9 +25,11 @@ struct Inbound {
   uint64_t session{0};   ///< who gets the CommandResult
   std::string who;       ///< for the event log
   wire::Command command;
-  /// LoadScenario{path}, read beside the loop (app/scenario_reader.h): the
-  /// parsed scenario, or why it could not be read.
+  /// LoadScenario (a path or inline JSON), read and parsed beside the loop
+  /// (app/scenario_reader.h): the parsed scenario, or why it could not be read.
   std::shared_ptr<const Scenario> scenario;
+  /// SpawnBoat{boat_file}, read the same way: the parsed boat.
+  std::shared_ptr<const boat::BoatConfig> boat_config;
   std::string prepare_error;
 };
 

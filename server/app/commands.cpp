@@ -156,7 +156,7 @@ Outcome CommandProcessor::Changed(const std::string& what, const std::string& ol
 }
 
 Outcome CommandProcessor::Apply(const std::string& who, const wire::Command& c, uint64_t session,
-                                const Scenario* scenario) {
+                                const Scenario* scenario, const boat::BoatConfig* boat_config) {
   who_ = who;
   Outcome o;
   try {
@@ -170,7 +170,7 @@ Outcome CommandProcessor::Apply(const std::string& who, const wire::Command& c, 
       case wire::Command::kResume: o = Pause(false); break;
       case wire::Command::kTimeScale: o = TimeScale(c.time_scale()); break;
       case wire::Command::kResetBoat: o = Reset(c.reset_boat()); break;
-      case wire::Command::kSpawnBoat: o = Spawn(c.spawn_boat()); break;
+      case wire::Command::kSpawnBoat: o = Spawn(c.spawn_boat(), boat_config); break;
       case wire::Command::kRemoveBoat: o = Remove(c.remove_boat()); break;
       case wire::Command::kAddTraffic: o = AddTraffic(c.add_traffic()); break;
       case wire::Command::kMoveTraffic: o = MoveTraffic(c.move_traffic()); break;
@@ -335,7 +335,7 @@ Outcome CommandProcessor::Reset(const wire::ResetBoat& c) {
                  Describe(physics::Pose2{now.position_m.x(), now.position_m.y(), now.heading_deg}), c.boat_id());
 }
 
-Outcome CommandProcessor::Spawn(const wire::SpawnBoat& c) {
+Outcome CommandProcessor::Spawn(const wire::SpawnBoat& c, const boat::BoatConfig* prepared) {
   const std::vector<physics::BoatState> boats = world_.Boats();
   if (boats.size() >= kMaxBoats) {
     throw Refused{wire::ERROR_OUT_OF_RANGE, fmt::format("at most {} boats", kMaxBoats)};
@@ -352,7 +352,11 @@ Outcome CommandProcessor::Spawn(const wire::SpawnBoat& c) {
   physics::BoatDef def;
   def.name = name;
   def.spawn = FromWire(c.spawn());
-  if (!c.boat_file().empty()) def.config = boat::LoadBoatConfig(c.boat_file());
+  if (prepared != nullptr) {
+    def.config = *prepared;
+  } else if (!c.boat_file().empty()) {
+    def.config = boat::LoadBoatConfig(c.boat_file());
+  }
   const physics::BoatId id = AddNamedBoat(def);
   boat_file_of_[id] = c.boat_file().empty()
                           ? std::string()

@@ -50,10 +50,11 @@ class CommandProcessor {
   CommandProcessor(physics::World& world, LoopControl& control, net::ClaimRegistry& claims);
 
   /// Validates and applies one command from `session`. Never throws.
-  /// `scenario`: a LoadScenario{path} already read beside the loop
-  /// (app/scenario_reader.h); without it a path is read here (startup, tests).
+  /// `scenario`, `boat_config`: a LoadScenario or a SpawnBoat{boat_file}
+  /// already read and parsed beside the loop (app/scenario_reader.h); without
+  /// them a file is read here (startup, tests).
   Outcome Apply(const std::string& who, const wire::Command& command, uint64_t session = 0,
-                const Scenario* scenario = nullptr);
+                const Scenario* scenario = nullptr, const boat::BoatConfig* boat_config = nullptr);
   /// Applies a scenario (server start or LoadScenario). Throws ScenarioError
   /// before changing anything if a value is out of range.
   Outcome ApplyScenario(const std::string& who, const Scenario& scenario);
@@ -99,7 +100,7 @@ class CommandProcessor {
   Outcome Pause(bool pause);
   Outcome TimeScale(const wire::SetTimeScale& c);
   Outcome Reset(const wire::ResetBoat& c);
-  Outcome Spawn(const wire::SpawnBoat& c);
+  Outcome Spawn(const wire::SpawnBoat& c, const boat::BoatConfig* prepared);
   Outcome Remove(const wire::RemoveBoat& c);
   Outcome AddTraffic(const wire::AddTraffic& c);
   Outcome MoveTraffic(const wire::MoveTraffic& c);

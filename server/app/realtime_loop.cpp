@@ -315,7 +315,7 @@ void RealtimeLoop::ApplyInbound() {
                   "server to record again");
       o.result.set_request_id(in.command.request_id());
     } else {
-      o = processor_.Apply(in.who, in.command, in.session, in.scenario.get());
+      o = processor_.Apply(in.who, in.command, in.session, in.scenario.get(), in.boat_config.get());
     }
     if (o.result.ok()) {
       for (const auto& e : o.events) {

@@ -1,11 +1,5 @@
 #include "app/scenario.h"
 
-#include <unistd.h>
-
-#include <sys/stat.h>
-
-#include <fcntl.h>
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -15,6 +9,7 @@
 #include <sstream>
 
 #include "boat/boat_config.h"
+#include "files/bounded_read.h"
 #include "physics/squall_front.h"
 #include "physics/wind_field.h"
 
@@ -290,28 +285,11 @@ std::string ReadScenarioBytes(const std::string& path, std::string* text) {
     return "a scenario file's name ends in .json";
   }
   // Non-blocking open: a FIFO or a device never stalls the reader.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) return "cannot open the file";
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    return "not a regular file";
-  }
-  if (static_cast<uint64_t>(st.st_size) > kMaxScenarioBytes) {
-    ::close(fd);
-    return fmt::format("{} bytes; a scenario file is at most {} MiB", st.st_size,
-                       kMaxScenarioBytes >> 20);
-  }
-  text->assign(static_cast<size_t>(st.st_size), '\0');
-  size_t got = 0;
-  while (got < text->size()) {
-    const ssize_t n = ::read(fd, text->data() + got, text->size() - got);
-    if (n <= 0) break;
-    got += static_cast<size_t>(n);
-  }
-  ::close(fd);
-  text->resize(got);
-  return "";
+  const std::string why = files::ReadBounded(path, kMaxScenarioBytes, text);
+  if (why.rfind("cannot open", 0) == 0) return "cannot open the file";
+  if (why.find(" bytes; at most ") != std::string::npos) return why.substr(0, why.find(';')) +
+      fmt::format("; a scenario file is at most {} MiB", kMaxScenarioBytes >> 20);
+  return why;
 }
 
 Scenario LoadScenarioFile(const std::string& path) {

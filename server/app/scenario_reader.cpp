@@ -24,17 +24,34 @@ ScenarioReader::~ScenarioReader() {
 }
 
 bool ScenarioReader::PushCommand(uint64_t session, const std::string& who, wire::Command cmd) {
-  if (!(cmd.has_load_scenario() && cmd.load_scenario().source_case() == wire::LoadScenario::kPath)) {
+  // Everything that reads a file a client names, or parses a large text:
+  // LoadScenario (a path, or inline JSON whose boats name files) and
+  // SpawnBoat{boat_file}. The rest goes straight to the loop.
+  const bool load = cmd.has_load_scenario() && cmd.load_scenario().source_case() != wire::LoadScenario::SOURCE_NOT_SET;
+  const bool spawn_file = cmd.has_spawn_boat() && !cmd.spawn_boat().boat_file().empty();
+  const bool read = load || spawn_file;
+  std::unique_lock lock(mu_);
+  auto pending = pending_reads_.find(session);
+  if (!read && pending == pending_reads_.end()) {
+    lock.unlock();
     return queue_.PushCommand(session, who, std::move(cmd));
   }
-  std::unique_lock lock(mu_);
-  if (waiting_.size() >= kMaxWaiting) {
+  // A session's commands keep their order: while a read of its is waiting,
+  // its other commands wait behind it.
+  const size_t cap = read ? kMaxWaiting : kMaxWaitingBehind;
+  const size_t now = read ? reads_waiting_ : waiting_.size() - reads_waiting_;
+  if (now >= cap) {
     lock.unlock();
-    Inbound refused{session, who, std::move(cmd), nullptr, ""};
-    refused.prepare_error = "too many scenario files waiting to be read; try again";
+    Inbound refused{session, who, std::move(cmd), nullptr, nullptr, ""};
+    refused.prepare_error = read ? "too many files waiting to be read; try again"
+                                 : "too many commands waiting behind a file being read; try again";
     return queue_.PushPrepared(std::move(refused));
   }
-  waiting_.push_back(Inbound{session, who, std::move(cmd), nullptr, ""});
+  if (read) {
+    ++reads_waiting_;
+    ++pending_reads_[session];
+  }
+  waiting_.push_back(Waiting{Inbound{session, who, std::move(cmd), nullptr, nullptr, ""}, read});
   lock.unlock();
   cv_.notify_one();
   return true;
@@ -52,25 +69,49 @@ void ScenarioReader::PushPresence(uint64_t session, const std::string& who, wire
 void ScenarioReader::Run() {
   for (;;) {
     Inbound in;
+    bool read = false;
     {
       std::unique_lock lock(mu_);
       cv_.wait(lock, [this] { return stop_ || !waiting_.empty(); });
       if (stop_) return;
-      in = std::move(waiting_.front());
+      in = std::move(waiting_.front().in);
+      read = waiting_.front().read;
       waiting_.pop_front();
     }
-    const std::string path = ResolveScenarioPath(in.command.load_scenario().path(), scenarios_dir_);
+    if (!read) {
+      queue_.PushPrepared(std::move(in));
+      continue;
+    }
+    std::string what = "scenario";
+    std::string source;
     try {
-      in.scenario = std::make_shared<const Scenario>(LoadScenarioFile(path));
+      if (in.command.has_spawn_boat()) {
+        what = "boat file";
+        source = in.command.spawn_boat().boat_file();
+        in.boat_config = std::make_shared<const boat::BoatConfig>(boat::LoadBoatConfig(source));
+      } else if (in.command.load_scenario().source_case() == wire::LoadScenario::kPath) {
+        source = ResolveScenarioPath(in.command.load_scenario().path(), scenarios_dir_);
+        in.scenario = std::make_shared<const Scenario>(LoadScenarioFile(source));
+      } else {
+        source = "scenario from " + in.who;
+        in.scenario = std::make_shared<const Scenario>(ParseScenarioText(in.command.load_scenario().json(), source));
+      }
     } catch (const ScenarioError& e) {
       in.prepare_error = e.what();
     } catch (const boat::ConfigError& e) {
       in.prepare_error = e.what();
     } catch (const std::exception& e) {
-      in.prepare_error = path + ": " + e.what();
+      in.prepare_error = source + ": " + e.what();
     }
-    if (!in.prepare_error.empty()) spdlog::info("{}: scenario refused: {}", in.who, in.prepare_error);
+    if (!in.prepare_error.empty()) spdlog::info("{}: {} refused: {}", in.who, what, in.prepare_error);
+    const uint64_t session = in.session;
     queue_.PushPrepared(std::move(in));
+    // Only now: a command of this session arriving meanwhile waited behind it.
+    std::lock_guard lock(mu_);
+    --reads_waiting_;
+    if (auto it = pending_reads_.find(session); it != pending_reads_.end() && --it->second == 0) {
+      pending_reads_.erase(it);
+    }
   }
 }
 

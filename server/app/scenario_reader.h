@@ -1,14 +1,16 @@
 #pragma once
-/// LoadScenario{path} is read and parsed here, on a thread of its own, and
-/// only the parsed Scenario goes to the real-time loop: a slow disk, a huge
-/// file or a FIFO named by the instructor never stalls the physics or the
-/// State stream (issue 14, "file reads on the loop thread"). Every other
-/// command, control and presence passes straight to the CommandQueue. The
-/// loaded scenario reaches the loop in the order its read finishes; commands
-/// sent after it may be applied first (a client waits for its result).
+/// Files a client names are read and parsed here, on a thread of its own,
+/// and only the parsed result goes to the real-time loop: LoadScenario (a
+/// path, or inline JSON, whose boats name boat files) and SpawnBoat{boat_file}.
+/// A slow disk, a huge file or a FIFO never stalls the physics or the State
+/// stream (issue 14, "file reads on the loop thread"). Every other command,
+/// control and presence passes straight to the CommandQueue — except that a
+/// session's commands keep their order: while a read of that session waits,
+/// its later commands wait behind it (other sessions' do not).
 
 #include <condition_variable>
 #include <deque>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -18,8 +20,10 @@ namespace cox::app {
 
 class ScenarioReader : public net::CommandSink {
  public:
-  /// Loads waiting to be read beyond this are refused at once.
+  /// Reads waiting beyond this are refused at once.
   static constexpr size_t kMaxWaiting = 16;
+  /// Commands waiting behind their session's read beyond this are refused.
+  static constexpr size_t kMaxWaitingBehind = 1024;
 
   explicit ScenarioReader(CommandQueue& queue);
   /// Where saved scenarios are (a bare name loads NAME.json from there); set before sessions start.
@@ -39,7 +43,13 @@ class ScenarioReader : public net::CommandSink {
   std::string scenarios_dir_{"scenarios"};
   std::mutex mu_;
   std::condition_variable cv_;
-  std::deque<Inbound> waiting_;
+  struct Waiting {
+    Inbound in;
+    bool read{false};  ///< a file to read (else only waiting for its session's read)
+  };
+  std::deque<Waiting> waiting_;
+  size_t reads_waiting_{0};
+  std::map<uint64_t, size_t> pending_reads_;  ///< session → its reads not yet handed on
   bool stop_{false};
   std::thread thread_;
 };

@@ -5,6 +5,7 @@
 /// Units and conventions: docs/boat-config.md.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -171,8 +172,12 @@ BoatConfig ParseBoatConfig(const nlohmann::json& j, const std::string& source);
 /// Parses boat JSON text (a file's contents, a message). Throws ConfigError,
 /// field "<json>" for text that is not JSON.
 BoatConfig ParseBoatConfigText(const std::string& text, const std::string& source);
-/// Loads and parses a boat file (JSON). Throws ConfigError (field "<file>"
-/// when it cannot be read). The result's `source` is `path`.
+/// A boat file is at most this big (the shipped ones are under 4 KiB).
+inline constexpr uint64_t kMaxBoatFileBytes = 1u << 20;
+/// Loads and parses a boat file (JSON): a regular file of at most
+/// kMaxBoatFileBytes, opened without blocking (a FIFO or /dev/zero is refused
+/// at once). Throws ConfigError (field "<file>" when it cannot be read). The
+/// result's `source` is `path`.
 BoatConfig LoadBoatConfig(const std::string& path);
 /// Serialises every field (round-trips through ParseBoatConfig).
 nlohmann::json BoatConfigToJson(const BoatConfig& c);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "boat/boat_config.h"
+#include "files/bounded_read.h"
 #include "boat/json_fields.h"
 
 namespace cox::boat {
@@ -212,12 +213,13 @@ BoatConfig ParseBoatConfigText(const std::string& text, const std::string& sourc
 }
 
 BoatConfig LoadBoatConfig(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, "<file>", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ConfigError(path, "<file>", "read error");
-  BoatConfig c = ParseBoatConfigText(text.str(), path);
+  // A client may name a boat file (SpawnBoat, a scenario): only a regular
+  // file of at most kMaxBoatFileBytes, opened without blocking.
+  std::string text;
+  if (const std::string why = files::ReadBounded(path, kMaxBoatFileBytes, &text); !why.empty()) {
+    throw ConfigError(path, "<file>", why);
+  }
+  BoatConfig c = ParseBoatConfigText(text, path);
   // A mesh is looked for beside the boat file: say so now, not at spawn time.
   if (c.hull.kind == HullKind::kMesh) {
     namespace fs = std::filesystem;

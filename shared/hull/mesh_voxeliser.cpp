@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "files/bounded_read.h"
 #include "hull/voxel_fill.h"
 
 namespace cox::hull {
@@ -69,10 +70,18 @@ void AddInsideLengths(const std::vector<double>& hits, const GridSpec& g, std::v
 /// come from rays through seams).
 constexpr double kMaxOddRayShare = 0.01;
 
+/// A mesh file is at most this big (a detailed RIB hull is a few MiB).
+constexpr uint64_t kMaxMeshBytes = 64u << 20;
+
 std::string Prefix(const MeshVoxelDef& def) { return "mesh.path: " + def.path + ": "; }
 
 /// All triangles of the file, in metres, node transforms applied.
 std::vector<Triangle> ReadTriangles(const MeshVoxelDef& def) {
+  // A client may name the boat (and so its mesh): a FIFO, a device or a huge
+  // file is refused before assimp opens it.
+  if (const std::string why = files::CheckBounded(def.path, kMaxMeshBytes); !why.empty()) {
+    throw HullError(Prefix(def) + why);
+  }
   Assimp::Importer importer;
   const unsigned flags =
       aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices;

@@ -2,17 +2,18 @@
 // give an error naming the file and the reason.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <string>
 
 #include <Eigen/Geometry>
 
 #include "hull/voxel_hull.h"
+#include "math/units.h"
 
 namespace cox::hull {
 namespace {
@@ -56,9 +57,9 @@ std::string WriteSphereObj(double r, int rings, int segments, double* volume) {
   std::vector<Eigen::Vector3d> v;
   v.emplace_back(0, 0, -r);
   for (int i = 1; i < rings; ++i) {
-    const double th = std::numbers::pi * i / rings - std::numbers::pi / 2;
+    const double th = cox::kPi * i / rings - cox::kPi / 2;
     for (int j = 0; j < segments; ++j) {
-      const double ph = 2 * std::numbers::pi * j / segments;
+      const double ph = 2 * cox::kPi * j / segments;
       v.emplace_back(r * std::cos(th) * std::cos(ph), r * std::cos(th) * std::sin(ph),
                      r * std::sin(th));
     }
@@ -182,12 +183,24 @@ TEST(MeshVoxeliser, HoleInAWallTheRaysRunAlongIsFound) {
 TEST(MeshVoxeliser, UnreadableFileGivesAssimpsReason) {
   const std::string e = ErrorOf(Data("does_not_exist.obj"));
   EXPECT_NE(e.find("does_not_exist.obj"), std::string::npos) << e;
-  EXPECT_NE(e.find("cannot read"), std::string::npos) << e;
+  EXPECT_NE(e.find("cannot open: No such file"), std::string::npos) << e;
 
   const fs::path dir = TempDir();
   const std::string junk = (dir / "junk.stl").string();
   std::ofstream(junk) << "this is not a mesh\n";
   EXPECT_NE(ErrorOf(junk).find("junk.stl"), std::string::npos);
+}
+
+TEST(MeshVoxeliser, ADeviceOrAFifoIsRefusedAtOnceNotRead) {
+  // Before the bound, assimp read /dev/zero until memory ran out, and a FIFO
+  // blocked the reader for good.
+  EXPECT_NE(ErrorOf("/dev/zero").find("mesh.path: /dev/zero: not a regular file"), std::string::npos)
+      << ErrorOf("/dev/zero");
+  const fs::path dir = TempDir();
+  const std::string fifo = (dir / "hang.obj").string();
+  fs::remove(fifo);  // left by an earlier run
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(ErrorOf(fifo).find("not a regular file"), std::string::npos) << ErrorOf(fifo);
 }
 
 TEST(MeshVoxeliser, MeshWithoutTrianglesIsRefused) {

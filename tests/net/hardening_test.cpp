@@ -14,6 +14,7 @@
 #include <boost/asio/write.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "test_server.h"
@@ -299,6 +300,73 @@ TEST_F(HardeningTest, ScenarioFilesAreReadBesideTheLoopAndNeverQuoted) {
   // The stream never stopped: States keep coming at their rate.
   EXPECT_TRUE(AfterSim(0.5));
   std::filesystem::remove_all(dir);
+}
+
+TEST_F(HardeningTest, BoatFilesAreReadBesideTheLoopBoundedAndNeverBlock) {
+  StartServer();
+  const auto dir = std::filesystem::temp_directory_path() / ("cox-harden-boat-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string fifo = (dir / "hang.json").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string big = (dir / "big.json").string();
+  std::ofstream(big) << "{\"name\": \"" << std::string(2u << 20, 'x') << "\"}";
+  // Before the fix: a FIFO blocked the loop thread in open() for good, and
+  // /dev/zero filled memory until the server died.
+  for (const auto& [path, why] : std::vector<std::pair<std::string, std::string>>{
+           {fifo, "not a regular file"},
+           {"/dev/zero", "not a regular file"},
+           {big, "bytes; at most 1 MiB"}}) {
+    wire::Command spawn;
+    spawn.mutable_spawn_boat()->set_name("intruder");
+    spawn.mutable_spawn_boat()->set_boat_file(path);
+    const auto r = Run(spawn);
+    EXPECT_FALSE(r.ok()) << path;
+    EXPECT_EQ(r.code(), wire::ERROR_INVALID);
+    EXPECT_NE(r.reason().find(why), std::string::npos) << r.reason();
+    EXPECT_NE(r.reason().find(path), std::string::npos) << "names the file: " << r.reason();
+    EXPECT_LT(r.reason().size(), 400u) << "never quotes the file";
+    // Inline scenario JSON whose boat names the file: read beside the loop too.
+    wire::Command load;
+    load.mutable_load_scenario()->set_json(R"({"name": "x", "boats": [{"name": "b", "boat_file": ")" + path + R"("}]})");
+    const auto l = Run(load);
+    EXPECT_FALSE(l.ok());
+    EXPECT_NE(l.reason().find(why), std::string::npos) << l.reason();
+  }
+  // The stream never stopped, and no boat was added.
+  const auto s = AfterSim(0.5);
+  ASSERT_TRUE(s);
+  for (const auto& b : s->boats()) EXPECT_NE(b.name(), "intruder");
+  std::filesystem::remove_all(dir);
+}
+
+TEST_F(HardeningTest, ASessionsCommandsKeepTheirOrderBehindAFileRead) {
+  StartServer();
+  Raw r(server_->port());
+  r.Write(Hello(wire::ROLE_INSTRUCTOR, "orderly", kToken));
+  // Spawn "twin" from a boat file (read beside the loop), then at once spawn
+  // "twin" again without a file: the second must be the one refused (the
+  // name is taken). Had the fileless spawn overtaken the read, the file's
+  // spawn would be the one refused.
+  wire::ClientMessage a, b;
+  a.mutable_command()->set_request_id(1);
+  a.mutable_command()->mutable_spawn_boat()->set_name("twin");
+  a.mutable_command()->mutable_spawn_boat()->set_boat_file(COXSWAIN_SOURCE_DIR "/deploy/boats/rib750.json");
+  b.mutable_command()->set_request_id(2);
+  b.mutable_command()->mutable_spawn_boat()->set_name("twin");
+  r.WriteBytes(wire::EncodeMessage(a) + wire::EncodeMessage(b));
+  std::map<uint64_t, wire::CommandResult> results;
+  std::vector<uint64_t> order;
+  while (results.size() < 2) {
+    const auto m = r.Read();
+    ASSERT_TRUE(m.has_value());
+    if (!m->has_result()) continue;
+    results[m->result().request_id()] = m->result();
+    order.push_back(m->result().request_id());
+  }
+  EXPECT_TRUE(results[1].ok()) << results[1].reason();
+  EXPECT_FALSE(results[2].ok());
+  EXPECT_NE(results[2].reason().find("a boat named 'twin' exists"), std::string::npos) << results[2].reason();
+  EXPECT_EQ(order, (std::vector<uint64_t>{1, 2}));
 }
 
 /// Counts log lines that contain a text.
