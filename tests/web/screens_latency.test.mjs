@@ -46,6 +46,8 @@ async function measure(page, names, seconds) {
   return {
     latency_p50_ms: Number(d.latencyP50), latency_p95_ms: Number(d.latencyP95), samples: Number(d.latencyN),
     received_to_shown_p50_ms: Number(d.inPageP50),
+    received_to_decoded_p50_ms: Number(d.decodeP50),
+    decoded_to_shown_p50_ms: Number(d.holdP50),
     spread_p95_ms: Number(d.spreadP95), spread_max_ms: Number(d.spreadMax),
     fps_drawn: shown1.map((s, i) => Number(((s - shown0[i]) / dt).toFixed(1))),
     channel_state_to_jpeg_ms: names.map((n) => Number(channelStats(n).latency_ms_mean.toFixed(1))),

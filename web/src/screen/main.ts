@@ -18,6 +18,7 @@ interface Kept {
   simTimeS: number;
   sequence: bigint;
   receivedMs: number;
+  decodedMs: number;           // when its bitmap was ready (receivedMs for a neighbour)
   bitmap: ImageBitmap | null;  // null for a neighbour only followed for its sim time
 }
 
@@ -71,7 +72,7 @@ class Slot {
     this.lastFrameMs = t;
     this.info = { boatId: f.boatId, camera: f.camera, yaw: f.yawOffsetDeg, width: f.width, height: f.height };
     if (!this.displayed) {
-      this.keep({ simTimeS: f.simTimeS, sequence: f.sequence, receivedMs: t, bitmap: null });
+      this.keep({ simTimeS: f.simTimeS, sequence: f.sequence, receivedMs: t, decodedMs: t, bitmap: null });
       return;
     }
     if (this.decoding) {
@@ -84,7 +85,11 @@ class Slot {
   private decode(f: ChannelFrame, t: number): void {
     this.decoding = true;
     createImageBitmap(new Blob([f.jpeg as Uint8Array<ArrayBuffer>], { type: "image/jpeg" }))
-      .then((bitmap) => this.keep({ simTimeS: f.simTimeS, sequence: f.sequence, receivedMs: t, bitmap }))
+      .then((bitmap) => {
+        const decodedMs = performance.now();
+        decodes.push(decodedMs - t);
+        this.keep({ simTimeS: f.simTimeS, sequence: f.sequence, receivedMs: t, decodedMs, bitmap });
+      })
       .catch((e) => console.warn(`channel ${this.name}: frame ${f.sequence} is not a JPEG: ${e}`))
       .finally(() => {
         this.decoding = false;
@@ -188,6 +193,8 @@ let linkUp = false;
 let latency: number[] = [];   // ms, State arrival -> frame drawn
 let spreads: number[] = [];   // ms, sim-time spread between the screens shown
 let inPage: number[] = [];    // ms, frame received -> drawn (decode, hold, display refresh)
+let decodes: number[] = [];   // ms, frame received -> its bitmap decoded (incl. waiting for a decode in flight)
+let holds: number[] = [];     // ms, bitmap decoded -> drawn (the in-step hold and the display refresh)
 let groupBoatId = -1;
 const yawOf = new Map<string, number>();
 
@@ -262,6 +269,7 @@ function tick(now: number): void {
       const sent = stateTimes.get(k.simTimeS);
       if (sent !== undefined) latency.push(now - sent);
       inPage.push(now - k.receivedMs);
+      holds.push(Math.max(0, performance.now() - k.decodedMs));
     }
   });
   // Neighbours followed only for their time: their chosen frame counts as shown.
@@ -271,6 +279,8 @@ function tick(now: number): void {
   if (latency.length > 600) latency = latency.slice(-300);
   if (spreads.length > 600) spreads = spreads.slice(-300);
   if (inPage.length > 600) inPage = inPage.slice(-300);
+  if (decodes.length > 600) decodes = decodes.slice(-300);
+  if (holds.length > 600) holds = holds.slice(-300);
   requestAnimationFrame(tick);
 }
 requestAnimationFrame(tick);
@@ -295,6 +305,8 @@ function refresh(): void {
   root.dataset.latencyP95 = p(latency, 95).toFixed(1);
   root.dataset.latencyN = String(latency.length);
   root.dataset.inPageP50 = p(inPage, 50).toFixed(1);
+  root.dataset.decodeP50 = p(decodes, 50).toFixed(1);
+  root.dataset.holdP50 = p(holds, 50).toFixed(1);
   root.dataset.spreadP95 = p(spreads, 95).toFixed(1);
   root.dataset.spreadMax = spreads.length ? Math.max(...spreads).toFixed(1) : "NaN";
   root.dataset.spreadN = String(spreads.length);
@@ -302,7 +314,7 @@ function refresh(): void {
     const lines = slots.map((s) => `${s.name.padEnd(18)} ${s.root.dataset.fps?.padStart(5)} fps  sim ${s.root.dataset.simTime}  shown ${s.shown}`);
     statsBox.textContent = [
       ...lines,
-      `latency State -> shown: p50 ${root.dataset.latencyP50} ms, p95 ${root.dataset.latencyP95} ms (${latency.length}); received -> shown p50 ${root.dataset.inPageP50} ms`,
+      `latency State -> shown: p50 ${root.dataset.latencyP50} ms, p95 ${root.dataset.latencyP95} ms (${latency.length}); received -> shown p50 ${root.dataset.inPageP50} ms (decode ${root.dataset.decodeP50}, hold + refresh ${root.dataset.holdP50})`,
       slots.length > 1 ? `spread between screens: p95 ${root.dataset.spreadP95} ms, max ${root.dataset.spreadMax} ms` : "",
       "s: stats  i: caption  f: full screen",
     ].filter((x) => x).join("\n");
@@ -321,6 +333,6 @@ if (params.get("caption") === "0") document.body.classList.add("no-caption");
 
 /// For the tests: clear the latency and spread samples (after a warm-up).
 (window as unknown as { coxswainScreen: object }).coxswainScreen = {
-  resetStats() { latency = []; spreads = []; inPage = []; },
+  resetStats() { latency = []; spreads = []; inPage = []; decodes = []; holds = []; },
 };
 link.start();
