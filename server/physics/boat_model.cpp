@@ -109,14 +109,14 @@ void PackHotCubes(BoatModel* m) {
 
 }  // namespace
 
-BoatModel BuildBoatModel(const boat::BoatConfig& config, const HydroParams& hydro) {
+BoatModel BuildBoatModel(const boat::BoatConfig& config) {
   const hull::VoxelHull hull = boat::BuildHull(config);
   if (hull.cubes.empty()) {
     throw boat::ConfigError(config.source, "hull", "the hull has no cubes at this cube size");
   }
   BoatModel m;
   m.config = config;
-  m.hydro = hydro;
+  m.hydro = HydroParamsOf(config.hydro);
   m.cube_size_m = hull.cube_size_m;
   m.cube_count = static_cast<int>(hull.cubes.size());
 

@@ -61,7 +61,8 @@ struct BoatModel {
   int exposed_face_count{0};
 };
 
-/// Builds the model (voxelises the hull). Throws boat::ConfigError.
-BoatModel BuildBoatModel(const boat::BoatConfig& config, const HydroParams& hydro = {});
+/// Builds the model (voxelises the hull), the water laws' options from the
+/// config's "hydro" object. Throws boat::ConfigError.
+BoatModel BuildBoatModel(const boat::BoatConfig& config);
 
 }  // namespace cox::physics

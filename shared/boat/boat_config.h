@@ -128,6 +128,27 @@ struct PropellerConfig {
                       {1.582, 0.0408}, {1.75, 0.0216}, {1.92, 0.0}}};
 };
 
+/// The per-face water laws' options that seed 000 leaves open, per boat
+/// (the "hydro" object; docs/boat-config.md, docs/physics.md). The physics
+/// reads them as HydroParams (server/physics/hydro_params.h).
+struct HydroConfig {
+  /// Seed 000 eq. 4/6 taken literally: the force along the apparent velocity
+  /// on every face instead of the per-face normal laws. Cannot plane.
+  bool literal_drag{false};
+  /// Tangential skin friction on the wetted facets (ITTC-57 line).
+  bool skin_friction{true};
+  /// Added to C_f for roughness (ITTC's correlation allowance), 0..0.01.
+  double roughness_allowance{0.0004};
+  /// Drag on a face moving out of the fluid, as a fraction of the leading law, 0..1.
+  double trailing_face_factor{0.3};
+  /// Pressure a near-vertical trailing facet recovers at low speed, 0..1.
+  double pressure_recovery{0.8};
+  /// Water climbs a near-vertical facet moving into it by u_n^2 / 2g.
+  bool run_up{true};
+  /// The propeller is ventilated (no thrust) this far above the surface [m], 0..0.5.
+  double propeller_ventilation_m{0.05};
+};
+
 struct BoatConfig {
   std::string name{"Duarry Brio 620 + Suzuki DF140"};
   std::string source{"<default>"};  ///< file it was loaded from, for messages
@@ -147,6 +168,8 @@ struct BoatConfig {
   /// strut and torpedo sections (Hoerner: 0.012 skin x 1.6 for thickness) plus
   /// the spray sheet of a strut through the surface.
   std::vector<FoilConfig> foils{{"lower unit", Eigen::Vector3d(-0.01, 0.0, 0.0), 0.45, 0.25, 20.0, true, 0.035}};
+  /// The water laws' options (seed 000 literal drag, skin friction, ...).
+  HydroConfig hydro{};
   /// Radiation damping of vertical motions: pressure rho x c x (vertical
   /// velocity) on the wetted waterplane [m/s]; 0 disables. docs/physics.md.
   double radiation_damping_mps{0.25};

@@ -153,6 +153,20 @@ std::vector<FoilConfig> ParseFoils(const json& a, const std::string& source) {
   return out;
 }
 
+void ParseHydro(const JsonObject& o, HydroConfig& h) {
+  o.AllowOnly({"literal_drag", "skin_friction", "roughness_allowance", "trailing_face_factor",
+               "pressure_recovery", "run_up", "propeller_ventilation_m"});
+  o.Bool("literal_drag", h.literal_drag);
+  o.Bool("skin_friction", h.skin_friction);
+  o.Number("roughness_allowance", h.roughness_allowance, Rule::kNonNegative);
+  if (h.roughness_allowance > 0.01) o.Fail(o.Field("roughness_allowance"), "must be at most 0.01");
+  o.Number("trailing_face_factor", h.trailing_face_factor, Rule::kUnit);
+  o.Number("pressure_recovery", h.pressure_recovery, Rule::kUnit);
+  o.Bool("run_up", h.run_up);
+  o.Number("propeller_ventilation_m", h.propeller_ventilation_m, Rule::kNonNegative);
+  if (h.propeller_ventilation_m > 0.5) o.Fail(o.Field("propeller_ventilation_m"), "must be at most 0.5");
+}
+
 void ParsePropeller(const JsonObject& o, PropellerConfig& p) {
   o.AllowOnly({"mode", "diameter_m", "gear_ratio", "wake_fraction", "reverse_efficiency",
                "reverse_torque_factor", "thrust_scale", "kt", "kq"});
@@ -182,7 +196,7 @@ BoatConfig ParseBoatConfig(const json& j, const std::string& source) {
   c.source = source;
   const JsonObject o(j, "", source);
   o.AllowOnly({"name", "hull", "point_masses", "engine", "propeller", "air_drag_coeff",
-               "water_drag_coeff", "foils", "radiation_damping_mps", "helix_point_m",
+               "water_drag_coeff", "foils", "hydro", "radiation_damping_mps", "helix_point_m",
                "propeller_depth_m", "helm_point_m"});
   o.String("name", c.name);
   if (o.Has("hull")) ParseHull(o.Child("hull"), c.hull);
@@ -194,6 +208,7 @@ BoatConfig ParseBoatConfig(const json& j, const std::string& source) {
   o.Vector3("air_drag_coeff", c.air_drag_coeff, Rule::kNonNegative);
   o.Vector3("water_drag_coeff", c.water_drag_coeff, Rule::kNonNegative);
   if (o.Has("foils")) c.foils = ParseFoils(o.Raw("foils"), source);
+  if (o.Has("hydro")) ParseHydro(o.Child("hydro"), c.hydro);
   o.Number("radiation_damping_mps", c.radiation_damping_mps, Rule::kNonNegative);
   o.Vector3("helix_point_m", c.helix_point_m);
   o.Number("propeller_depth_m", c.propeller_depth_m, Rule::kNonNegative);
@@ -285,6 +300,12 @@ json BoatConfigToJson(const BoatConfig& c) {
       {"air_drag_coeff", VecJson(c.air_drag_coeff)},
       {"water_drag_coeff", VecJson(c.water_drag_coeff)},
       {"foils", foils},
+      {"hydro",
+       {{"literal_drag", c.hydro.literal_drag}, {"skin_friction", c.hydro.skin_friction},
+        {"roughness_allowance", c.hydro.roughness_allowance},
+        {"trailing_face_factor", c.hydro.trailing_face_factor},
+        {"pressure_recovery", c.hydro.pressure_recovery}, {"run_up", c.hydro.run_up},
+        {"propeller_ventilation_m", c.hydro.propeller_ventilation_m}}},
       {"radiation_damping_mps", c.radiation_damping_mps},
       {"helix_point_m", VecJson(c.helix_point_m)},
       {"propeller_depth_m", c.propeller_depth_m},

@@ -102,6 +102,13 @@ void JsonObject::String(const char* key, std::string& out, bool non_empty) const
   out = std::move(s);
 }
 
+void JsonObject::Bool(const char* key, bool& out) const {
+  if (!Has(key)) return;
+  const nlohmann::json& v = j_.at(key);
+  if (!v.is_boolean()) Fail(Field(key), std::string("must be true or false, not ") + v.type_name());
+  out = v.get<bool>();
+}
+
 void JsonObject::Vector3(const char* key, Eigen::Vector3d& out, Rule rule) const {
   if (!Has(key)) return;
   const nlohmann::json& v = j_.at(key);

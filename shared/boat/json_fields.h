@@ -47,6 +47,8 @@ class JsonObject {
 
   void Number(const char* key, double& out, Rule rule = Rule::kFinite) const;
   void String(const char* key, std::string& out, bool non_empty = false) const;
+  /// true or false (not 0/1 or a string).
+  void Bool(const char* key, bool& out) const;
   /// [x, y, z]; each component checked against the rule.
   void Vector3(const char* key, Eigen::Vector3d& out, Rule rule = Rule::kFinite) const;
   /// [[x, y], ...] with strictly increasing x; y values checked against y_rule.

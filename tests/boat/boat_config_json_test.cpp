@@ -98,6 +98,13 @@ TEST(BoatConfigJson, RoundTripsEveryField) {
   c.helix_point_m = Eigen::Vector3d(0.06, 0.0, 0.1);
   c.propeller_depth_m = 0.55;
   c.helm_point_m = Eigen::Vector3d(2.0, -0.3, 1.7);
+  c.hydro.literal_drag = true;
+  c.hydro.skin_friction = false;
+  c.hydro.roughness_allowance = 0.001;
+  c.hydro.trailing_face_factor = 0.25;
+  c.hydro.pressure_recovery = 0.5;
+  c.hydro.run_up = false;
+  c.hydro.propeller_ventilation_m = 0.1;
 
   const json j = BoatConfigToJson(c);
   const BoatConfig back = ParseBoatConfig(j, "rt.json");
@@ -112,8 +119,52 @@ TEST(BoatConfigJson, RoundTripsEveryField) {
   EXPECT_EQ(back.engine.torque_curve.points(), c.engine.torque_curve.points());
   EXPECT_EQ(back.propeller.mode, PropulsionMode::kLiteral);
   EXPECT_TRUE(back.helm_point_m.isApprox(c.helm_point_m));
+  EXPECT_TRUE(back.hydro.literal_drag);
+  EXPECT_FALSE(back.hydro.skin_friction);
+  EXPECT_FALSE(back.hydro.run_up);
+  EXPECT_DOUBLE_EQ(back.hydro.roughness_allowance, 0.001);
+  EXPECT_DOUBLE_EQ(back.hydro.trailing_face_factor, 0.25);
+  EXPECT_DOUBLE_EQ(back.hydro.pressure_recovery, 0.5);
+  EXPECT_DOUBLE_EQ(back.hydro.propeller_ventilation_m, 0.1);
   // And through text.
   EXPECT_EQ(BoatConfigToJson(ParseBoatConfigText(j.dump(2), "t")), j);
+}
+
+// The water laws' options (docs/boat-config.md "hydro"): each bad value is
+// refused with its key and the file named, word for word.
+TEST(BoatConfigJson, BadHydroValuesNameTheKeyAndTheFile) {
+  auto message = [](const std::string& text) {
+    try {
+      ParseBoatConfigText(text, "boats/fast.json");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message(R"({"hydro": {"trailing_face_factor": 1.5}})"),
+            "boats/fast.json: hydro.trailing_face_factor: must be between 0 and 1 (got 1.5)");
+  EXPECT_EQ(message(R"({"hydro": {"pressure_recovery": -0.1}})"),
+            "boats/fast.json: hydro.pressure_recovery: must be between 0 and 1 (got -0.1)");
+  EXPECT_EQ(message(R"({"hydro": {"roughness_allowance": 0.05}})"),
+            "boats/fast.json: hydro.roughness_allowance: must be at most 0.01");
+  EXPECT_EQ(message(R"({"hydro": {"roughness_allowance": -1}})"),
+            "boats/fast.json: hydro.roughness_allowance: must be >= 0 (got -1)");
+  EXPECT_EQ(message(R"({"hydro": {"propeller_ventilation_m": 2}})"),
+            "boats/fast.json: hydro.propeller_ventilation_m: must be at most 0.5");
+  EXPECT_EQ(message(R"({"hydro": {"literal_drag": 1}})"),
+            "boats/fast.json: hydro.literal_drag: must be true or false, not number");
+  EXPECT_EQ(message(R"({"hydro": {"skin_friction": "no"}})"),
+            "boats/fast.json: hydro.skin_friction: must be true or false, not string");
+  const std::string typo = message(R"({"hydro": {"literal": true}})");
+  EXPECT_EQ(typo.rfind("boats/fast.json: hydro.literal: ", 0), 0u) << typo;
+  EXPECT_EQ(message(R"({"hydro": true})").rfind("boats/fast.json: hydro: ", 0), 0u);
+  // Good values are taken, the others keep their defaults.
+  const BoatConfig c =
+      ParseBoatConfigText(R"({"hydro": {"literal_drag": true, "skin_friction": false}})", "f.json");
+  EXPECT_TRUE(c.hydro.literal_drag);
+  EXPECT_FALSE(c.hydro.skin_friction);
+  EXPECT_TRUE(c.hydro.run_up);
+  EXPECT_DOUBLE_EQ(c.hydro.trailing_face_factor, 0.3);
 }
 
 TEST(BoatConfigJson, MissingFieldsKeepDefaults) {
