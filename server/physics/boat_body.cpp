@@ -8,6 +8,7 @@
 
 #include "math/contract.h"
 #include "math/units.h"
+#include "physics/submerged_fraction.h"
 
 namespace cox::physics {
 namespace {
@@ -101,7 +102,7 @@ void BoatBody::Reset(const Pose2& pose, double t, const sea::Sea& sea) {
     const double z = 0.5 * (lo + hi);
     double sub = 0.0;
     for (int i = 0; i < model_.cube_count; ++i) {
-      sub += std::clamp((h0 - (z + model_.pz[i])) / s + 0.5, 0.0, 1.0);
+      sub += SubmergedFraction(h0 - (z + model_.pz[i]), 1.0 / s);
     }
     (sub > need ? lo : hi) = z;
   }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "math/units.h"
+#include "physics/submerged_fraction.h"
 
 namespace cox::physics {
 namespace {
@@ -124,7 +125,7 @@ void BuoyBody::Step(const sea::Sea& sea, double t_s, double dt_s, bool sample_se
       // Submerged fraction of this sample's slice along the vertical.
       const double depth = surface(pw.x(), pw.y()) - pw.z();
       const double span = std::max(1e-3, slice_h * std::fabs(axis.z()) + 2.0 * r * 0.2 * std::hypot(axis.x(), axis.y()));
-      const double frac = std::clamp(depth / span + 0.5, 0.0, 1.0);
+      const double frac = SubmergedFraction(depth, 1.0 / span);
       if (frac <= 0.0) continue;
       ++wet;
       const Eigen::Vector3d buoy(0, 0, kRho * kGravity_mps2 * cell_v * frac);

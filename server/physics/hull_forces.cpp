@@ -6,6 +6,7 @@
 
 #include "math/units.h"
 #include "physics/exp_neg.h"
+#include "physics/submerged_fraction.h"
 
 namespace cox::physics {
 namespace {
@@ -201,7 +202,7 @@ void Accumulate(const BoatModel& m, const HullKinematics& kin, const Eigen::Vect
     // (Froude-Krylov: rho g (-dh/dx, -dh/dy, 1) per unit volume): on a wave's
     // slope it pushes the hull along with the water it displaces.
     // Submerged fraction from the water line through the cube (eq. 2's V).
-    const double f = Clamp01((h - wz) * inv_s + 0.5);
+    const double f = SubmergedFraction(h - wz, inv_s);
     deepest = std::max(deepest, h - wz);
     if (hc.exposed == 0) {
       // Interior cube: no face meets air or water, buoyancy only.
