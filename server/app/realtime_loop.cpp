@@ -502,19 +502,12 @@ void RealtimeLoop::InjectBoatFaults() {
     bool found = false;
     for (const physics::BoatState& b : world_.Boats()) {
       if (b.name != name) continue;
-      // The boat as it is, but with a NaN velocity: its next step's entry
-      // contract (BoatBody::DemandValidState) fires inside World::Step.
-      physics::BoatRestart r;
-      r.position_m = b.position_m;
-      r.orientation = b.orientation;
-      r.velocity_mps = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-      r.angular_velocity_radps = b.angular_velocity_radps;
-      r.engine_omega_revps = b.engine_omega_revps;
-      r.controls = b.controls;
-      r.drive_deg = b.drive_deg;
-      r.failures = b.failures;
-      r.engine_running = b.engine_running;
-      world_.RestoreBoat(b.id, r);
+      // The boat exactly as it is (its snapshot), but with a NaN velocity:
+      // its next step's entry contract (BoatBody::DemandValidState) fires
+      // inside World::Step.
+      physics::BoatSnapshot snap = world_.SnapshotBoat(b.id);
+      snap.velocity_mps = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+      world_.RestoreBoat(b.id, snap);
       spdlog::warn("fault injection: boat '{}' now has a NaN velocity", name);
       found = true;
     }

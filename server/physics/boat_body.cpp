@@ -68,9 +68,9 @@ struct BoatBody::Simbody {
 };
 
 BoatBody::BoatBody(BoatId id, const BoatDef& def, double dt_s, double start_time_s)
-    : id_(id), def_(def), model_(BuildBoatModel(def.config)), dt_(dt_s) {
-  controls_ = def.controls;
-  engine_ = IdleEngine(model_.config.engine);
+    : id_(id), def_(def), model_(BuildBoatModel(def.config)), dt_(dt_s), spawn_(def.spawn) {
+  dyn_.controls = def.controls;
+  dyn_.engine = IdleEngine(model_.config.engine);
   BuildSystem();
   sea::Sea calm;
   Reset(def.spawn, start_time_s, calm);
@@ -107,19 +107,25 @@ void BoatBody::Reset(const Pose2& pose, double t, const sea::Sea& sea) {
     (sub > need ? lo : hi) = z;
   }
   sampler_.Invalidate();
-  patch_ = &calm_patch_;
   SimTK::State st = system_->getDefaultState();
   st.setTime(t);
   sb_->body.setQToFitTransform(
       st, SimTK::Transform(HeadingRotation(pose.heading_deg), Vec3(pose.x_m, pose.y_m, lo)));
   sb_->body.setUToFitVelocity(st, SimTK::SpatialVec(Vec3(0), Vec3(0)));
   sb_->integ->initialize(st);
-  engine_ = IdleEngine(model_.config.engine);
-  drive_deg_ = controls_.helm_deg;
-  accel_.setZero();
-  ang_accel_b_.setZero();
+  ClearCaches();
+  dyn_.engine = IdleEngine(model_.config.engine);
+  dyn_.drive_deg = dyn_.controls.helm_deg;
+  dyn_.accel_mps2.setZero();
+  dyn_.ang_accel_b_radps2.setZero();
+}
+
+void BoatBody::ClearCaches() {
+  patch_ = &calm_patch_;
   last_forces_ = {};
-  env_.sea = nullptr;
+  env_ = {};
+  thrust_body_.setZero();
+  drive_dir_b_ = Eigen::Vector3d(1, 0, 0);
 }
 
 void BoatBody::Perturb(double dz_m, double roll_deg, double pitch_deg) {
@@ -132,8 +138,8 @@ void BoatBody::Perturb(double dz_m, double roll_deg, double pitch_deg) {
   sb_->body.setQToFitTransform(st, SimTK::Transform(R, X.p() + Vec3(0, 0, dz_m)));
   sb_->body.setUToFitVelocity(st, SimTK::SpatialVec(Vec3(0), Vec3(0)));
   sb_->integ->initialize(st);
-  accel_.setZero();
-  ang_accel_b_.setZero();
+  dyn_.accel_mps2.setZero();
+  dyn_.ang_accel_b_radps2.setZero();
 }
 
 void BoatBody::Restore(const BoatRestart& r, double t) {
@@ -141,34 +147,93 @@ void BoatBody::Restore(const BoatRestart& r, double t) {
   const Eigen::Matrix3d R = q.toRotationMatrix();
   // The Simbody body origin is the CoM; the State gives the hull origin.
   const Eigen::Vector3d com = r.position_m + R * model_.com_hull_m;
-  sampler_.Invalidate();
-  patch_ = &calm_patch_;
-  SimTK::State st = system_->getDefaultState();
-  st.setTime(t);
-  sb_->body.setQToFitTransform(
-      st, SimTK::Transform(SimTK::Rotation(SimTK::Quaternion(q.w(), q.x(), q.y(), q.z())),
-                           ToVec3(com)));
-  sb_->body.setUToFitVelocity(
-      st, SimTK::SpatialVec(ToVec3(R * r.angular_velocity_radps), ToVec3(r.velocity_mps)));
-  sb_->integ->initialize(st);
-  engine_ = IdleEngine(model_.config.engine);
-  engine_.omega_revps = r.engine_omega_revps;
+  // A recording's state is a snapshot with what it lacks started afresh.
+  BoatSnapshot s;
+  s.time_s = t;
+  s.q_wxyz = Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
+  s.com_m = com;
+  s.angular_velocity_radps = R * r.angular_velocity_radps;
+  s.velocity_mps = r.velocity_mps;
+  s.dynamics.engine = IdleEngine(model_.config.engine);
+  s.dynamics.engine.omega_revps = r.engine_omega_revps;
+  s.dynamics.controls = r.controls;  // clamped by SetControls below
+  s.dynamics.failures = r.failures;
+  s.dynamics.engine_running = r.engine_running;
+  s.dynamics.resets = dyn_.resets;
+  s.udot_valid = false;
+  PutState(s, false);  // as a reset: the accelerations evaluated afresh
   SetControls(r.controls);
-  drive_deg_ = std::isfinite(r.drive_deg) ? r.drive_deg : controls_.helm_deg;
-  failures_ = r.failures;
-  engine_running_ = r.engine_running;
-  accel_.setZero();
-  ang_accel_b_.setZero();
-  last_forces_ = {};
-  env_.sea = nullptr;
+  dyn_.drive_deg = std::isfinite(r.drive_deg) ? r.drive_deg : dyn_.controls.helm_deg;
+}
+
+BoatSnapshot BoatBody::Snapshot() const {
+  const SimTK::State& st = sb_->integ->getState();
+  const SimTK::Vector q = sb_->body.getQAsVector(st);
+  const SimTK::Vector u = sb_->body.getUAsVector(st);
+  BoatSnapshot s;
+  s.time_s = st.getTime();
+  s.q_wxyz = Eigen::Vector4d(q[0], q[1], q[2], q[3]);
+  s.com_m = Eigen::Vector3d(q[4], q[5], q[6]);
+  s.angular_velocity_radps = Eigen::Vector3d(u[0], u[1], u[2]);
+  s.velocity_mps = Eigen::Vector3d(u[3], u[4], u[5]);
+  s.udot_valid = st.getSystemStage() >= SimTK::Stage::Acceleration;
+  if (s.udot_valid) {
+    const SimTK::Vector ud = sb_->body.getUDotAsVector(st);
+    for (int i = 0; i < 6; ++i) s.udot[i] = ud[i];
+  }
+  s.dynamics = dyn_;
+  s.sea_grid = sampler_.grid();
+  return s;
+}
+
+void BoatBody::Restore(const BoatSnapshot& s) { PutState(s, true); }
+
+void BoatBody::PutState(const BoatSnapshot& s, bool exact) {
+  SimTK::State st = system_->getDefaultState();
+  st.setTime(s.time_s);
+  SimTK::Vector q(7), u(6);
+  for (int i = 0; i < 4; ++i) q[i] = s.q_wxyz[i];
+  for (int i = 0; i < 3; ++i) {
+    q[4 + i] = s.com_m[i];
+    u[i] = s.angular_velocity_radps[i];
+    u[3 + i] = s.velocity_mps[i];
+  }
+  sb_->body.setQFromVector(st, q);
+  sb_->body.setUFromVector(st, u);
+  sb_->integ->initialize(st);
+  if (exact) {
+    // initialize() leaves the integrator at the start of a continuous
+    // interval, where its first stepTo() returns without a step: take that
+    // here, so the next Step() advances as the original's did.
+    sb_->integ->stepTo(s.time_s);
+    // initialize() also projected the state, normalising the quaternion;
+    // between projections Simbody lets |q| drift within its tolerance (the
+    // rotation is taken from q / |q|), so the original's Q and U go back
+    // as they were. And semi-explicit Euler integrates the accelerations
+    // evaluated at the end of the previous step (with that step's sea,
+    // wind, contacts and thrust): those go back too.
+    SimTK::State& adv = sb_->integ->updAdvancedState();
+    sb_->body.setQFromVector(adv, q);
+    sb_->body.setUFromVector(adv, u);
+    if (s.udot_valid) {
+      system_->realize(adv, SimTK::Stage::Acceleration);
+      SimTK::Vector& udot = adv.updUDot();
+      const int u0 = sb_->body.getFirstUIndex(adv);
+      for (int i = 0; i < 6; ++i) udot[u0 + i] = s.udot[i];
+    }
+  }
+  dyn_ = s.dynamics;
+  sampler_.Restore(s.sea_grid);
+  ClearCaches();
 }
 
 void BoatBody::SetControls(const Controls& c) {
-  controls_.throttle = std::isfinite(c.throttle) ? std::clamp(c.throttle, 0.0, 1.0) : 0.0;
+  Controls& controls = dyn_.controls;
+  controls.throttle = std::isfinite(c.throttle) ? std::clamp(c.throttle, 0.0, 1.0) : 0.0;
   // The outboard's steering lock, within the wire's range.
   const double lock = std::min(kMaxHelmDeg, model_.config.engine.max_steering_deg);
-  controls_.helm_deg = std::isfinite(c.helm_deg) ? std::clamp(c.helm_deg, -lock, lock) : 0.0;
-  controls_.gear = c.gear;
+  controls.helm_deg = std::isfinite(c.helm_deg) ? std::clamp(c.helm_deg, -lock, lock) : 0.0;
+  controls.gear = c.gear;
 }
 
 HullKinematics BoatBody::Kinematics(const SimTK::State& s) const {
@@ -223,7 +288,7 @@ void BoatBody::DemandValid(const HullKinematics& k, const char* when) const {
   // Contracts: a finite state and a proper rotation (a restore or a force that
   // broke them would poison the sea sample, the contacts and the forces).
   if (!(k.com_m.allFinite() && k.velocity_mps.allFinite() && k.angular_velocity_radps.allFinite() &&
-        std::isfinite(engine_.omega_revps))) {
+        std::isfinite(dyn_.engine.omega_revps))) {
     detail::ContractFailed((std::string("boat state finite ") + when).c_str(),
                            "position, velocity, angular velocity and engine speed all finite",
                            __FILE__, __LINE__);
@@ -256,9 +321,9 @@ bool BoatBody::Step(const StepEnvironment& env) {
   // the wheel drives a ram, so the drive cannot slam over in one step).
   // A jammed steering holds the drive where it jammed, whatever the helm.
   const double max_step = model_.config.engine.steering_rate_degps * dt_;
-  const double drive_target = failures_.steering_jammed ? failures_.jam_deg : controls_.helm_deg;
-  drive_deg_ += std::clamp(drive_target - drive_deg_, -max_step, max_step);
-  DriveDirection(model_.config.engine, model_.config.propeller, drive_deg_, &dx, &dy);
+  const double drive_target = dyn_.failures.steering_jammed ? dyn_.failures.jam_deg : dyn_.controls.helm_deg;
+  dyn_.drive_deg += std::clamp(drive_target - dyn_.drive_deg, -max_step, max_step);
+  DriveDirection(model_.config.engine, model_.config.propeller, dyn_.drive_deg, &dx, &dy);
   const Eigen::Vector3d drive_b(dx, dy, 0.0);
   drive_dir_b_ = drive_b.normalized();
   const Eigen::Vector3d drive_w = k.rotation * drive_b.normalized();
@@ -267,16 +332,16 @@ bool BoatBody::Step(const StepEnvironment& env) {
   // Failures (failures.h): a stopped engine gives no torque and spins down; once
   // the stop is cleared it restarts only in neutral (start-in-gear protection),
   // the starter bringing it to idle.
-  if (failures_.engine_stop != EngineStop::kNone) {
-    engine_running_ = false;
-  } else if (!engine_running_ && controls_.gear == Gear::kNeutral) {
-    engine_running_ = true;
-    engine_.omega_revps = std::max(engine_.omega_revps, IdleEngine(model_.config.engine).omega_revps);
+  if (dyn_.failures.engine_stop != EngineStop::kNone) {
+    dyn_.engine_running = false;
+  } else if (!dyn_.engine_running && dyn_.controls.gear == Gear::kNeutral) {
+    dyn_.engine_running = true;
+    dyn_.engine.omega_revps = std::max(dyn_.engine.omega_revps, IdleEngine(model_.config.engine).omega_revps);
   }
-  engine_.power_fraction = engine_running_ ? failures_.power_fraction : 0.0;
-  StepEngine(model_.config.engine, model_.config.propeller, controls_, v_prop.dot(drive_w),
-             submerged, model_.hydro.water_density_kgpm3, dt_, &engine_);
-  thrust_body_ = engine_.thrust_n * drive_b;
+  dyn_.engine.power_fraction = dyn_.engine_running ? dyn_.failures.power_fraction : 0.0;
+  StepEngine(model_.config.engine, model_.config.propeller, dyn_.controls, v_prop.dot(drive_w),
+             submerged, model_.hydro.water_density_kgpm3, dt_, &dyn_.engine);
+  thrust_body_ = dyn_.engine.thrust_n * drive_b;
 
   // One fixed semi-explicit Euler step.
   const Eigen::Vector3d v_before = k.velocity_mps;
@@ -285,13 +350,13 @@ bool BoatBody::Step(const StepEnvironment& env) {
   const SimTK::State& s1 = sb_->integ->getState();
   system_->realize(s1, SimTK::Stage::Velocity);
   const HullKinematics k1 = Kinematics(s1);
-  accel_ = (k1.velocity_mps - v_before) / dt_;
-  ang_accel_b_ = (k1.rotation.transpose() * k1.angular_velocity_radps - w_before_b) / dt_;
+  dyn_.accel_mps2 = (k1.velocity_mps - v_before) / dt_;
+  dyn_.ang_accel_b_radps2 = (k1.rotation.transpose() * k1.angular_velocity_radps - w_before_b) / dt_;
 
   // Numerical trouble: NaN is a broken contract (the World resets the boat
   // with a "boat fault"); a boat launched to orbit is a runaway (reset too).
   DemandValid(k1, "after a step");
-  COX_DEMAND(accel_.allFinite(), "boat acceleration finite after a step");
+  COX_DEMAND(dyn_.accel_mps2.allFinite(), "boat acceleration finite after a step");
   return k1.velocity_mps.norm() < kMaxSpeed_mps &&
          std::fabs(k1.velocity_mps.z()) < kMaxClimb_mps &&
          k1.angular_velocity_radps.norm() < kMaxRate_radps && std::fabs(k1.com_m.z()) < kMaxHeight_m;
@@ -305,7 +370,7 @@ BoatState BoatBody::State() const {
   BoatState b;
   b.id = id_;
   b.name = def_.name;
-  b.spawn = def_.spawn;
+  b.spawn = spawn_;
   b.com_m = k.com_m;
   b.position_m = k.com_m - R * model_.com_hull_m;
   b.orientation = Eigen::Quaterniond(R);
@@ -314,28 +379,28 @@ BoatState BoatBody::State() const {
   b.roll_deg = RadToDeg(std::atan2(R(2, 1), R(2, 2)));
   b.velocity_mps = k.velocity_mps;
   b.angular_velocity_radps = R.transpose() * k.angular_velocity_radps;
-  b.acceleration_mps2 = accel_;
-  b.angular_acceleration_radps2 = ang_accel_b_;
+  b.acceleration_mps2 = dyn_.accel_mps2;
+  b.angular_acceleration_radps2 = dyn_.ang_accel_b_radps2;
   // Specific force at the driver's head: a + alpha x r + w x (w x r) - g, body frame.
   const Eigen::Vector3d w_b = b.angular_velocity_radps;
-  const Eigen::Vector3d a_b = R.transpose() * accel_;
+  const Eigen::Vector3d a_b = R.transpose() * dyn_.accel_mps2;
   const Eigen::Vector3d r = model_.helm_m;
   const Eigen::Vector3d g_b = R.transpose() * Eigen::Vector3d(0, 0, -kGravity_mps2);
-  b.specific_force_helm_mps2 = a_b + ang_accel_b_.cross(r) + w_b.cross(w_b.cross(r)) - g_b;
+  b.specific_force_helm_mps2 = a_b + dyn_.ang_accel_b_radps2.cross(r) + w_b.cross(w_b.cross(r)) - g_b;
   b.speed_kn = MpsToKnots(std::hypot(k.velocity_mps.x(), k.velocity_mps.y()));
-  b.engine_rpm = engine_.rpm();
-  b.engine_omega_revps = engine_.omega_revps;
-  b.thrust_n = engine_.thrust_n;
-  b.controls = controls_;
-  b.drive_deg = drive_deg_;
-  b.failures = failures_;
-  b.engine_running = engine_running_;
+  b.engine_rpm = dyn_.engine.rpm();
+  b.engine_omega_revps = dyn_.engine.omega_revps;
+  b.thrust_n = dyn_.engine.thrust_n;
+  b.controls = dyn_.controls;
+  b.drive_deg = dyn_.drive_deg;
+  b.failures = dyn_.failures;
+  b.engine_running = dyn_.engine_running;
   // Draft: deepest cube bottom below the local surface, from the last force evaluation.
   b.draft_m = last_forces_.draft_m;
   b.air_force_n = last_forces_.air_drag_n;
   b.water_force_n = last_forces_.water_drag_n;
   b.shadowed_faces = last_forces_.shadowed_faces;
-  b.resets = resets_;
+  b.resets = dyn_.resets;
   return b;
 }
 

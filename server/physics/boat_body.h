@@ -6,11 +6,17 @@
 /// method would multiply it by 3-4 for no visible gain at 240 Hz).
 /// Each boat owns its system so boats can join and leave a running world;
 /// boats interact only through the wind shadow, computed by the World.
+///
+/// Model, state and caches apart (boat_snapshot.h): the model is const after
+/// construction; the state is Simbody's Q, U and time plus one BoatDynamics
+/// value, taken and put back whole by Snapshot() / Restore(BoatSnapshot);
+/// everything else is a cache the next step rebuilds.
 
 #include <memory>
 #include <vector>
 
 #include "physics/boat_model.h"
+#include "physics/boat_snapshot.h"
 #include "physics/engine.h"
 #include "physics/failures.h"
 #include "physics/hull_forces.h"
@@ -62,23 +68,35 @@ class BoatBody {
   /// rest: the release of a decay test. The engine keeps its state.
   void Perturb(double dz_m, double roll_deg, double pitch_deg);
   /// Puts the boat at a recorded state (pose, velocities, engine speed,
-  /// controls) at time t: a replay take-over.
+  /// controls) at time t: a replay take-over. What a recording lacks (the
+  /// sea grid, the last accelerations) starts afresh.
   void Restore(const BoatRestart& r, double t);
+
+  /// The whole dynamic state, exactly (boat_snapshot.h).
+  BoatSnapshot Snapshot() const;
+  /// Puts back a Snapshot() of a boat of the same model, at its own time:
+  /// Snapshot() then gives back exactly `s` (stepping on is not yet bit for
+  /// bit with the original: tests/physics/snapshot_test.cpp).
+  /// Nothing is refused: a broken state (a NaN velocity, fault injection)
+  /// fires the next step's entry contract and the World resets the boat.
+  void Restore(const BoatSnapshot& s);
 
   void SetControls(const Controls& c);
   /// The instructor's failures (failures.h), in force from the next step.
-  void SetFailures(const Failures& f) { failures_ = f; }
-  const Failures& failures() const { return failures_; }
-  bool engine_running() const { return engine_running_; }
-  const Controls& controls() const { return controls_; }
+  void SetFailures(const Failures& f) { dyn_.failures = f; }
+  const Failures& failures() const { return dyn_.failures; }
+  bool engine_running() const { return dyn_.engine_running; }
+  const Controls& controls() const { return dyn_.controls; }
   BoatState State() const;
   const BoatModel& model() const { return model_; }
   const BoatDef& def() const { return def_; }
-  /// Where Reset(def().spawn) puts it from now on.
-  void SetSpawn(const Pose2& p) { def_.spawn = p; }
+  const std::string& name() const { return def_.name; }
+  /// Where a reset puts it (the def's spawn until SetSpawn).
+  const Pose2& spawn() const { return spawn_; }
+  void SetSpawn(const Pose2& p) { spawn_ = p; }
   BoatId id() const { return id_; }
-  int resets() const { return resets_; }
-  void CountReset() { ++resets_; }
+  int resets() const { return dyn_.resets; }
+  void CountReset() { ++dyn_.resets; }
 
   /// World pose of the CoM and rotation body -> world (for shadow casting).
   Eigen::Vector3d ComWorld() const;
@@ -95,32 +113,33 @@ class BoatBody {
   /// Throws cox::ContractViolation unless `k` is finite and its rotation proper.
   void DemandValid(const HullKinematics& k, const char* when) const;
 
-  BoatId id_;
-  BoatDef def_;
-  BoatModel model_;
-  double dt_;
-  Controls controls_{};
-  EngineState engine_{};
-  int resets_{0};
+  /// Puts the state in; `exact` keeps Q, U and the carried accelerations bit
+  /// for bit (a snapshot), else the integrator starts afresh there (a recording).
+  void PutState(const BoatSnapshot& s, bool exact);
+  /// Clears the caches after the state was put somewhere (reset, restore).
+  void ClearCaches();
 
+  // ---- Model: fixed at construction.
+  const BoatId id_;
+  const BoatDef def_;
+  const BoatModel model_;
+  const double dt_;
+  Pose2 spawn_;                           ///< where a reset puts it (World::SetSpawn)
+
+  // ---- State: Simbody's Q, U and time (in the integrator) plus dyn_.
   std::unique_ptr<SimTK::MultibodySystem> system_;
   struct Simbody;                       // matter, forces, body, integrator
   std::unique_ptr<Simbody> sb_;
+  BoatDynamics dyn_{};
+  SeaSampler sampler_;                    ///< its grid is state, its patches a cache
 
-  // Inputs for the force element during a step (set by Step()).
-  mutable StepEnvironment env_{};
-  SeaSampler sampler_;
+  // ---- Caches: derived within a step, rebuilt after a restore.
+  mutable StepEnvironment env_{};         ///< the step's environment, for the force element
   sea::SeaPatch calm_patch_;              ///< flat water, for Simbody's realisations outside a step
   const sea::SeaPatch* patch_{&calm_patch_};  ///< the sampler's patch for this step
-  mutable HullForces last_forces_{};
-  Eigen::Vector3d thrust_body_{0, 0, 0};
-  double drive_deg_{0.0};                 ///< outboard angle, following the helm at the steering rate
-  Failures failures_{};                   ///< the instructor's (failures.h)
-  bool engine_running_{true};             ///< false from a stop until restarted in neutral
-  Eigen::Vector3d drive_dir_b_{1, 0, 0};  ///< steered drive (chord of the lower unit), body frame
-
-  // Previous-step velocities for the accelerations reported in BoatState.
-  Eigen::Vector3d accel_{0, 0, 0}, ang_accel_b_{0, 0, 0};
+  mutable HullForces last_forces_{};      ///< the last force evaluation (draft, drags)
+  Eigen::Vector3d thrust_body_{0, 0, 0};  ///< this step's thrust, from dyn_.engine
+  Eigen::Vector3d drive_dir_b_{1, 0, 0};  ///< this step's drive (chord of the lower unit), body frame
 };
 
 }  // namespace cox::physics

@@ -16,8 +16,25 @@ constexpr double kMaxSpacing_m = 1.0;
 
 }  // namespace
 
+void SeaSampler::Restore(const SeaGrid& g) {
+  valid_ = g.valid;
+  ta_ = g.t0_s;
+  cx_ = g.cx_m;
+  cy_ = g.cy_m;
+  half_ = g.half_m;
+  rebuild_ = g.valid;
+}
+
 const sea::SeaPatch& SeaSampler::At(const sea::Sea& sea, uint64_t sea_version, double t, double x,
                                     double y, double vx, double vy, double radius_m) {
+  if (rebuild_) {
+    // A restored grid: the same two samples the original took there, for the sea now.
+    a_.Sample(sea, ta_, cx_, cy_, half_, kMaxSpacing_m);
+    b_.Sample(sea, ta_ + kInterval_s, cx_, cy_, half_, kMaxSpacing_m);
+    version_ = sea_version;
+    rebuild_ = false;
+    samples_ += 2;
+  }
   const bool same_sea = valid_ && version_ == sea_version;
   if (same_sea && t > ta_ + kInterval_s && t <= ta_ + 2.0 * kInterval_s && b_.Covers(x, y, radius_m)) {
     // The next interval on the same grid: yesterday's later sample is today's

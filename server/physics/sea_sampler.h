@@ -10,6 +10,7 @@
 
 #include <cstdint>
 
+#include "physics/boat_snapshot.h"
 #include "sea/sea_patch.h"
 
 namespace cox::physics {
@@ -24,7 +25,13 @@ class SeaSampler {
   const sea::SeaPatch& At(const sea::Sea& sea, uint64_t sea_version, double t, double x, double y,
                           double vx, double vy, double radius_m);
   /// Forgets the samples (after a reset or a teleport).
-  void Invalidate() { valid_ = false; }
+  void Invalidate() { valid_ = false; rebuild_ = false; }
+  /// Where the pair lies now (part of a boat's snapshot; the patches are not).
+  SeaGrid grid() const { return {valid_, ta_, cx_, cy_, half_}; }
+  /// Puts the pair back on `g` for the current sea: the next At() samples
+  /// the same two patches there again (a pure function of the grid and the
+  /// sea), so a restored boat reads exactly the sea the original read.
+  void Restore(const SeaGrid& g);
   const sea::SeaPatch& current() const { return now_; }
   /// Patch samples taken so far (each one inverts the sea at every grid node).
   long samples() const { return samples_; }
@@ -35,6 +42,7 @@ class SeaSampler {
   double cx_{0.0}, cy_{0.0}, half_{0.0};  // the pair's grid
   uint64_t version_{0};
   bool valid_{false};
+  bool rebuild_{false};              // Restore(): resample a_, b_ on the grid at the next At()
   long samples_{0};
 };
 

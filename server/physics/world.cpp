@@ -95,7 +95,7 @@ bool World::RemoveBoat(BoatId id) {
 bool World::ResetBoat(BoatId id) {
   auto it = boats_.find(id);
   if (it == boats_.end()) return false;
-  it->second->Reset(it->second->def().spawn, time_s_, *sea_);
+  it->second->Reset(it->second->spawn(), time_s_, *sea_);
   return true;
 }
 
@@ -271,7 +271,7 @@ void World::ComputeShadows() {
 void World::FaultBoat(BoatId id, BoatBody& b, double t, const char* why) {
   // One boat's broken contract is contained: it alone goes back to its spawn.
   b.CountReset();
-  b.Reset(b.def().spawn, t, *sea_);
+  b.Reset(b.spawn(), t, *sea_);
   events_.push_back({WorldEvent::Kind::kBoatFault, t, id,
                      "boat '" + b.def().name + "' reset to its spawn: " + why});
 }
@@ -324,7 +324,7 @@ void World::Step() {
     if (!ok) {
       // A runaway is contained too: this boat goes back to its spawn.
       b->CountReset();
-      b->Reset(b->def().spawn, time_s_ + dt_, *sea_);
+      b->Reset(b->spawn(), time_s_ + dt_, *sea_);
       events_.push_back({WorldEvent::Kind::kBoatReset, time_s_ + dt_, id,
                          "boat '" + b->def().name + "' reset: it ran away"});
     }
@@ -351,6 +351,57 @@ bool World::RestoreBoat(BoatId id, const BoatRestart& r) {
   it->second->Restore(r, time_s_);
   return true;
 }
+
+BoatSnapshot World::SnapshotBoat(BoatId id) const {
+  auto it = boats_.find(id);
+  if (it == boats_.end()) throw std::out_of_range("no boat " + std::to_string(id));
+  return it->second->Snapshot();
+}
+
+bool World::RestoreBoat(BoatId id, const BoatSnapshot& s) {
+  auto it = boats_.find(id);
+  if (it == boats_.end()) return false;
+  it->second->Restore(s);
+  return true;
+}
+
+WorldSnapshot World::Snapshot() const {
+  WorldSnapshot s;
+  s.steps = steps_;
+  s.time_s = time_s_;
+  for (const auto& [id, b] : boats_) s.boats.emplace_back(id, b->Snapshot());
+  s.traffic = traffic_->Restarts();
+  for (const auto& [id, m] : shadows_) s.shadows.emplace_back(id, m);
+  return s;
+}
+
+void World::Restore(const WorldSnapshot& s) {
+  // Everything that can refuse first, so a refusal changes nothing.
+  if (s.boats.size() != boats_.size()) {
+    throw std::invalid_argument("world snapshot: it has " + std::to_string(s.boats.size()) +
+                                " boats, the world " + std::to_string(boats_.size()));
+  }
+  for (const auto& [id, b] : s.boats) {
+    if (boats_.count(id) == 0) {
+      throw std::invalid_argument("world snapshot: boat " + std::to_string(id) + " is not live");
+    }
+  }
+  for (const auto& [id, m] : s.shadows) {
+    auto it = boats_.find(id);
+    if (it == boats_.end() || static_cast<int>(m.size()) != it->second->model().cube_count) {
+      throw std::invalid_argument("world snapshot: boat " + std::to_string(id) +
+                                  "'s shadow mask does not fit its hull");
+    }
+  }
+  { TrafficSet check; check.Restore(s.traffic); }  // the traffic's own validation
+  steps_ = s.steps;
+  time_s_ = s.time_s;
+  for (const auto& [id, b] : s.boats) boats_.at(id)->Restore(b);
+  traffic_->Restore(s.traffic);
+  for (const auto& [id, m] : s.shadows) shadows_[id] = m;
+}
+
+uint64_t World::StateHash() const { return HashWorldSnapshot(Snapshot()); }
 
 std::vector<TrafficRestart> World::TrafficRestarts() const { return traffic_->Restarts(); }
 

@@ -9,6 +9,7 @@
 
 #include "physics/persons_in_water.h"
 #include "physics/wind_shadow.h"
+#include "physics/world_snapshot.h"
 #include "physics/world_types.h"
 #include "sea/gerstner.h"
 
@@ -101,6 +102,25 @@ class World {
   /// Puts the boat at a recorded pose, velocity, engine speed and controls,
   /// at the current sim time. Returns false if no such boat.
   bool RestoreBoat(BoatId id, const BoatRestart& r);
+  /// One boat's whole dynamic state, exactly (boat_snapshot.h). Throws
+  /// std::out_of_range if no such boat.
+  BoatSnapshot SnapshotBoat(BoatId id) const;
+  /// Puts a SnapshotBoat() of this boat (or of one with the same boat file)
+  /// back exactly, at the snapshot's time. A broken state
+  /// (fault injection's NaN velocity) is reset by the next Step's barrier.
+  /// Returns false if no such boat.
+  bool RestoreBoat(BoatId id, const BoatSnapshot& s);
+
+  /// Boats, traffic, shadows and time as one value (world_snapshot.h).
+  WorldSnapshot Snapshot() const;
+  /// Puts a Snapshot() back. The live boats must be exactly the snapshot's
+  /// (by id) with the same boat files; throws std::invalid_argument naming
+  /// the boat otherwise, before anything changes.
+  void Restore(const WorldSnapshot& s);
+  /// HashWorldSnapshot(Snapshot()): equal in two worlds that were fed the
+  /// same commands, different as soon as any boat's state differs by a bit.
+  uint64_t StateHash() const;
+
   /// Every traffic vessel's route and progress.
   std::vector<TrafficRestart> TrafficRestarts() const;
   /// Replaces all traffic by exactly these vessels (same ids, same progress).
