@@ -60,6 +60,7 @@ struct Options {
   std::string name;    // channel name on the server ("" = boat<id>-<camera>-<yaw>)
   double send_fps{0.0};  // cap on frames sent to the server (0 = every rendered frame)
   double frame_grid_hz{0.0};  // render only States on this grid of sim time (0 = the newest State)
+  double silence_s{5.0};      // live: reconnect after this long with nothing from the server
 };
 
 bool ParseSize(const std::string& s, int* w, int* h) {
@@ -256,6 +257,12 @@ int RunLive(const Options& o, const CameraDef& cam, Renderer& renderer,
     cox::channel::FrameGrid frame_grid(grid);
     uint64_t grid_multiple = 1;
     while (!g_stop && !conn->closed()) {
+      // A link that died without a close (an outage, a stalled peer) is
+      // silent: the server sends States at its state rate even when paused.
+      if (conn->SilentSeconds() > o.silence_s) {
+        spdlog::warn("nothing from the server for {:.1f} s (a dead link); reconnecting", o.silence_s);
+        break;
+      }
       auto st = conn->WaitState(last, 0.5);
       if (st && o.frame_grid_hz > 0.0 && !st->has_replay() && !frame_grid.Takes(st->tick())) {
         last = st->tick();  // off the grid: wait for the next State on it
@@ -379,6 +386,11 @@ int main(int argc, char** argv) {
                  "screen page shows them in step; HZ at most the rate every channel keeps up "
                  "(0 = the newest State, default)")
       ->capture_default_str();
+  app.add_option("--silence", o.silence_s,
+                 "live: reconnect when nothing has come from the server for this long, s (a dead "
+                 "link or a stalled server; the server going away is seen at once)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 600.0));
   app.add_option("--stats", o.stats_file, "write counters (frames, drops, connects) as JSON");
   app.add_option("--corridor", o.corridor,
                  "buoy corridor entrance X Y (m) and heading (deg), seed 000 course; live, only "

@@ -41,6 +41,7 @@ Connection::Connection(const ConnectOptions& o, StateCallback on_state)
     throw ConnectError("cannot connect to " + o.host + ":" + std::to_string(o.port) + ": " +
                        e.code().message());
   }
+  last_received_ns_ = NowNs();
   // Hello, then wait for Welcome or Refused from the reader thread.
   wire::ClientMessage hello;
   auto* h = hello.mutable_hello();
@@ -274,6 +275,11 @@ uint64_t Connection::video_frames_received() const {
   return video_received_;
 }
 
+double Connection::SilentSeconds() const {
+  std::lock_guard lock(mu_);
+  return static_cast<double>(NowNs() - last_received_ns_) * 1e-9;
+}
+
 bool Connection::closed() const {
   std::lock_guard lock(mu_);
   return closed_;
@@ -312,6 +318,7 @@ void Connection::Dispatch(wire::ServerMessage& m, uint64_t received_ns) {
   if (m.has_state() && on_state_) on_state_(m.state(), received_ns);
   if (m.has_channel_frame() && on_video_) on_video_(m.channel_frame());
   std::lock_guard lock(mu_);
+  last_received_ns_ = received_ns;
   switch (m.body_case()) {
     case wire::ServerMessage::kWelcome:
       welcome_ = m.welcome();

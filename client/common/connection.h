@@ -119,6 +119,11 @@ class Connection {
   /// Channel frames received so far.
   uint64_t video_frames_received() const;
 
+  /// Seconds since the last message arrived (or since the handshake): the
+  /// server sends States at its state rate, paused or not, so a long silence
+  /// means a dead link that TCP has not noticed (an outage, a stalled peer).
+  double SilentSeconds() const;
+
   /// True once the server closed the connection (or it failed).
   bool closed() const;
   /// Waits for the server to close the connection.
@@ -145,6 +150,7 @@ class Connection {
   bool handshake_done_{false};
   std::optional<wire::Refused> refused_;
   bool closed_{false};
+  uint64_t last_received_ns_{0};
   std::shared_ptr<const wire::State> latest_;
   std::deque<wire::Event> events_;
   std::deque<wire::Error> errors_;
