@@ -78,6 +78,11 @@ coxswain_tests(net coxswain_net coxswain_client_common)
 target_link_libraries(test_net PRIVATE coxswain_server coxswain_helm coxswain_instructor)
 # The CLI tests run the real programs.
 add_dependencies(test_net coxswain-instructor coxswain-helm coxswain-server)
+# The fault and restart tests (tests/net/fault_test.cpp, restart_test.cpp)
+# run the real channel too.
+if(TARGET coxswain-channel)
+  add_dependencies(test_net coxswain-channel)
+endif()
 # HTTP + WebSocket on the web port, against the real in-process server and
 # the real program (tests/web_server); shares tests/net/test_server.h.
 coxswain_tests(web_server coxswain_server coxswain_web coxswain_client_common)

@@ -61,7 +61,18 @@ class Child {
     code_ = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
     return code_;
   }
+  /// kill -9 (no goodbye, no flush), then waits; true if it died of it.
+  bool Kill() {
+    if (pid_ <= 0) return false;
+    kill(pid_, SIGKILL);
+    int st = 0;
+    waitpid(pid_, &st, 0);
+    pid_ = -1;
+    code_ = -1;
+    return WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL;
+  }
   bool running() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
 
  private:
   pid_t pid_{-1};
