@@ -142,3 +142,17 @@ endif()
 if(TARGET bench_exercise)
   target_link_libraries(bench_exercise PRIVATE coxswain_exercise)
 endif()
+
+# --- soak (issue 14): the real server for a long run under random clients ---
+# tests/soak/soak.cpp; the 3-minute form runs in ctest (label soak), the long
+# form is a command in docs/testing.md.
+add_executable(soak soak/soak.cpp)
+target_compile_options(soak PRIVATE ${COXSWAIN_WARNINGS})
+target_compile_definitions(soak PRIVATE
+  COXSWAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" COXSWAIN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_link_libraries(soak PRIVATE coxswain_client_common coxswain_instructor coxswain_recording
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_dependencies(soak coxswain-server coxswain-helm)
+add_test(NAME soak_short COMMAND soak --wall-seconds 180 --seed 1
+         --out ${PROJECT_BINARY_DIR}/test-output/soak)
+set_tests_properties(soak_short PROPERTIES LABELS soak TIMEOUT 420)
