@@ -59,6 +59,43 @@ seeds = {
     "http/station": b"GET /screens/red?group=a,b HTTP/1.1\r\nHost: h\r\n\r\n",
     "recording/header_only": b"COXREC\x00\x01",
 }
+
+def ws(opcode, payload, fin=True, masked=True, rsv=0, key=b"\x37\xfa\x21\x3d", wide=None):
+    """One client WebSocket frame (RFC 6455 5.2): masked unless told not."""
+    b0 = (0x80 if fin else 0) | (rsv << 4) | opcode
+    n = len(payload)
+    m = 0x80 if masked else 0
+    if wide == 64 or n > 0xffff:
+        head = bytes([b0, m | 127]) + struct.pack(">Q", n)
+    elif wide == 16 or n > 125:
+        head = bytes([b0, m | 126]) + struct.pack(">H", n)
+    else:
+        head = bytes([b0, m | n])
+    if not masked:
+        return head + payload
+    return head + key + bytes(c ^ key[i % 4] for i, c in enumerate(payload))
+
+BIN, TEXT, CONT, CLOSE, PING, PONG = 2, 1, 0, 8, 9, 10
+obs = hello(OBSERVER, b"olga")
+ins = hello(INSTRUCTOR, b"ines", b"fuzz-token")
+seeds.update({
+    "websocket/observer_ping_close": ws(BIN, obs) + ws(PING, b"hi") + ws(BIN, msg(4, field(1, 0, 7))) +
+                                     ws(CLOSE, struct.pack(">H", 1000) + b"bye"),
+    "websocket/instructor_fragmented": ws(BIN, ins) + ws(BIN, msg(3, wind)[:5], fin=False) +
+                                       ws(PING, b"") + ws(CONT, msg(3, wind)[5:]) + ws(CLOSE, struct.pack(">H", 1001)),
+    "websocket/trainee_controls_wide": ws(BIN, hello(TRAINEE, b"tess", boat_name=b"red")) +
+                                       ws(BIN, msg(2, controls), wide=16) + ws(BIN, msg(2, controls), wide=64),
+    "websocket/text_message": ws(BIN, obs) + ws(TEXT, b"{\"hello\": 1}"),
+    "websocket/unmasked": ws(BIN, obs, masked=False),
+    "websocket/rsv_and_reserved_opcode": ws(BIN, obs, rsv=4) + ws(3, b"x") + ws(11, b"y"),
+    "websocket/fragmented_control": ws(PING, b"a", fin=False) + ws(CONT, b"b"),
+    "websocket/oversized_length": bytes([0x82, 0xff]) + struct.pack(">Q", (1 << 63) - 1) + b"\0\0\0\0",
+    "websocket/over_cap": ws(BIN, obs) + ws(BIN, msg(5, chframe + field(7, 2, b"j" * 5000))),
+    "websocket/bad_close_codes": ws(BIN, obs) + ws(CLOSE, struct.pack(">H", 1005)) + ws(CLOSE, b"\x03"),
+    "websocket/close_1_byte": ws(CLOSE, b"\x03"),
+    "websocket/continuation_first": ws(CONT, b"zz") + ws(BIN, obs),
+    "websocket/channel_frame": ws(BIN, hello(CHANNEL, b"cam")) + ws(BIN, msg(5, chframe)) + ws(PONG, b"p"),
+})
 for name, data in seeds.items():
     path = os.path.join(here, "corpus", name)
     os.makedirs(os.path.dirname(path), exist_ok=True)
