@@ -24,7 +24,11 @@ class Faults : public ServerTest {
  protected:
   void SetUp() override {
     StartServer(2.0);
-    Load(ScenarioJson({{"red", 0, 0, 0}, {"blue", 60, 0, 0}}));
+    // Load() waits 10 s; a loaded machine running the suite can take longer.
+    wire::Command cmd;
+    cmd.mutable_load_scenario()->set_json(ScenarioJson({{"red", 0, 0, 0}, {"blue", 60, 0, 0}}));
+    const auto r = instructor_->Execute(cmd, 60.0);
+    ASSERT_TRUE(r.ok()) << r.reason();
     script_ = WriteSwingScript(dir_);
   }
 

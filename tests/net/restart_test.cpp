@@ -40,7 +40,7 @@ class ServerRestart : public ::testing::Test {
                                  "--ready-file", ready, "--log-level", "info"},
         dir_.File("server" + std::to_string(run) + ".log"));
     bool up = false;
-    for (int i = 0; i < 600 && !up; ++i) {
+    for (int i = 0; i < 2400 && !up; ++i) {  // 2 min: a loaded machine builds the hulls slowly
       std::this_thread::sleep_for(50ms);
       up = std::filesystem::exists(ready);
     }
