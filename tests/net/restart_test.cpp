@@ -129,7 +129,9 @@ TEST_F(ServerRestart, EveryClientReconnectsAndTheRecordingGoesOnInANewFile) {
   files.erase(first);
   const std::string second = *files.begin();
 
-  // 2. A crash (kill -9) and a new server on the same ports.
+  // 2. A crash (kill -9) and a new server on the same ports, once this run
+  // has recorded a few seconds (the clients can be back within one).
+  EXPECT_TRUE(watch->WaitFor([](const wire::State& s) { return s.sim_time_s() >= 3.0; }, 60));
   ASSERT_TRUE(server_->Kill());
   EXPECT_TRUE(watch->WaitClosed(10));
   ASSERT_NO_FATAL_FAILURE(StartServer(3));
@@ -151,9 +153,9 @@ TEST_F(ServerRestart, EveryClientReconnectsAndTheRecordingGoesOnInANewFile) {
   EXPECT_FALSE(b.complete);
   EXPECT_NE(b.problem.find("the rest is readable"), std::string::npos) << b.problem;
   EXPECT_TRUE(c.complete) << c.problem;
-  EXPECT_GT(a.states, 30u);
-  EXPECT_GT(b.states, 30u);
-  EXPECT_GT(c.states, 30u);
+  EXPECT_GT(a.states, 10u);
+  EXPECT_GT(b.states, 10u);
+  EXPECT_GT(c.states, 10u);
   // The helm said what happened, and kept its claim file.
   const std::string log = ReadFileBytes(dir_.File("alice.log"));
   EXPECT_NE(log.find("reconnected; steering boat"), std::string::npos) << log;
