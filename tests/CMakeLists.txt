@@ -77,6 +77,11 @@ coxswain_tests(net coxswain_net coxswain_client_common)
 target_link_libraries(test_net PRIVATE coxswain_server coxswain_helm coxswain_instructor)
 # The CLI tests run the real programs.
 add_dependencies(test_net coxswain-instructor coxswain-helm coxswain-server)
+# The fault and restart tests (tests/net/fault_test.cpp, restart_test.cpp)
+# run the real channel too.
+if(TARGET coxswain-channel)
+  add_dependencies(test_net coxswain-channel)
+endif()
 # HTTP + WebSocket on the web port, against the real in-process server and
 # the real program (tests/web_server); shares tests/net/test_server.h.
 coxswain_tests(web_server coxswain_server coxswain_web coxswain_client_common)
@@ -136,3 +141,17 @@ endif()
 if(TARGET bench_exercise)
   target_link_libraries(bench_exercise PRIVATE coxswain_exercise)
 endif()
+
+# --- soak (issue 14): the real server for a long run under random clients ---
+# tests/soak/soak.cpp; the 3-minute form runs in ctest (label soak), the long
+# form is a command in docs/testing.md.
+add_executable(soak soak/soak.cpp)
+target_compile_options(soak PRIVATE ${COXSWAIN_WARNINGS})
+target_compile_definitions(soak PRIVATE
+  COXSWAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" COXSWAIN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_link_libraries(soak PRIVATE coxswain_client_common coxswain_instructor coxswain_recording
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_dependencies(soak coxswain-server coxswain-helm)
+add_test(NAME soak_short COMMAND soak --wall-seconds 180 --seed 1
+         --out ${PROJECT_BINARY_DIR}/test-output/soak)
+set_tests_properties(soak_short PROPERTIES LABELS soak TIMEOUT 420)
