@@ -22,6 +22,9 @@ PACKAGES=(
   libosmesa6-dev libopencv-dev ffmpeg
   # tests and benchmarks; headless Chromium for the web console's browser tests
   libgtest-dev libgmock-dev libbenchmark-dev chromium
+  # Debian's own python3 (/usr/bin/python3, standard library only): the fault tests' killable
+  # observer process, tests/mutation/run.py, the fuzz seed and fixture generators.
+  python3
 )
 # The web console (web/) builds with Node.js and npm; Debian's packages unless
 # the machine already has a Node.js (with its own npm).
