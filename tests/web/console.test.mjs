@@ -4,7 +4,8 @@
 // server's reason for a refused value, and ride out a server restart.
 import assert from "node:assert/strict";
 import { after, before, test } from "node:test";
-import { TestServer, boatIn, kToken, launchBrowser, openConsole, screenshot } from "./harness.mjs";
+import { TestServer, assertBoatDrawnAt, boatIn, drawnSimTime, kToken, launchBrowser, mapView, openConsole, pauseAndDraw,
+         pixelsNear, screenshot, waitDrawn } from "./harness.mjs";
 
 let server;
 let browser;
@@ -34,24 +35,34 @@ test("the instructor is logged in and the map shows every boat, the ferry and th
     assert.ok(x > 0 && x < map.width && y > 0 && y < map.height, `${name} at (${x}, ${y}) is outside the map ${map.width}x${map.height}`);
   }
   await page.locator(".map-label.traffic", { hasText: "ferry" }).waitFor();
-  // The corridor's 40 buoys arrived (they come once a second, not in every State).
-  await page.waitForFunction(() => window.coxswain.store.course?.buoys.length === 40, null, { timeout: 10000 });
+  // The corridor's 40 buoys arrived (they come once a second, not in every
+  // State): the map's bar says so and the map has drawn them.
+  await page.locator(".map-info", { hasText: "40 buoys" }).waitFor({ timeout: 10000 });
+  // Hold the world still, then check the server's boats and buoys are drawn
+  // where the map's geometry (its centre and scale) puts them.
+  const st = await pauseAndDraw(server, page);
+  const course = st.course ?? (await server.until((x) => !!x.course, "a State with the course")).course;
+  assert.equal(course.buoys.length, 40);
+  const view = await mapView(page);
+  assert.equal(view.buoys, 40);
+  for (const name of ["red", "blue"]) {
+    const { sx, sy } = await assertBoatDrawnAt(page, st, name);
+    // A map mirrored in y (or x) would draw it elsewhere: the point is well
+    // off the centre lines (red at x 0 and blue at x 25 swap places in x).
+    assert.ok(Math.abs(sy - view.box.height / 2) > 20, `${name} at ${sy} px is too near the map's middle row to tell a mirror`);
+    assert.ok(Math.abs(sx - view.box.width / 2) > 5, `${name} at ${sx} px is on the map's middle column`);
+  }
   // A port buoy is drawn red and a starboard one green where the map puts them
-  // (after two frames: the course's arrival refits the view, drawn next frame),
-  // buoys far up the corridor: the boats creep north in forward gear at idle.
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-  const px = await page.evaluate(() => {
-    const { store, map } = window.coxswain;
-    const g = document.querySelector(".map-canvas").getContext("2d");
-    const dpr = window.devicePixelRatio || 1;
-    const at = (b) => {
-      const [x, y] = map.toScreen(b.xM, b.yM);
-      return [...g.getImageData(Math.round(x * dpr), Math.round(y * dpr), 1, 1).data];
-    };
-    return { port: at(store.course.buoys[12]), starboard: at(store.course.buoys[32]) };
-  });
-  assert.ok(px.port[0] > 180 && px.port[1] < 100, `port buoy pixel ${px.port}`);
-  assert.ok(px.starboard[1] > 130 && px.starboard[0] < 100, `starboard buoy pixel ${px.starboard}`);
+  // (their floating position in the State, by course index, else the chart).
+  const at = (i) => {
+    const p = (st.buoys ?? []).find((x) => (x.index ?? 0) === i)?.position_m;
+    return view.toCanvas(p ? p.x ?? 0 : course.buoys[i].x_m ?? 0, p ? p.y ?? 0 : course.buoys[i].y_m ?? 0);
+  };
+  const port = await pixelsNear(page, ...at(12), 2, [229, 56, 59]);  // #e5383b
+  const starboard = await pixelsNear(page, ...at(32), 2, [43, 182, 115]);  // #2bb673
+  assert.ok(port >= 3, `port buoy P (index 12) at ${at(12)}: ${port} red pixels`);
+  assert.ok(starboard >= 3, `starboard buoy (index 32) at ${at(32)}: ${starboard} green pixels`);
+  await server.instructor("resume");
   assert.equal(await page.locator(".map-label.boat").count(), 2);
   // Boats table lists both with telemetry.
   const rows = await page.getByTestId("boats-table").locator("tbody tr").allTextContents();
@@ -168,6 +179,14 @@ test("session controls: pause and resume, spawn and remove a boat, add and remov
   assert.equal((await server.fresh()).boats.some((b) => b.name === "green"), false);
 });
 
+test("the production bundle has no global handle to the live connection", async () => {
+  // Logged in and live: the page the server serves exposes nothing on window
+  // (the store, the instructor connection and the map exist only in a Vite dev build).
+  await page.getByTestId("link-status").filter({ hasText: "live" }).waitFor({ timeout: 20000 });
+  assert.equal(await page.evaluate(() => typeof window.coxswain), "undefined");
+  assert.deepEqual(await page.evaluate(() => Object.keys(window).filter((k) => /coxswain/i.test(k))), []);
+});
+
 test("the map follows a boat, and zooms with the wheel", async () => {
   await page.getByTestId("map-follow").selectOption({ label: "red" });
   await page.waitForTimeout(500);
@@ -176,14 +195,17 @@ test("the map follows a boat, and zooms with the wheel", async () => {
   const x = Number(await red.getAttribute("data-x"));
   const y = Number(await red.getAttribute("data-y"));
   assert.ok(Math.abs(x - map.width / 2) < 3 && Math.abs(y - map.height / 2) < 3, `red at (${x}, ${y}) of ${map.width}x${map.height}`);
-  const scale0 = await page.evaluate(() => window.coxswain.map.scale);
+  // The scale the map draws at (its canvas's data-scale; the bar shows it rounded).
+  const drawnScale = () => page.locator(".map-canvas").evaluate((c) => Number(c.dataset.scale));
+  const scale0 = await drawnScale();
   await page.mouse.move(map.x + map.width / 2, map.y + map.height / 2);
   await page.mouse.wheel(0, -400);
-  await page.waitForFunction((s0) => window.coxswain.map.scale > s0 * 1.5, scale0, { timeout: 5000 });
-  // The + button zooms in by 1.5.
-  const scale1 = await page.evaluate(() => window.coxswain.map.scale);
+  await page.waitForFunction((s0) => Number(document.querySelector(".map-canvas").dataset.scale) > s0 * 1.5, scale0, { timeout: 5000 });
+  // The + button zooms in by 1.5 (as drawn on the next frame).
+  const scale1 = await drawnScale();
   await page.getByTitle("Zoom in").click();
-  const scale2 = await page.evaluate(() => window.coxswain.map.scale);
+  await page.waitForFunction((s1) => Number(document.querySelector(".map-canvas").dataset.scale) !== s1, scale1, { timeout: 5000 });
+  const scale2 = await drawnScale();
   assert.ok(Math.abs(scale2 / scale1 - 1.5) < 1e-6, `zoom in ${scale1} -> ${scale2} px/m`);
   await page.getByTestId("map-follow").selectOption("0");
 });
@@ -223,8 +245,8 @@ test("the page reconnects by itself when the server restarts", async () => {
   await page.getByTestId("link-status").filter({ hasText: "live" }).waitFor({ timeout: 30000 });
   // States flow again: the boats are back on the map from the restarted server.
   await page.locator(".map-label.boat", { hasText: "blue" }).waitFor({ timeout: 20000 });
-  const t0 = await page.evaluate(() => window.coxswain.store.state.simTimeS);
-  await page.waitForFunction((t) => window.coxswain.store.state.simTimeS > t + 1, t0, { timeout: 20000 });
+  // The map draws the restarted server's States as they come.
+  await waitDrawn(page, (await drawnSimTime(page)) + 1);
   await screenshot(page, "console-reconnected");
   assert.deepEqual(page.problems.filter((p) => !p.includes("WebSocket")), []);
 });

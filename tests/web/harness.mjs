@@ -5,6 +5,7 @@
 //
 // Environment (set by tests/CMakeLists.txt): COXSWAIN_BIN_DIR (the build
 // tree), COXSWAIN_SOURCE_DIR, COXSWAIN_TEST_OUTPUT (screenshots go here).
+import assert from "node:assert/strict";
 import { spawn, execFile } from "node:child_process";
 import { mkdtempSync, mkdirSync, readFileSync, writeFileSync, existsSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -183,4 +184,90 @@ export async function screenshot(page, name) {
   const file = join(output, `${name}.png`);
   await page.screenshot({ path: file });
   return file;
+}
+
+// ------------------------------------------------ the map as a user sees it
+// The console has no global handle in a production bundle: tests read the
+// screen. The map's canvas carries the geometry it last drew (data-cx,
+// data-cy [m], data-scale [px/m], data-sim-time of the State drawn,
+// data-buoys), its pixels are read back, and positions come from the
+// server's own State (the instructor CLI), never from the page's store.
+
+/// The map's geometry as last drawn, and where a world point is on it.
+export async function mapView(page) {
+  const canvas = page.locator(".map-canvas");
+  const box = await canvas.boundingBox();
+  const d = await canvas.evaluate((e) => ({ ...e.dataset }));
+  const cx = Number(d.cx), cy = Number(d.cy), scale = Number(d.scale);
+  // Canvas CSS px from its top left: east is right, north is up.
+  const toCanvas = (x, y) => [box.width / 2 + (x - cx) * scale, box.height / 2 - (y - cy) * scale];
+  return {
+    box, cx, cy, scale, simTime: Number(d.simTime), buoys: Number(d.buoys), toCanvas,
+    toPage: (x, y) => { const [sx, sy] = toCanvas(x, y); return { x: box.x + sx, y: box.y + sy }; },
+    toWorld: (sx, sy) => [cx + (sx - box.width / 2) / scale, cy - (sy - box.height / 2) / scale],
+  };
+}
+
+/// The sim time of the State the map drew last.
+export async function drawnSimTime(page) {
+  return Number(await page.locator(".map-canvas").getAttribute("data-sim-time"));
+}
+
+/// Waits until the map has drawn a State at least as new as `simS`.
+export async function waitDrawn(page, simS, timeout = 20000) {
+  await page.waitForFunction((t) => Number(document.querySelector(".map-canvas")?.dataset.simTime ?? -1) >= t - 1e-6,
+                             simS, { timeout });
+}
+
+/// Counts the canvas pixels within `radius` CSS px of canvas point (sx, sy)
+/// whose colour is within `tol` (each channel) of `rgb`.
+export async function pixelsNear(page, sx, sy, radius, rgb, tol = 40) {
+  return page.locator(".map-canvas").evaluate((c, [sx, sy, radius, rgb, tol]) => {
+    const dpr = window.devicePixelRatio || 1;
+    const r = Math.ceil(radius * dpr);
+    const x0 = Math.round(sx * dpr) - r, y0 = Math.round(sy * dpr) - r;
+    const img = c.getContext("2d").getImageData(x0, y0, 2 * r + 1, 2 * r + 1).data;
+    let n = 0;
+    for (let j = 0; j <= 2 * r; j++) {
+      for (let i = 0; i <= 2 * r; i++) {
+        if ((i - r) ** 2 + (j - r) ** 2 > r * r) continue;
+        const k = 4 * (j * (2 * r + 1) + i);
+        if (Math.abs(img[k] - rgb[0]) <= tol && Math.abs(img[k + 1] - rgb[1]) <= tol && Math.abs(img[k + 2] - rgb[2]) <= tol) n++;
+      }
+    }
+    return n;
+  }, [sx, sy, radius, rgb, tol]);
+}
+
+/// The colours the console draws boats named after one (web/src/ui/format.ts).
+export const kBoatRgb = { red: [230, 57, 70], blue: [69, 123, 157], green: [42, 157, 143] };
+
+/// Pauses the world with the instructor CLI and waits until the map has drawn
+/// the paused State; returns that State (the server's own, as the CLI prints it).
+export async function pauseAndDraw(server, page) {
+  await server.instructor("pause");
+  const s = await server.until((st) => st.environment.paused === true, "paused");
+  await waitDrawn(page, s.sim_time_s);
+  return s;
+}
+
+/// Asserts a boat of the server's State is drawn where the map's geometry
+/// puts it: its colour fills a disc around its position of radius about one
+/// hull length (the hull is drawn from its reference point forward). Returns
+/// the count, the canvas point and the view (a caller checks the point is far
+/// enough from the map's centre that a mirrored map would miss it).
+export async function assertBoatDrawnAt(page, state, name, rgb = kBoatRgb[name]) {
+  const b = boatIn(state, name);
+  const v = await mapView(page);
+  const [sx, sy] = v.toCanvas(b.position_m.x, b.position_m.y);
+  const h = ((b.heading_deg ?? 0) * Math.PI) / 180;
+  const len = Math.max(14, 6.2 * v.scale);  // the smallest hull drawn, px
+  // The middle of the hull: half a length forward of the reference point.
+  const mx = sx + Math.sin(h) * len * 0.4, my = sy - Math.cos(h) * len * 0.4;
+  const r = Math.max(6, len * 0.6);
+  const here = await pixelsNear(page, mx, my, r, rgb);
+  const where = `${name} at (${b.position_m.x.toFixed(1)}, ${b.position_m.y.toFixed(1)}) m -> canvas (${sx.toFixed(0)}, ${sy.toFixed(0)}) px, ` +
+    `map centre (${v.cx.toFixed(1)}, ${v.cy.toFixed(1)}) m at ${v.scale.toFixed(3)} px/m`;
+  assert.ok(here >= 12, `${where}: only ${here} pixels of its colour within ${r.toFixed(0)} px`);
+  return { here, sx, sy, view: v };
 }

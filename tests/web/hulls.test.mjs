@@ -5,7 +5,7 @@
 import assert from "node:assert/strict";
 import { join } from "node:path";
 import { after, before, test } from "node:test";
-import { TestServer, launchBrowser, openConsole, screenshot, source, testScenario } from "./harness.mjs";
+import { TestServer, launchBrowser, mapView, openConsole, pauseAndDraw, screenshot, source, testScenario } from "./harness.mjs";
 
 const scenario = testScenario({
   name: "two types",
@@ -32,47 +32,49 @@ after(async () => {
 test("the map draws each boat with its own type's hull, to scale", async () => {
   const page = await openConsole(browser, server, "web-test-token");
   await page.locator(".map-label.boat", { hasText: "patrol" }).waitFor({ timeout: 20000 });
-  await page.waitForFunction(() => window.coxswain.store.hulls.size === 2, null, { timeout: 10000 });
-  const types = await page.evaluate(() => [...window.coxswain.store.hulls.keys()].sort());
-  assert.deepEqual(types, ["Duarry Brio 620 + Suzuki DF140", "Patrol RIB 870 + Mercury Verado 350"]);
-  // 10 px per metre over both boats (idling ahead in gear), drawn now; then
-  // measure each hull's drawn length in the same frame.
-  const drawn = await page.evaluate(() => {
-    const { store, map } = window.coxswain;
-    const boats = store.state.boats;
-    map.setFollow(0);
-    map.touched = true;
-    map.scale = 10;
-    map.cx = boats.reduce((a, b) => a + b.positionM.x, 0) / boats.length;
-    map.cy = boats.reduce((a, b) => a + b.positionM.y, 0) / boats.length + 4;
-    map.draw();
-    const canvas = document.querySelector(".map-canvas");
+  // The server gives each boat its type (the page draws the type's hull).
+  const st = await pauseAndDraw(server, page);
+  assert.deepEqual(st.boats.map((b) => b.boat_type).sort(), ["Duarry Brio 620 + Suzuki DF140", "Patrol RIB 870 + Mercury Verado 350"]);
+  // Zoom in as a user would (follow red, press + until about 10 px per metre),
+  // then measure each hull's drawn length around where the server has it.
+  await page.getByTestId("map-follow").selectOption({ label: "red" });
+  const scale = () => page.locator(".map-canvas").evaluate((c) => Number(c.dataset.scale));
+  for (let i = 0; i < 20 && (await scale()) < 8; i++) {
+    const s0 = await scale();
+    await page.getByTitle("Zoom in").click();
+    await page.waitForFunction((x) => Number(document.querySelector(".map-canvas").dataset.scale) !== x, s0, { timeout: 5000 });
+  }
+  const view = await mapView(page);
+  assert.ok(view.scale >= 8 && view.scale < 13, `zoomed to ${view.scale} px/m`);
+  const points = st.boats.map((b) => ({ name: b.name, type: b.boat_type, at: view.toCanvas(b.position_m.x, b.position_m.y + 3) }));
+  const drawn = await page.locator(".map-canvas").evaluate((canvas, [points, scale]) => {
     const g = canvas.getContext("2d");
     const dpr = window.devicePixelRatio || 1;
     const img = g.getImageData(0, 0, canvas.width, canvas.height);
     const px = (x, y) => { const i = (y * canvas.width + x) * 4; return img.data.slice(i, i + 3).join(","); };
     const out = {};
-    for (const b of store.state.boats) {
-      // The fill colour 3 m forward of the transom, then every pixel of it within 12 m.
-      const [sx, sy] = map.toScreen(b.positionM.x, b.positionM.y + 3);
+    for (const { name, type, at: [sx, sy] } of points) {
+      // The fill colour 3 m forward of the server's position, then every pixel of it within 12 m.
       const fill = px(Math.round(sx * dpr), Math.round(sy * dpr));
       let top = Infinity, bottom = -Infinity;
-      const r = Math.round(12 * 10 * dpr);
+      const r = Math.round(12 * scale * dpr);
       for (let y = Math.max(0, Math.round(sy * dpr) - r); y < Math.min(canvas.height, Math.round(sy * dpr) + r); y++) {
         for (let x = Math.max(0, Math.round(sx * dpr) - r / 3); x < Math.min(canvas.width, Math.round(sx * dpr) + r / 3); x++) {
           if (px(x, y) === fill) { top = Math.min(top, y); bottom = Math.max(bottom, y); }
         }
       }
-      out[b.name] = { lengthPx: (bottom - top + 1) / dpr, fill, type: b.boatType };
+      out[name] = { lengthM: (bottom - top + 1) / dpr / scale, fill, type };
     }
     return out;
-  });
+  }, [points, view.scale]);
   await screenshot(page, "hulls-map");
   assert.equal(drawn.patrol.type, "Patrol RIB 870 + Mercury Verado 350");
   assert.notEqual(drawn.red.fill, drawn.patrol.fill);
-  // 8.7 m and 6.2 m at 10 px/m, give or take the outline's stroke and a cube.
-  assert.ok(Math.abs(drawn.patrol.lengthPx - 87) <= 4, `patrol drawn ${drawn.patrol.lengthPx} px long`);
-  assert.ok(Math.abs(drawn.red.lengthPx - 62) <= 4, `red drawn ${drawn.red.lengthPx} px long`);
-  const ratio = drawn.patrol.lengthPx / drawn.red.lengthPx;
+  assert.equal(drawn.red.fill, "230,57,70", "red's hull is not drawn where the server has it");
+  // 8.7 m and 6.2 m at the drawn scale, give or take the outline's stroke and a cube.
+  assert.ok(Math.abs(drawn.patrol.lengthM - 8.7) <= 0.45, `patrol drawn ${drawn.patrol.lengthM} m long`);
+  assert.ok(Math.abs(drawn.red.lengthM - 6.2) <= 0.45, `red drawn ${drawn.red.lengthM} m long`);
+  const ratio = drawn.patrol.lengthM / drawn.red.lengthM;
   assert.ok(Math.abs(ratio - 8.7 / 6.2) < 0.08, `length ratio ${ratio}`);
+  await server.instructor("resume");
 });

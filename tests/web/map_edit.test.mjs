@@ -8,7 +8,7 @@ import assert from "node:assert/strict";
 import { existsSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { after, before, test } from "node:test";
-import { TestServer, boatIn, kToken, launchBrowser, openConsole, screenshot, testScenario } from "./harness.mjs";
+import { TestServer, boatIn, kToken, launchBrowser, mapView, openConsole, screenshot, testScenario } from "./harness.mjs";
 
 let server;
 let browser;
@@ -23,11 +23,10 @@ after(async () => {
   await server?.stop();
 });
 
-/// The page coordinates of a world point on the map, as the map draws it now.
+/// The page coordinates of a world point on the map, from the geometry the
+/// map last drew (its canvas's centre and scale; east right, north up).
 async function pagePoint(page, xM, yM) {
-  const box = await page.locator(".map-canvas").boundingBox();
-  const [sx, sy] = await page.evaluate(([x, y]) => window.coxswain.map.screenOf(x, y), [xM, yM]);
-  return { x: box.x + sx, y: box.y + sy };
+  return (await mapView(page)).toPage(xM, yM);
 }
 
 /// A world point near (xM, yM) where the map's canvas itself is under the
@@ -45,7 +44,7 @@ async function openLive(name) {
   const page = await openConsole(browser, server, kToken, name);
   await page.getByTestId("console").waitFor({ state: "visible", timeout: 20000 });
   // The corridor has arrived (the map frames it once).
-  await page.waitForFunction(() => (window.coxswain?.store?.course?.buoys?.length ?? 0) >= 40, null, { timeout: 20000 });
+  await page.waitForFunction(() => Number(document.querySelector(".map-canvas")?.dataset.buoys ?? 0) >= 40, null, { timeout: 20000 });
   return page;
 }
 
@@ -64,7 +63,7 @@ test("a buoy placed with a right click and one dragged: the server's course and 
   // Drag P10 (a port buoy of the corridor, clear of the boats and their labels) 20 m west.
   const i10 = before.course.buoys.findIndex((x) => x.name === "P10");
   const p1 = before.course.buoys[i10];
-  await page.waitForFunction(() => window.coxswain.store.course?.buoys?.length === 41, null, { timeout: 10000 });
+  await page.locator(".map-info", { hasText: "41 buoys" }).waitFor({ timeout: 10000 });
   const from = await pagePoint(page, p1.x_m, p1.y_m);
   const to = await pagePoint(page, p1.x_m - 20, p1.y_m);
   await page.mouse.move(from.x, from.y);

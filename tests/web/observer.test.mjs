@@ -1,10 +1,10 @@
 // Without the token the console is an observer's: it shows everything live
 // and can change nothing — its controls are disabled, and a command forced
-// through its connection is refused by the server and changes nothing. A
+// through its disabled form is refused by the server and changes nothing. A
 // wrong token is refused with a clear message.
 import assert from "node:assert/strict";
 import { after, before, test } from "node:test";
-import { TestServer, launchBrowser, openConsole, screenshot } from "./harness.mjs";
+import { TestServer, drawnSimTime, launchBrowser, openConsole, screenshot, waitDrawn } from "./harness.mjs";
 
 let server;
 let browser;
@@ -32,8 +32,7 @@ test("an observer sees the boats but every control is disabled", async () => {
   }
   assert.equal(await page.getByTestId("wind-speed").isDisabled(), true);
   // Telemetry still flows: the sim clock advances.
-  const t0 = await page.evaluate(() => window.coxswain.store.state.simTimeS);
-  await page.waitForFunction((t) => window.coxswain.store.state.simTimeS > t + 1, t0, { timeout: 20000 });
+  await waitDrawn(page, (await drawnSimTime(page)) + 1);  // the map draws ever newer States
   await screenshot(page, "console-observer");
   await page.close();
 });
@@ -42,13 +41,21 @@ test("a command forced through an observer's connection is refused and changes n
   const page = await openConsole(browser, server, null, "mallory");
   await page.getByTestId("console").waitFor({ state: "visible", timeout: 20000 });
   const before = (await server.state()).environment.wind;
-  const outcome = await page.evaluate(async () => {
-    const o = await window.coxswain.connection.command({ case: "wind", value: { speedMps: 25, fromDeg: 10 } });
-    return { ok: o.ok, code: o.code, reason: o.reason };
+  // Force the disabled wind form open (as at the browser's devtools) and send it.
+  const wind = page.getByTestId("wind");
+  assert.equal(await page.getByTestId("wind-apply").isDisabled(), true);
+  await wind.evaluate((fs) => {
+    fs.disabled = false;
+    for (const e of fs.querySelectorAll("input, select, button")) e.disabled = false;
   });
-  assert.equal(outcome.ok, false);
-  assert.equal(outcome.code, 5, `ERROR_UNAUTHORISED expected, got ${JSON.stringify(outcome)}`);
-  assert.match(outcome.reason, /instructor|observer|not allowed|role/i);
+  await page.getByTestId("wind-speed").fill("48");
+  await page.getByTestId("wind-from").fill("10");
+  await page.getByTestId("wind-apply").click();
+  // The server's refusal on the screen: ERROR_UNAUTHORISED reads "not allowed".
+  const status = page.getByTestId("wind-status");
+  await status.filter({ hasText: "✗" }).waitFor({ timeout: 10000 });
+  assert.match(await status.textContent(), /^✗ not allowed: .*(instructor|observer|role)/i);
+  await page.getByTestId("toast-refused").filter({ hasText: "not allowed" }).first().waitFor({ timeout: 5000 });
   const now = (await server.fresh()).environment.wind;
   assert.equal(now.speed_mps, before.speed_mps);
   assert.equal(now.from_deg, before.from_deg);

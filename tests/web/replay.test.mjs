@@ -8,7 +8,7 @@ import { spawn } from "node:child_process";
 import { openSync } from "node:fs";
 import { join } from "node:path";
 import { after, before, test } from "node:test";
-import { TestServer, bin, kToken, launchBrowser, openConsole, output, screenshot } from "./harness.mjs";
+import { TestServer, assertBoatDrawnAt, bin, boatIn, kToken, launchBrowser, openConsole, output, screenshot } from "./harness.mjs";
 
 let server;
 let browser;
@@ -45,7 +45,15 @@ const redLabel = async () => {
   const l = page.locator(".map-label.boat", { hasText: "red" });
   return [Number(await l.getAttribute("data-x")), Number(await l.getAttribute("data-y"))];
 };
-const redY = () => page.evaluate(() => window.coxswain.store.state.boats.find((b) => b.name === "red").positionM.y);
+/// Red's north [m] as the map shows it: its label's point (where the boat is
+/// drawn) through the map's drawn centre and scale, read in one frame.
+const redYOnMap = () => {
+  const c = document.querySelector(".map-canvas");
+  const l = [...document.querySelectorAll(".map-label.boat")].find((e) => e.textContent.startsWith("red "));
+  if (!c || !l) return NaN;
+  return Number(c.dataset.cy) - (Number(l.dataset.y) - c.clientHeight / 2) / Number(c.dataset.scale);
+};
+const redY = () => page.evaluate(redYOnMap);
 
 test("Replay in the recordings panel replays the exercise and the map follows it", async () => {
   const row = page.getByTestId("recordings-table").locator("tr[data-name='drill.coxrec']");
@@ -62,8 +70,7 @@ test("Replay in the recordings panel replays the exercise and the map follows it
   await page.waitForFunction(() => document.querySelectorAll("[data-testid=replay-mark]").length >= 3, null, { timeout: 10000 });
   assert.equal(await page.locator("[data-testid=replay-mark][data-what=wind]").count(), 1);
   // The replay starts where the recording did: red far south of where it is live.
-  await page.waitForFunction((y) => window.coxswain.store.state.boats.find((b) => b.name === "red").positionM.y < y - 20,
-    liveY, { timeout: 10000 });
+  await page.waitForFunction(`(${redYOnMap})() < ${liveY} - 20`, null, { timeout: 10000 });
   const y0 = await redY();
   const p0 = await redLabel();
   await sleep(2500);
@@ -86,7 +93,19 @@ test("click on the timeline seeks, pause and speed reach the server, stop goes b
     return r && Math.abs((r.position_s - r.start_s) / (r.end_s - r.start_s) - 0.75) < 0.03;
   }, "the replay at 75 % of the recording");
   assert.equal(s.replay.playing ?? false, false);
-  await page.waitForFunction((t) => Math.abs(window.coxswain.store.state.simTimeS - t) < 0.2, s.sim_time_s, { timeout: 5000 });
+  await page.waitForFunction((t) => Math.abs(Number(document.querySelector(".map-canvas").dataset.simTime) - t) < 0.2,
+                             s.sim_time_s, { timeout: 5000 });  // the map draws the paused replay
+  // ... with red where the replayed State has it (the map's geometry, not "somewhere").
+  const redAt = boatIn(s, "red").position_m;
+  const [mx, my] = await page.evaluate(() => {
+    const c = document.querySelector(".map-canvas");
+    const l = [...document.querySelectorAll(".map-label.boat")].find((e) => e.textContent.startsWith("red "));
+    const k = Number(c.dataset.scale);
+    return [Number(c.dataset.cx) + (Number(l.dataset.x) - c.clientWidth / 2) / k,
+            Number(c.dataset.cy) - (Number(l.dataset.y) - c.clientHeight / 2) / k];
+  });
+  assert.ok(Math.hypot(mx - redAt.x, my - redAt.y) < 2, `red on the map at (${mx}, ${my}), in the replayed State at (${redAt.x}, ${redAt.y})`);
+  await assertBoatDrawnAt(page, s, "red");
   // Seek to the wind change by its marker: the replayed wind is the new one.
   await page.locator("[data-testid=replay-mark][data-what=wind]").click();
   const w = await server.until((x) => x.replay && Math.abs(x.environment.wind.speed_mps - 12 * 1852 / 3600) < 0.01,

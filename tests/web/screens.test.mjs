@@ -133,10 +133,11 @@ test("/screens/BOAT shows the boat's three channels left to right, in step withi
   for (const n of ["red-left", "red-centre", "red-right"]) await waitSignal(page, n, "live", 60000);
   const order = await page.locator("[data-testid=screen-slot]").evaluateAll((els) => els.map((e) => e.dataset.channel));
   assert.deepEqual(order, ["red-left", "red-centre", "red-right"]);
+  assert.equal(await page.evaluate(() => typeof window.coxswainScreen), "undefined");  // no test hook in the bundle
   assert.match(await slot(page, "red-left").getByTestId("screen-caption").textContent(), /red · helm · 90° port/);
   assert.match(await slot(page, "red-right").getByTestId("screen-caption").textContent(), /red · helm · 90° starboard/);
   await sleep(2000);
-  await page.evaluate(() => window.coxswainScreen.resetStats());
+  await page.keyboard.press("r");  // the page's own key: measure afresh
   await sleep(6000);
   const d = await page.getByTestId("screen").evaluate((e) => ({ ...e.dataset }));
   const fps = await page.locator("[data-testid=screen-slot]").evaluateAll((els) => els.map((e) => Number(e.dataset.fps)));
@@ -159,7 +160,7 @@ test("/screens/BOAT shows the boat's three channels left to right, in step withi
   await waitSignal(left, "red-left", "live", 30000);
   assert.equal(await left.locator("[data-testid=screen-slot]").count(), 1);  // the neighbours are not drawn
   await sleep(1000);
-  await left.evaluate(() => window.coxswainScreen.resetStats());
+  await left.keyboard.press("r");
   await sleep(4000);
   const l = await left.getByTestId("screen").evaluate((e) => ({ ...e.dataset }));
   console.log(`left kiosk in its group: spread p95 ${l.spreadP95} ms, max ${l.spreadMax} ms over ${l.spreadN} draws`);

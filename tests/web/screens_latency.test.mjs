@@ -35,7 +35,7 @@ async function measure(page, names, seconds) {
       n, { timeout: 90000 });
   }
   await sleep(4000);  // warm up: the channels' first frames, the page's decoders
-  await page.evaluate(() => window.coxswainScreen.resetStats());
+  await page.keyboard.press("r");  // the page's own key: measure afresh
   const shown0 = await page.locator("[data-testid=screen-slot]").evaluateAll((els) => els.map((e) => Number(e.dataset.shown)));
   const t0 = Date.now();
   await sleep(seconds * 1000);

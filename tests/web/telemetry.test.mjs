@@ -45,17 +45,24 @@ test("the boats table and plots show the trainee's boat under way", async () => 
   await page.locator(".map-label.boat", { hasText: "red" }).click();
   await page.getByTestId("boat-detail-title").filter({ hasText: "tina@helm1" }).waitFor({ timeout: 20000 });
   // Under way: the table shows knots and rpm climbing.
-  await page.waitForFunction(() => (window.coxswain.store.state.boats.find((b) => b.name === "red")?.speedKn ?? 0) > 8,
-                             null, { timeout: 60000 });
-  const row = await page.getByTestId("boats-table").locator("tr", { hasText: "red" }).textContent();
+  // The speed column of red's row (knots, the default unit) as the table shows it.
+  const redRow = page.getByTestId("boats-table").locator("tbody tr", { hasText: "red" });
+  await page.getByTestId("boats-speed-unit").filter({ hasText: "kn" }).waitFor();
+  await page.waitForFunction(() => {
+    const tr = [...document.querySelectorAll("[data-testid=boats-table] tbody tr")].find((r) => r.cells[1]?.textContent === "red");
+    return Number(tr?.cells[3]?.textContent ?? 0) > 8;
+  }, null, { timeout: 60000 });
+  const row = await redRow.textContent();
   assert.match(row, /tina@helm1/);
   assert.equal(await page.getByTestId("boat-plots").locator("canvas").count() >= 5, true);
   // The boat planes within seconds; the plots keep a few samples a second, so wait for them.
-  await page.waitForFunction(() => (window.coxswain.store.telemetry.get(
-    window.coxswain.store.state.boats.find((b) => b.name === "red").id)?.speedKn.length ?? 0) > 10,
+  await page.waitForFunction(() => Number(document.querySelector("[data-testid=boat-plots]")?.dataset.samples ?? 0) > 10,
                              null, { timeout: 30000 }).catch(() => {});
-  const samples = await page.evaluate(() => window.coxswain.store.telemetry.get(
-    window.coxswain.store.state.boats.find((b) => b.name === "red").id).speedKn.length);
+  const samples = Number(await page.getByTestId("boat-plots").getAttribute("data-samples"));
+  // The speed plot's legend shows red's newest speed: under way, as in the table.
+  const legend = page.getByTestId("boat-plots").locator(".u-series", { hasText: "speed kn" }).locator(".u-value");
+  const plotted = Number(await legend.first().textContent());
+  assert.ok(plotted > 5, `the speed plot's newest value ${plotted} kn`);
   assert.ok(samples > 10, `${samples} telemetry samples`);
 });
 

@@ -254,8 +254,10 @@ function login(role: Role.INSTRUCTOR | Role.OBSERVER): void {
     },
   });
   conn.start();
-  // For tests and operators at the browser's devtools: the live objects.
-  (window as unknown as { coxswain: unknown }).coxswain = { store, connection: conn, map, stats };
+  // For a developer at the devtools of a Vite dev build (`npm run dev`) only:
+  // the live objects. A production bundle has no such handle (the live
+  // instructor connection is not a global); tests read the screen.
+  if (import.meta.env.DEV) (window as unknown as { coxswain: unknown }).coxswain = { store, connection: conn, map, stats };
 }
 
 loginForm.onsubmit = (e) => { e.preventDefault(); login(Role.INSTRUCTOR); };

@@ -304,7 +304,7 @@ function refresh(): void {
       ...lines,
       `latency State -> shown: p50 ${root.dataset.latencyP50} ms, p95 ${root.dataset.latencyP95} ms (${latency.length}); received -> shown p50 ${root.dataset.inPageP50} ms`,
       slots.length > 1 ? `spread between screens: p95 ${root.dataset.spreadP95} ms, max ${root.dataset.spreadMax} ms` : "",
-      "s: stats  i: caption  f: full screen",
+      "s: stats  r: reset stats  i: caption  f: full screen",
     ].filter((x) => x).join("\n");
   }
 }
@@ -314,13 +314,10 @@ window.setInterval(() => link.send({ case: "listChannels", value: {} }), 1000);
 document.addEventListener("keydown", (e) => {
   if (e.key === "s") { statsBox.hidden = !statsBox.hidden; refresh(); }
   else if (e.key === "i") document.body.classList.toggle("no-caption");
+  else if (e.key === "r") { latency = []; spreads = []; inPage = []; refresh(); }  // measure afresh (after a warm-up)
   else if (e.key === "f") void document.documentElement.requestFullscreen?.().catch(() => {});
 });
 document.addEventListener("click", () => void document.documentElement.requestFullscreen?.().catch(() => {}));
 if (params.get("caption") === "0") document.body.classList.add("no-caption");
 
-/// For the tests: clear the latency and spread samples (after a warm-up).
-(window as unknown as { coxswainScreen: object }).coxswainScreen = {
-  resetStats() { latency = []; spreads = []; inPage = []; },
-};
 link.start();

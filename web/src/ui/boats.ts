@@ -166,6 +166,8 @@ export class BoatsPanel {
     let i0 = 0;
     while (i0 < tel.t.length && tel.t[i0] < tEnd - minutes * 60) i0++;
     const t = tel.t.slice(i0);
+    // How many samples the plots draw (for tests and tools; the plots show them).
+    if (this.plotBox.dataset.samples !== String(t.length)) this.plotBox.dataset.samples = String(t.length);
     // Two plots a row (.plots is a two-column grid with a 6 px gap).
     const width = Math.max(220, Math.floor((this.plotBox.clientWidth - 6) / 2));
     if (rebuild || this.plots.length !== kPlots.length || this.plotBox.dataset.width !== String(width)) {

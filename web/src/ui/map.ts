@@ -201,11 +201,6 @@ export class MapView {
     return best;
   }
 
-  /// Where a world point is on the map now (CSS px from the canvas's top left).
-  screenOf(xM: number, yM: number): [number, number] {
-    return this.toScreen(xM, yM);
-  }
-
   /// Range (m, and nm beyond 1 nm) and true bearing from the ruler's start to its end.
   private showRuler(): void {
     const r = this.ruler;
@@ -452,7 +447,17 @@ export class MapView {
       g.arc(bx, by, 3, 0, 2 * Math.PI);
       g.fill();
     }
-    this.info.textContent = `${fmt(this.cx, 0)} E, ${fmt(this.cy, 0)} N · ${fmt(this.scale, 2)} px/m`;
+    const nBuoys = this.store.course?.buoys.length ?? 0;
+    this.info.textContent = `${fmt(this.cx, 0)} E, ${fmt(this.cy, 0)} N · ${fmt(this.scale, 2)} px/m` +
+      (nBuoys ? ` · ${nBuoys} buoys` : "");
+    // The geometry of what was just drawn, on the canvas for tests and tools
+    // (the visible info above is rounded): centre [m], scale [px/m], the sim
+    // time of the State drawn and the number of course buoys.
+    const geo: Record<string, string> = {
+      cx: String(this.cx), cy: String(this.cy), scale: String(this.scale),
+      simTime: String(s.simTimeS), buoys: String(nBuoys),
+    };
+    for (const [k, v] of Object.entries(geo)) if (c.dataset[k] !== v) c.dataset[k] = v;
   }
 
   private placeLabels(labels: { key: string; text: string; x: number; y: number; cls: string; id: number }[],
