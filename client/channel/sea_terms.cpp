@@ -36,18 +36,4 @@ PackedWaves PackWaves(const sea::Sea& sea, double t_s, const Eigen::Vector2d& or
   return out;
 }
 
-Eigen::Vector3f ShaderDisplace(const PackedWaves& w, const Eigen::Vector2f& local_m,
-                               float spacing_m) {
-  Eigen::Vector3f p(local_m.x(), local_m.y(), 0.0f);
-  for (size_t i = 0; i < w.a.size(); ++i) {
-    const float f = spacing_m > 0.0f ? LodWeight(w.b[i].z(), spacing_m) : 1.0f;
-    const float th = w.a[i].x() * local_m.x() + w.a[i].y() * local_m.y() + w.a[i].z();
-    const float s = std::sin(th), c = std::cos(th);
-    p.x() -= f * w.b[i].x() * s;
-    p.y() -= f * w.b[i].y() * s;
-    p.z() += f * w.a[i].w() * c;
-  }
-  return p;
-}
-
 }  // namespace cox::channel

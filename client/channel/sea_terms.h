@@ -1,6 +1,7 @@
 #pragma once
-/// The sea's Gerstner components packed for the sea vertex shader, and a C++
-/// copy of the shader's displacement so a test can hold the two together.
+/// The sea's Gerstner components packed for the sea vertex shader
+/// (glsl::kSeaVert in shaders.h, the one home of the drawn sum; the GLSL itself
+/// is held to shared/sea by tests/channel/sea_shader_test.cpp).
 ///
 /// The shader works in coordinates relative to a sea origin (the camera's
 /// east/north position), so each wave's phase at that origin and time,
@@ -29,20 +30,5 @@ struct PackedWaves {
 
 /// Packs sea.components() for time t_s and origin (east, north) [m].
 PackedWaves PackWaves(const sea::Sea& sea, double t_s, const Eigen::Vector2d& origin_m);
-
-/// The shader's displaced position, relative to the origin, of the rest point
-/// `local_m` (relative to the origin), with the level-of-detail fade for a
-/// grid spacing of spacing_m (0 = no fade). Same float arithmetic as sea.vert.
-Eigen::Vector3f ShaderDisplace(const PackedWaves& w, const Eigen::Vector2f& local_m,
-                               float spacing_m = 0.0f);
-
-/// Weight of a wave of wavenumber k on a grid of spacing s: 1 while the
-/// wavelength is >= 4 s, fading to 0 at 2 s (a grid cannot carry shorter
-/// waves without aliasing into shimmer).
-inline float LodWeight(float k, float spacing_m) {
-  const float lambda = 6.2831853f / k;
-  const float w = 2.0f - 4.0f * spacing_m / lambda;
-  return w < 0.0f ? 0.0f : (w > 1.0f ? 1.0f : w);
-}
 
 }  // namespace cox::channel

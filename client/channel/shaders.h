@@ -76,7 +76,8 @@ void main() {
   for (int i = 0; i < u_waves; ++i) {
     vec4 a = u_wave_a[i];
     vec4 b = u_wave_b[i];
-    // Level of detail: fade waves shorter than 4 grid spacings (sea_terms.h).
+    // Level of detail: a wave is carried fully down to 4 grid spacings a
+    // wavelength and fades to none at 2 (Nyquist: shorter ones would shimmer).
     float f = clamp(2.0 - 4.0 * a_rest.z * b.z / 6.2831853, 0.0, 1.0);
     if (f == 0.0) continue;
     float th = a.x * x0.x + a.y * x0.y + a.z;
