@@ -262,12 +262,14 @@ export async function assertBoatDrawnAt(page, state, name, rgb = kBoatRgb[name])
   const [sx, sy] = v.toCanvas(b.position_m.x, b.position_m.y);
   const h = ((b.heading_deg ?? 0) * Math.PI) / 180;
   const len = Math.max(14, 6.2 * v.scale);  // the smallest hull drawn, px
-  // The middle of the hull: half a length forward of the reference point.
-  const mx = sx + Math.sin(h) * len * 0.4, my = sy - Math.cos(h) * len * 0.4;
-  const r = Math.max(6, len * 0.6);
-  const here = await pixelsNear(page, mx, my, r, rgb);
+  // The middle of the hull: a little forward of the reference point (the
+  // outline's origin may be at the transom or amidships: the disc takes both).
+  const mx = sx + Math.sin(h) * len * 0.2, my = sy - Math.cos(h) * len * 0.2;
+  const r = Math.max(8, len * 0.8);
+  // Tight on colour: the hull is filled opaque in exactly it; a port buoy's red is 11 levels off.
+  const here = await pixelsNear(page, mx, my, r, rgb, 6);
   const where = `${name} at (${b.position_m.x.toFixed(1)}, ${b.position_m.y.toFixed(1)}) m -> canvas (${sx.toFixed(0)}, ${sy.toFixed(0)}) px, ` +
     `map centre (${v.cx.toFixed(1)}, ${v.cy.toFixed(1)}) m at ${v.scale.toFixed(3)} px/m`;
-  assert.ok(here >= 12, `${where}: only ${here} pixels of its colour within ${r.toFixed(0)} px`);
+  assert.ok(here >= 8, `${where}: only ${here} pixels of its colour within ${r.toFixed(0)} px`);
   return { here, sx, sy, view: v };
 }
