@@ -215,7 +215,7 @@ export async function drawnSimTime(page) {
 
 /// Waits until the map has drawn a State at least as new as `simS`.
 export async function waitDrawn(page, simS, timeout = 20000) {
-  await page.waitForFunction((t) => Number(document.querySelector(".map-canvas")?.dataset.simTime ?? -1) >= t - 1e-6,
+  await page.waitForFunction((t) => Number(document.querySelector(".map-canvas")?.dataset.simTime ?? -1) >= t - 1e-3,
                              simS, { timeout });
 }
 

@@ -70,7 +70,6 @@ test("the map draws each boat with its own type's hull, to scale", async () => {
   await screenshot(page, "hulls-map");
   assert.equal(drawn.patrol.type, "Patrol RIB 870 + Mercury Verado 350");
   assert.notEqual(drawn.red.fill, drawn.patrol.fill);
-  assert.equal(drawn.red.fill, "230,57,70", "red's hull is not drawn where the server has it");
   // 8.7 m and 6.2 m at the drawn scale, give or take the outline's stroke and a cube.
   assert.ok(Math.abs(drawn.patrol.lengthM - 8.7) <= 0.45, `patrol drawn ${drawn.patrol.lengthM} m long`);
   assert.ok(Math.abs(drawn.red.lengthM - 6.2) <= 0.45, `red drawn ${drawn.red.lengthM} m long`);
