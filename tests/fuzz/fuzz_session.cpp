@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "fuzz_hub.h"
 #include "net/hub.h"
 #include "net/session.h"
 #include "wire/framing.h"
@@ -19,13 +20,6 @@
 namespace {
 
 namespace asio = boost::asio;
-
-class Sink : public cox::net::CommandSink {
- public:
-  bool PushCommand(uint64_t, const std::string&, cox::wire::Command) override { return ++commands < 1000; }
-  void PushControls(uint32_t, const cox::wire::Controls&) override { ++controls; }
-  int commands{0}, controls{0};
-};
 
 /// A Session over memory: writes complete at once, reads come from the test.
 class MemorySession final : public cox::net::Session {
@@ -55,16 +49,9 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   asio::io_context ioc;
-  Sink sink;
-  cox::net::HubOptions o;
-  o.instructor_token = "fuzz-token";
-  o.max_frame_bytes = 4096;
-  cox::net::Hub hub(ioc, o, &sink);
-  // A state for trainees to claim boats from (ids 1 and 2).
-  auto snap = std::make_shared<cox::net::Snapshot>();
-  snap->frame = std::make_shared<const std::string>(cox::wire::EncodeMessage(cox::wire::ServerMessage{}));
-  snap->boats = {{1, "red"}, {2, "blue"}};
-  hub.PublishSnapshot(snap);
+  cox::fuzz::CountingSink sink;
+  cox::net::Hub hub(ioc, cox::fuzz::FuzzHubOptions(), &sink);
+  cox::fuzz::PublishTwoBoats(hub);
   auto ex = asio::make_strand(ioc);
   auto s = std::make_shared<MemorySession>(ex, hub);
   s->Start();

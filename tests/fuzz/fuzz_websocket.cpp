@@ -23,6 +23,7 @@
 #include <memory>
 #include <string>
 
+#include "fuzz_hub.h"
 #include "net/hub.h"
 #include "web/ws_session.h"
 #include "wire/framing.h"
@@ -33,12 +34,6 @@ namespace asio = boost::asio;
 namespace http = boost::beast::http;
 using asio::ip::tcp;
 
-class Sink : public cox::net::CommandSink {
- public:
-  bool PushCommand(uint64_t, const std::string&, cox::wire::Command) override { return ++commands < 1000; }
-  void PushControls(uint32_t, const cox::wire::Controls&) override { ++controls; }
-  int commands{0}, controls{0};
-};
 
 }  // namespace
 
@@ -49,16 +44,11 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   asio::io_context ioc;
-  Sink sink;
-  cox::net::HubOptions o;
-  o.instructor_token = "fuzz-token";
-  o.max_frame_bytes = 4096;
+  cox::fuzz::CountingSink sink;
+  cox::net::HubOptions o = cox::fuzz::FuzzHubOptions();
   o.close_linger_s = 0.2;
   cox::net::Hub hub(ioc, o, &sink);
-  auto snap = std::make_shared<cox::net::Snapshot>();
-  snap->frame = std::make_shared<const std::string>(cox::wire::EncodeMessage(cox::wire::ServerMessage{}));
-  snap->boats = {{1, "red"}, {2, "blue"}};
-  hub.PublishSnapshot(snap);
+  cox::fuzz::PublishTwoBoats(hub);
 
   // A loopback pair: `peer` is the browser, `server_side` the accepted socket.
   tcp::acceptor acceptor(ioc, tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
