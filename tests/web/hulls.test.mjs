@@ -44,29 +44,44 @@ test("the map draws each boat with its own type's hull, to scale", async () => {
     await page.getByTitle("Zoom in").click();
     await page.waitForFunction((x) => Number(document.querySelector(".map-canvas").dataset.scale) !== x, s0, { timeout: 5000 });
   }
-  const view = await mapView(page);
-  assert.ok(view.scale >= 8 && view.scale < 13, `zoomed to ${view.scale} px/m`);
-  const points = st.boats.map((b) => ({ name: b.name, type: b.boat_type, at: view.toCanvas(b.position_m.x, b.position_m.y + 3) }));
-  const drawn = await page.locator(".map-canvas").evaluate((canvas, [points, scale]) => {
-    const g = canvas.getContext("2d");
-    const dpr = window.devicePixelRatio || 1;
-    const img = g.getImageData(0, 0, canvas.width, canvas.height);
-    const px = (x, y) => { const i = (y * canvas.width + x) * 4; return img.data.slice(i, i + 3).join(","); };
-    const out = {};
-    for (const { name, type, at: [sx, sy] } of points) {
+  // Each boat measured with the map following it (the world is paused, so
+  // where the server has it is where it is drawn; the two may lie further
+  // apart than one zoomed-in view).
+  const drawn = {};
+  for (const b of st.boats) {
+    const cx0 = Number(await page.locator(".map-canvas").getAttribute("data-cx"));
+    await page.getByTestId("map-follow").selectOption({ label: b.name });
+    if (Math.abs(cx0 - b.position_m.x) > 0.05) {
+      await page.waitForFunction((x) => Math.abs(Number(document.querySelector(".map-canvas").dataset.cx) - x) < 0.05,
+                                 b.position_m.x, { timeout: 5000 });
+    }
+    const view = await mapView(page);
+    assert.ok(view.scale >= 8 && view.scale < 13, `zoomed to ${view.scale} px/m`);
+    const at = view.toCanvas(b.position_m.x, b.position_m.y + 3);
+    drawn[b.name] = await page.locator(".map-canvas").evaluate((canvas, [[sx, sy], scale, type]) => {
+      const g = canvas.getContext("2d");
+      const dpr = window.devicePixelRatio || 1;
+      const img = g.getImageData(0, 0, canvas.width, canvas.height);
+      const px = (x, y) => { const i = (y * canvas.width + x) * 4; return img.data.slice(i, i + 3).join(","); };
       // The fill colour 3 m forward of the server's position, then every pixel of it within 12 m.
       const fill = px(Math.round(sx * dpr), Math.round(sy * dpr));
+      // The hull's fill is shaded (the bow lighter than the body): a pixel of
+      // the hull is one within 60 levels of the sampled fill in each channel.
+      const f = fill.split(",").map(Number);
+      const near = (x, y) => {
+        const i = (y * canvas.width + x) * 4;
+        return Math.abs(img.data[i] - f[0]) <= 60 && Math.abs(img.data[i + 1] - f[1]) <= 60 && Math.abs(img.data[i + 2] - f[2]) <= 60;
+      };
       let top = Infinity, bottom = -Infinity;
       const r = Math.round(12 * scale * dpr);
       for (let y = Math.max(0, Math.round(sy * dpr) - r); y < Math.min(canvas.height, Math.round(sy * dpr) + r); y++) {
-        for (let x = Math.max(0, Math.round(sx * dpr) - r / 3); x < Math.min(canvas.width, Math.round(sx * dpr) + r / 3); x++) {
-          if (px(x, y) === fill) { top = Math.min(top, y); bottom = Math.max(bottom, y); }
+        for (let x = Math.max(0, Math.round(sx * dpr) - Math.round(r / 3)); x < Math.min(canvas.width, Math.round(sx * dpr) + Math.round(r / 3)); x++) {
+          if (near(x, y)) { top = Math.min(top, y); bottom = Math.max(bottom, y); }
         }
       }
-      out[name] = { lengthM: (bottom - top + 1) / dpr / scale, fill, type };
-    }
-    return out;
-  }, [points, view.scale]);
+      return { lengthM: (bottom - top + 1) / dpr / scale, fill, type };
+    }, [at, view.scale, b.boat_type]);
+  }
   await screenshot(page, "hulls-map");
   assert.equal(drawn.patrol.type, "Patrol RIB 870 + Mercury Verado 350");
   assert.notEqual(drawn.red.fill, drawn.patrol.fill);
