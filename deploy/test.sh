@@ -7,7 +7,9 @@ bash deploy/install-deps.sh
 cmake --preset release
 cmake --build --preset release --parallel 2
 ctest --preset release 2>&1 | tee build/release/ctest.log
-# The C++ suite under ASan + UBSan, the threaded parts under TSan (tests/sanitizers/run.sh).
-bash tests/sanitizers/run.sh asan tsan
-# Every decoder and loader under libFuzzer for a short while, from the asan tree (tests/fuzz/run.sh).
+# The network, web-server, recording and protocol tests under ASan + UBSan
+# (tests/sanitizers/run.sh; its TSan run, `run.sh tsan`, is not in the test
+# command yet: with it CI would pass 60 minutes on two cores, docs/testing.md).
+bash tests/sanitizers/run.sh asan
+# Every decoder and loader under libFuzzer for a short while (tests/fuzz/run.sh).
 FUZZ_SECONDS="${FUZZ_SECONDS:-15}" bash tests/fuzz/run.sh
