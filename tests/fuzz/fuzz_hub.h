@@ -25,12 +25,13 @@ inline cox::net::HubOptions FuzzHubOptions() {
   return o;
 }
 
-/// A State for trainees to claim boats from (ids 1 and 2).
-inline void PublishTwoBoats(cox::net::Hub& hub) {
+/// A State for trainees to claim boats from (ids 1 and 2); returned for publishing again.
+inline std::shared_ptr<cox::net::Snapshot> PublishTwoBoats(cox::net::Hub& hub) {
   auto snap = std::make_shared<cox::net::Snapshot>();
   snap->frame = std::make_shared<const std::string>(cox::wire::EncodeMessage(cox::wire::ServerMessage{}));
   snap->boats = {{1, "red"}, {2, "blue"}};
   hub.PublishSnapshot(snap);
+  return snap;
 }
 
 }  // namespace cox::fuzz

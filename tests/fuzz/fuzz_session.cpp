@@ -50,8 +50,9 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   asio::io_context ioc;
   cox::fuzz::CountingSink sink;
-  cox::net::Hub hub(ioc, cox::fuzz::FuzzHubOptions(), &sink);
-  cox::fuzz::PublishTwoBoats(hub);
+  const cox::net::HubOptions o = cox::fuzz::FuzzHubOptions();
+  cox::net::Hub hub(ioc, o, &sink);
+  const auto snap = cox::fuzz::PublishTwoBoats(hub);
   auto ex = asio::make_strand(ioc);
   auto s = std::make_shared<MemorySession>(ex, hub);
   s->Start();
