@@ -39,7 +39,7 @@ bool ScenarioReader::PushCommand(uint64_t session, const std::string& who, wire:
   // A session's commands keep their order: while a read of its is waiting,
   // its other commands wait behind it.
   const size_t cap = read ? kMaxWaiting : kMaxWaitingBehind;
-  const size_t now = read ? reads_waiting_ : waiting_.size() - reads_waiting_;
+  const size_t now = read ? reads_waiting_ : behind_waiting_;
   if (now >= cap) {
     lock.unlock();
     Inbound refused{session, who, std::move(cmd), nullptr, nullptr, ""};
@@ -50,6 +50,8 @@ bool ScenarioReader::PushCommand(uint64_t session, const std::string& who, wire:
   if (read) {
     ++reads_waiting_;
     ++pending_reads_[session];
+  } else {
+    ++behind_waiting_;
   }
   waiting_.push_back(Waiting{Inbound{session, who, std::move(cmd), nullptr, nullptr, ""}, read});
   lock.unlock();
@@ -77,6 +79,7 @@ void ScenarioReader::Run() {
       in = std::move(waiting_.front().in);
       read = waiting_.front().read;
       waiting_.pop_front();
+      if (!read) --behind_waiting_;
     }
     if (!read) {
       queue_.PushPrepared(std::move(in));

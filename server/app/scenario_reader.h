@@ -48,7 +48,8 @@ class ScenarioReader : public net::CommandSink {
     bool read{false};  ///< a file to read (else only waiting for its session's read)
   };
   std::deque<Waiting> waiting_;
-  size_t reads_waiting_{0};
+  size_t reads_waiting_{0};   ///< reads not yet handed on (waiting or being read)
+  size_t behind_waiting_{0};  ///< commands waiting behind their session's read
   std::map<uint64_t, size_t> pending_reads_;  ///< session → its reads not yet handed on
   bool stop_{false};
   std::thread thread_;
