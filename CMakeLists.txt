@@ -14,6 +14,10 @@ option(COXSWAIN_BUILD_TESTS "Build tests and benchmarks" ON)
 option(COXSWAIN_BUILD_WEB "Build the web console (needs Node.js and npm)" ON)
 # libFuzzer targets (tests/fuzz; built in the `asan` tree, build preset `fuzz`: clang with -fsanitize=fuzzer).
 option(COXSWAIN_FUZZ "Build the libFuzzer targets" OFF)
+# The sanitizer presets build the test programs' own sources at -O0: their code
+# drives sockets and checks answers, it is not what the sanitizers time, and
+# clang then builds them in half the time (the libraries keep -O2).
+set(COXSWAIN_TEST_CXX_FLAGS "" CACHE STRING "Extra compile flags for tests/<module>/*_test.cpp")
 # Where the built web console goes; coxswain-server serves it from here by default.
 set(COXSWAIN_WEB_DIST ${CMAKE_BINARY_DIR}/web/dist)
 

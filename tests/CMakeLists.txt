@@ -9,7 +9,7 @@ function(coxswain_tests module)
     return()
   endif()
   add_executable(test_${module} ${srcs})
-  target_compile_options(test_${module} PRIVATE ${COXSWAIN_WARNINGS})
+  target_compile_options(test_${module} PRIVATE ${COXSWAIN_WARNINGS} ${COXSWAIN_TEST_CXX_FLAGS})
   target_compile_definitions(test_${module} PRIVATE
     COXSWAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" COXSWAIN_BINARY_DIR="${PROJECT_BINARY_DIR}")
   target_link_libraries(test_${module} PRIVATE ${ARGN} GTest::gtest GTest::gmock GTest::gtest_main)

@@ -8,7 +8,6 @@ namespace cox::exercise {
 
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 constexpr double kMpsToKn = 3600.0 / 1852.0;
 
 template <class... Args>

@@ -118,7 +118,7 @@ class DrillRun {
   RunStatus status_{RunStatus::kReady};
   std::vector<GateResult> gates_;
   size_t next_{0};           ///< first gate not yet resolved
-  double ready_s_{0}, start_s_{0}, end_s_{0}, last_t_s_{0};
+  double ready_s_{0}, start_s_{0}, end_s_{0};
   bool have_last_{false};
   BoatSample last_{};
   bool was_inside_{false};

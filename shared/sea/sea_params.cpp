@@ -44,7 +44,6 @@ void Check(const std::string& field, double v, double lo, double hi, const char*
 
 // Largest |value| we accept for angles and phases: keeps sin/cos well conditioned.
 constexpr double kMaxAngle = 1e6;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
