@@ -37,12 +37,15 @@ for t in "${trees[@]}"; do rm -f "build/$t.built"; done
 # Idle priority for this shell and everything it starts (ninja, the compilers).
 if ! chrt -i -p 0 $$ 2> /dev/null; then renice -n 19 -p $$ > /dev/null || true; fi
 
-# Stopped (deploy/test.sh when a test fails): stop the build in flight too
-# and everything it started: each step runs in a process group of its own
-# (setsid), and the group is killed (cmake, ninja and the compilers).
+# Stopped (deploy/test.sh when a test fails): stop the build in flight too,
+# cmake, ninja and the compilers (cmake --build does not pass SIGTERM on).
+# Not with setsid: a new session is a new scheduler autogroup, which gets a
+# fair share of the CPU whatever the priority of the tasks inside it, and the
+# build would take half the CPU from the tests instead of what they leave.
+descendants() { local c; for c in $(pgrep -P "$1"); do echo "$c"; descendants "$c"; done; }
 child=""
-trap 'if [ -n "$child" ]; then kill -- -"$child" 2> /dev/null; wait "$child"; fi; exit 143' TERM INT
-step() { setsid "$@" & child=$!; wait "$child"; local rc=$?; child=""; return $rc; }
+trap 'if [ -n "$child" ]; then kill $(descendants "$child") "$child" 2> /dev/null; wait "$child"; fi; exit 143' TERM INT
+step() { "$@" & child=$!; wait "$child"; local rc=$?; child=""; return $rc; }
 
 for t in "${trees[@]}"; do
   start=$SECONDS
