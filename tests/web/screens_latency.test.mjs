@@ -45,7 +45,10 @@ async function measure(page, names, seconds) {
   const dt = (Date.now() - t0) / 1000;
   return {
     latency_p50_ms: Number(d.latencyP50), latency_p95_ms: Number(d.latencyP95), samples: Number(d.latencyN),
-    received_to_shown_p50_ms: Number(d.inPageP50),
+    received_to_shown_p50_ms: Number(d.inPageP50), received_to_shown_p95_ms: Number(d.inPageP95),
+    // by the server's stamps: State built -> its frame at the server, and server -> page
+    channel_leg_p50_ms: Number(d.channelLegP50), channel_leg_p95_ms: Number(d.channelLegP95),
+    relay_leg_p50_ms: Number(d.relayLegP50), relay_leg_p95_ms: Number(d.relayLegP95),
     received_to_decoded_p50_ms: Number(d.decodeP50),
     decoded_to_shown_p50_ms: Number(d.holdP50),
     spread_p95_ms: Number(d.spreadP95), spread_max_ms: Number(d.spreadMax),
@@ -74,9 +77,13 @@ test("one channel at 1280x1024: State -> frame shown", async () => {
   const r = await measure(page, ["red-centre"], 12);
   results.one_channel = r;
   console.log(`one channel 1280x1024: latency p50 ${r.latency_p50_ms} ms, p95 ${r.latency_p95_ms} ms (${r.samples} frames), ` +
-              `${r.fps_drawn} fps drawn; in the page (received -> shown) ${r.received_to_shown_p50_ms} ms; channel State->JPEG ${r.channel_state_to_jpeg_ms} ms, draw ${r.channel_draw_ms} ms`);
+              `${r.fps_drawn} fps drawn; legs p50: channel ${r.channel_leg_p50_ms} ms, relay ${r.relay_leg_p50_ms} ms, in the page (received -> shown) ${r.received_to_shown_p50_ms} ms; channel State->JPEG ${r.channel_state_to_jpeg_ms} ms, draw ${r.channel_draw_ms} ms`);
   assert.ok(r.samples >= 24, `only ${r.samples} frames measured`);
   assert.ok(r.latency_p50_ms > 0 && r.latency_p95_ms < 5000);
+  // The legs, by the server's stamps, are measured and add up to about the whole.
+  assert.ok(r.channel_leg_p50_ms > 0 && r.relay_leg_p50_ms >= 0, JSON.stringify(r));
+  const legs = r.channel_leg_p50_ms + r.relay_leg_p50_ms + r.received_to_shown_p50_ms;
+  assert.ok(Math.abs(legs - r.latency_p50_ms) < 0.5 * r.latency_p50_ms, `legs ${legs} ms against ${r.latency_p50_ms} ms`);
   await page.close();
 });
 

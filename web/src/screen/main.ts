@@ -18,7 +18,8 @@ interface Kept {
   simTimeS: number;
   sequence: bigint;
   receivedMs: number;
-  decodedMs: number;           // when its bitmap was ready (receivedMs for a neighbour)
+  serverMs: number;            // server clock when the server received it (ms)
+  decodedMs: number;           // when its picture was ready (receivedMs for a neighbour)
   bitmap: ImageBitmap | null;  // null for a neighbour only followed for its sim time
 }
 
@@ -72,7 +73,7 @@ class Slot {
     this.lastFrameMs = t;
     this.info = { boatId: f.boatId, camera: f.camera, yaw: f.yawOffsetDeg, width: f.width, height: f.height };
     if (!this.displayed) {
-      this.keep({ simTimeS: f.simTimeS, sequence: f.sequence, receivedMs: t, decodedMs: t, bitmap: null });
+      this.keep({ simTimeS: f.simTimeS, sequence: f.sequence, receivedMs: t, serverMs: nsToMs(f.serverStampNs), decodedMs: t, bitmap: null });
       return;
     }
     if (this.decoding) {
@@ -88,7 +89,7 @@ class Slot {
       .then((bitmap) => {
         const decodedMs = performance.now();
         decodes.push(decodedMs - t);
-        this.keep({ simTimeS: f.simTimeS, sequence: f.sequence, receivedMs: t, decodedMs, bitmap });
+        this.keep({ simTimeS: f.simTimeS, sequence: f.sequence, receivedMs: t, serverMs: nsToMs(f.serverStampNs), decodedMs, bitmap });
       })
       .catch((e) => console.warn(`channel ${this.name}: frame ${f.sequence} is not a JPEG: ${e}`))
       .finally(() => {
@@ -186,7 +187,12 @@ document.body.append(root, statsBox);
 document.title = `${target} — coxswain screen`;
 
 let slots: Slot[] = [];
-const stateTimes = new Map<number, number>();  // State sim time -> page clock when it arrived
+// State sim time -> when it arrived (page clock) and when the server built it (server clock), ms.
+const stateTimes = new Map<number, { t: number; serverMs: number }>();
+// page clock - server clock, the least seen (the States' own transit, well under 1 ms on one host):
+// maps the server's stamp on a relayed frame onto the page's clock.
+let clockOffsetMs = Infinity;
+const nsToMs = (ns: bigint): number => Number(ns) / 1e6;
 const boatNames = new Map<number, string>();
 let linkWhy = "connecting to the server";
 let linkUp = false;
@@ -195,6 +201,9 @@ let spreads: number[] = [];   // ms, sim-time spread between the screens shown
 let inPage: number[] = [];    // ms, frame received -> drawn (decode, hold, display refresh)
 let decodes: number[] = [];   // ms, frame received -> its bitmap decoded (incl. waiting for a decode in flight)
 let holds: number[] = [];     // ms, bitmap decoded -> drawn (the in-step hold and the display refresh)
+// Where the latency goes, by the server's stamps (server clock: exact on any host):
+let channelLeg: number[] = [];  // ms, State built -> its frame received by the server (channel: wait, draw, JPEG, send)
+let relayLeg: number[] = [];    // ms, frame received by the server -> received by the page (relay, socket, parse)
 let groupBoatId = -1;
 const yawOf = new Map<string, number>();
 
@@ -226,7 +235,9 @@ const link = new StationLink(`screen ${target}`, {
 });
 
 function onState(s: State, t: number): void {
-  stateTimes.set(s.simTimeS, t);
+  const serverMs = nsToMs(s.serverStampNs);
+  stateTimes.set(s.simTimeS, { t, serverMs });
+  if (serverMs > 0) clockOffsetMs = Math.min(clockOffsetMs, t - serverMs);
   if (stateTimes.size > 600) {
     for (const k of stateTimes.keys()) {
       if (stateTimes.size <= 400) break;
@@ -267,7 +278,13 @@ function tick(now: number): void {
     if (s.show(pick[i], now)) {
       drew = true;
       const sent = stateTimes.get(k.simTimeS);
-      if (sent !== undefined) latency.push(now - sent);
+      if (sent !== undefined) {
+        latency.push(now - sent.t);
+        if (sent.serverMs > 0 && k.serverMs > 0) {
+          channelLeg.push(k.serverMs - sent.serverMs);
+          if (Number.isFinite(clockOffsetMs)) relayLeg.push(k.receivedMs - (k.serverMs + clockOffsetMs));
+        }
+      }
       inPage.push(now - k.receivedMs);
       holds.push(Math.max(0, performance.now() - k.decodedMs));
     }
@@ -281,6 +298,8 @@ function tick(now: number): void {
   if (inPage.length > 600) inPage = inPage.slice(-300);
   if (decodes.length > 600) decodes = decodes.slice(-300);
   if (holds.length > 600) holds = holds.slice(-300);
+  if (channelLeg.length > 600) channelLeg = channelLeg.slice(-300);
+  if (relayLeg.length > 600) relayLeg = relayLeg.slice(-300);
   requestAnimationFrame(tick);
 }
 requestAnimationFrame(tick);
@@ -307,6 +326,11 @@ function refresh(): void {
   root.dataset.inPageP50 = p(inPage, 50).toFixed(1);
   root.dataset.decodeP50 = p(decodes, 50).toFixed(1);
   root.dataset.holdP50 = p(holds, 50).toFixed(1);
+  root.dataset.channelLegP50 = p(channelLeg, 50).toFixed(1);
+  root.dataset.channelLegP95 = p(channelLeg, 95).toFixed(1);
+  root.dataset.relayLegP50 = p(relayLeg, 50).toFixed(1);
+  root.dataset.relayLegP95 = p(relayLeg, 95).toFixed(1);
+  root.dataset.inPageP95 = p(inPage, 95).toFixed(1);
   root.dataset.spreadP95 = p(spreads, 95).toFixed(1);
   root.dataset.spreadMax = spreads.length ? Math.max(...spreads).toFixed(1) : "NaN";
   root.dataset.spreadN = String(spreads.length);
@@ -315,6 +339,7 @@ function refresh(): void {
     statsBox.textContent = [
       ...lines,
       `latency State -> shown: p50 ${root.dataset.latencyP50} ms, p95 ${root.dataset.latencyP95} ms (${latency.length}); received -> shown p50 ${root.dataset.inPageP50} ms (decode ${root.dataset.decodeP50}, hold + refresh ${root.dataset.holdP50})`,
+      `  of which channel (State built -> frame at the server) p50 ${root.dataset.channelLegP50} ms, relay (server -> page) p50 ${root.dataset.relayLegP50} ms`,
       slots.length > 1 ? `spread between screens: p95 ${root.dataset.spreadP95} ms, max ${root.dataset.spreadMax} ms` : "",
       "s: stats  r: reset stats  i: caption  f: full screen",
     ].filter((x) => x).join("\n");
@@ -326,7 +351,7 @@ window.setInterval(() => link.send({ case: "listChannels", value: {} }), 1000);
 document.addEventListener("keydown", (e) => {
   if (e.key === "s") { statsBox.hidden = !statsBox.hidden; refresh(); }
   else if (e.key === "i") document.body.classList.toggle("no-caption");
-  else if (e.key === "r") { latency = []; spreads = []; inPage = []; decodes = []; holds = []; refresh(); }  // measure afresh (after a warm-up)
+  else if (e.key === "r") { latency = []; spreads = []; inPage = []; decodes = []; holds = []; channelLeg = []; relayLeg = []; refresh(); }  // measure afresh (after a warm-up)
   else if (e.key === "f") void document.documentElement.requestFullscreen?.().catch(() => {});
 });
 document.addEventListener("click", () => void document.documentElement.requestFullscreen?.().catch(() => {}));
