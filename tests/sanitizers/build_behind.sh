@@ -3,8 +3,9 @@
 # before the release tests): the asan tree with the libFuzzer harnesses, then
 # the tsan tree, at idle CPU priority (SCHED_IDLE, else nice 19), so they use
 # only the CPU time the tests leave unused and the tests' timing is as it is
-# without them. The integration tests wait on sockets, timers and real time
-# for about half of each core; on two cores that is most of a tree's build.
+# without them. Measured (docs/testing.md "CI time"): the release tests leave
+# ~13 % of two cores idle and the fuzz run one core idle;
+# what is not built by then is built at full speed when a tree is needed.
 #
 # When each tree is done its exit code goes to build/<tree>.built (0 = built);
 # `wait_built TREE` (below, sourced) blocks until then. A failed build is not

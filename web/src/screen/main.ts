@@ -19,7 +19,7 @@ interface Kept {
   sequence: bigint;
   receivedMs: number;
   serverMs: number;            // server clock when the server received it (ms)
-  decodedMs: number;           // when its picture was ready (receivedMs for a neighbour)
+  decodedMs: number;           // when its bitmap was ready (receivedMs for a neighbour)
   bitmap: ImageBitmap | null;  // null for a neighbour only followed for its sim time
 }
 
@@ -220,6 +220,7 @@ const link = new StationLink(`screen ${target}`, {
   open() {
     linkUp = true;
     linkWhy = "";
+    clockOffsetMs = Infinity;  // a server started again (perhaps on another host) has a clock of its own
     for (const s of slots) link.send({ case: "subscribeVideo", value: { channel: s.name, maxFps: 0 } });
     link.send({ case: "listChannels", value: {} });
   },
